@@ -1,0 +1,64 @@
+# rockcut: 2D bonded-particle DEM of rock cutting by a roadheader pick.
+cmake_minimum_required(VERSION 3.20)
+project(rockcut VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+
+option(ROCKCUT_NATIVE "Build with -march=native (benchmarks only; not portable)" OFF)
+option(ROCKCUT_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(ROCKCUT_VALIDATE "Enable O(N) consistency checks in the engine" OFF)
+option(ROCKCUT_RENDER "Build the OSMesa renderer" ON)
+option(ROCKCUT_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
+option(ROCKCUT_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
+option(ROCKCUT_FUZZ "Build the libFuzzer target (needs clang)" OFF)
+
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+
+# Flags shared by every target of ours.
+add_library(rockcut_flags INTERFACE)
+# No FMA contraction: the same bits on every build of the same ISA, and a scalar
+# path that agrees with the vector one.
+target_compile_options(rockcut_flags INTERFACE -Wall -Wextra -ffp-contract=off)
+if(ROCKCUT_NATIVE)
+  target_compile_options(rockcut_flags INTERFACE -march=native)
+endif()
+if(ROCKCUT_SANITIZE)
+  target_compile_options(rockcut_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_link_options(rockcut_flags INTERFACE -fsanitize=address,undefined)
+endif()
+if(ROCKCUT_VALIDATE)
+  target_compile_definitions(rockcut_flags INTERFACE ROCKCUT_VALIDATE=1)
+endif()
+
+# Version and git hash recorded in every output.
+execute_process(COMMAND git rev-parse --short=12 HEAD
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE ROCKCUT_GIT_HASH
+  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT ROCKCUT_GIT_HASH)
+  set(ROCKCUT_GIT_HASH "unknown")
+endif()
+
+add_subdirectory(kernels)
+add_subdirectory(core)
+if(ROCKCUT_RENDER)
+  add_subdirectory(render)
+endif()
+add_subdirectory(tools)
+if(ROCKCUT_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(ROCKCUT_BENCH)
+  add_subdirectory(bench)
+endif()
