@@ -1,5 +1,6 @@
 // rockcut: persistent disc-disc and disc-wall contact lists.
 #pragma once
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 

@@ -1,6 +1,7 @@
 // rockcut: particle and bond state in structure-of-arrays form.
 // Parameters (immutable during a run) live in params.hpp; this is what a step changes.
 #pragma once
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 

@@ -1,5 +1,6 @@
 // rockcut: rigid walls (segments and circular arcs) with prescribed motion.
 #pragma once
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>

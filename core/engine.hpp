@@ -1,0 +1,72 @@
+// rockcut: the time step, assembled from the stages a scene needs.
+//
+//   step():  [rebuild neighbours if the skin is used up]
+//            [re-estimate the critical timestep every dt_every steps]
+//            contact + bond forces  (parallel over contacts; per-contact results)
+//            bond breaks -> crack log  (serial, contact order)          if bonds
+//            wall forces             (serial, (disc, wall) order)       if walls
+//            gather + damping + integrate (parallel over discs, CSR order)
+//            move walls                                                 if walls
+//            stability guard every guard_every steps
+#pragma once
+#include <stdexcept>
+#include <string>
+
+#include "core/forces.hpp"
+#include "core/model.hpp"
+#include "core/scratch.hpp"
+
+namespace rockcut {
+
+// Thrown when the run becomes unstable; what() holds the diagnosis.
+struct Unstable : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Wall-clock seconds spent in each stage since the engine was made.
+struct StageTimes {
+  double neighbour = 0, contacts = 0, breaks = 0, walls = 0, integrate = 0, guard = 0;
+};
+
+class Engine {
+ public:
+  // Prepares the scratch buffers, the plan and the first timestep. The model must
+  // outlive the engine. Call again (make a new Engine) after adding or removing discs.
+  explicit Engine(Model& m);
+
+  void step();
+  void run(int64_t steps);
+
+  // Critical timestep estimate of the current contacts (before the safety factor).
+  double estimate_critical_dt();
+  // Throws Unstable with a diagnosis if the state is not finite or has run away.
+  void check_stability() const;
+
+  const StepPlan& plan() const { return plan_; }
+  const StageTimes& times() const { return times_; }
+  Model& model() { return m_; }
+  // Forces a neighbour rebuild at the next step (after moving discs by hand).
+  void invalidate() { m_.need_rebuild = true; }
+  // Set once a warning about a user timestep above the estimate has been printed.
+  bool warned_dt = false;
+
+ private:
+  void update_timestep();
+  double gather_and_integrate();
+
+  Model& m_;
+  Scratch s_;
+  StepPlan plan_;
+  MaterialTable mt_;
+  StageTimes times_;
+};
+
+// Kinetic energy of the discs (translation and rotation) [J], from the half-step velocities.
+double kinetic_energy(const ParticleState& p);
+// Strain energy stored in the contact and wall springs and the parallel bonds [J].
+double strain_energy(const Model& m);
+// Order-fixed hash of positions, velocities and contact forces: equal hashes mean
+// bit-identical states.
+uint64_t state_hash(const Model& m);
+
+}  // namespace rockcut
