@@ -249,6 +249,26 @@ std::string File::attr_string(const std::string& obj, const std::string& name) c
   return out;
 }
 
+std::vector<std::string> File::attr_strings(const std::string& obj, const std::string& name) const {
+  if (!has_attr(obj, name)) fail(obj, "attribute '" + name + "' missing");
+  Hid a(H5Aopen_by_name(file_, obj.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT));
+  Hid t(H5Aget_type(a));
+  if (!a.valid() || !t.valid() || H5Tget_class(t) != H5T_STRING || H5Tis_variable_str(t) <= 0)
+    fail(obj, "attribute '" + name + "' is not a variable-length string array");
+  Hid s(H5Aget_space(a));
+  hssize_t n = H5Sget_simple_extent_npoints(s);
+  if (n < 0) fail(obj, "attribute '" + name + "': bad dataspace");
+  std::vector<char*> ptrs(static_cast<size_t>(n), nullptr);
+  Hid mt = vlen_string_type();
+  if (n > 0 && H5Aread(a, mt, ptrs.data()) < 0) fail(obj, "cannot read attribute '" + name + "'");
+  std::vector<std::string> out;
+  for (char* p : ptrs) {
+    out.emplace_back(p ? p : "");
+    H5free_memory(p);
+  }
+  return out;
+}
+
 std::vector<int32_t> File::attr_ints(const std::string& obj, const std::string& name) const {
   if (!has_attr(obj, name)) fail(obj, "attribute '" + name + "' missing");
   Hid a(H5Aopen_by_name(file_, obj.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT));
@@ -296,10 +316,11 @@ void File::create_series_raw(const std::string& obj, hid_t type, const Dims& fra
   ensure_parent(obj);
   Dims dims{0}, maxd{H5S_UNLIMITED}, chunk;
   dims.insert(dims.end(), frame_dims.begin(), frame_dims.end());
-  maxd.insert(maxd.end(), frame_dims.begin(), frame_dims.end());
-  // About 256 KiB a chunk: one frame of a large system, many rows of a small table.
+  // A zero-length frame axis is made unlimited: HDF5 refuses a chunk larger than a fixed dim.
+  for (hsize_t d : frame_dims) maxd.push_back(d == 0 ? H5S_UNLIMITED : d);
+  // About 64 KiB a chunk: one frame of a large system, many rows of a small table.
   size_t frame_bytes = std::max<size_t>(1, product(frame_dims, 0) * H5Tget_size(type));
-  chunk.push_back(std::clamp<hsize_t>(262144 / frame_bytes, 1, 4096));
+  chunk.push_back(std::clamp<hsize_t>(65536 / frame_bytes, 1, 1024));
   for (hsize_t d : frame_dims) chunk.push_back(std::max<hsize_t>(d, 1));
   Hid s(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), maxd.data()));
   Hid dcpl(H5Pcreate(H5P_DATASET_CREATE));

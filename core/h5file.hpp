@@ -67,6 +67,7 @@ class File {
                 const std::vector<std::string>& v);
   bool has_attr(const std::string& obj, const std::string& name) const;
   std::string attr_string(const std::string& obj, const std::string& name) const;
+  std::vector<std::string> attr_strings(const std::string& obj, const std::string& name) const;
   int64_t attr_int(const std::string& obj, const std::string& name) const;
   std::vector<int32_t> attr_ints(const std::string& obj, const std::string& name) const;
 
