@@ -1,0 +1,98 @@
+// rockcut: one worker, one bounded queue. Errors are collected, not thrown across
+// threads: a failed frame must not stop a simulation that is still producing.
+#include "render/async_writer.hpp"
+
+#include <exception>
+
+namespace rockcut::render {
+
+AsyncFrameWriter::AsyncFrameWriter(const AsyncWriterOptions& o) : opt_(o) {
+  if (opt_.capacity == 0) opt_.capacity = 1;
+  worker_ = std::thread([this] { run(); });
+}
+
+AsyncFrameWriter::~AsyncFrameWriter() { finish(); }
+
+void AsyncFrameWriter::submit(FrameData frame, const RenderOptions& o, std::string png_path) {
+  std::unique_lock<std::mutex> lock(mu_);
+  not_full_.wait(lock, [this] { return queue_.size() < opt_.capacity || stop_; });
+  if (stop_) {
+    result_.errors.push_back("AsyncFrameWriter: frame submitted after finish() dropped");
+    return;
+  }
+  queue_.push_back({std::move(frame), o, std::move(png_path)});
+  not_empty_.notify_one();
+}
+
+bool AsyncFrameWriter::try_submit(FrameData& frame, const RenderOptions& o,
+                                  const std::string& png_path) {
+  std::lock_guard<std::mutex> lock(mu_);
+  if (stop_ || queue_.size() >= opt_.capacity) return false;
+  queue_.push_back({std::move(frame), o, png_path});
+  not_empty_.notify_one();
+  return true;
+}
+
+size_t AsyncFrameWriter::pending() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return queue_.size();
+}
+
+AsyncWriterResult AsyncFrameWriter::finish() {
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    if (finished_) return result_;
+    stop_ = true;
+    not_empty_.notify_all();
+    not_full_.notify_all();
+  }
+  worker_.join();
+  std::lock_guard<std::mutex> lock(mu_);
+  finished_ = true;
+  return result_;
+}
+
+// The worker: the Renderer (and its GL context) is created and used here only.
+void AsyncFrameWriter::run() {
+  Renderer renderer;
+  std::unique_ptr<MovieWriter> movie;
+  for (;;) {
+    Job job;
+    {
+      std::unique_lock<std::mutex> lock(mu_);
+      not_empty_.wait(lock, [this] { return !queue_.empty() || stop_; });
+      if (queue_.empty()) break;  // stop_ and drained
+      job = std::move(queue_.front());
+      queue_.pop_front();
+      not_full_.notify_one();
+    }
+    process(job, renderer, movie);
+  }
+  MovieStatus ms;
+  if (movie) ms = movie->finish();
+  std::lock_guard<std::mutex> lock(mu_);
+  if (movie) {
+    result_.movie = ms;
+    if (!ms.ok) result_.errors.push_back(ms.message);
+  }
+}
+
+void AsyncFrameWriter::process(Job& job, Renderer& r, std::unique_ptr<MovieWriter>& movie) {
+  std::string error;
+  try {
+    const Image img = r.draw(job.frame, job.options);
+    if (!job.png.empty()) write_png(img, job.png, opt_.png_level, opt_.png_no_filter);
+    if (!opt_.movie_path.empty()) {
+      if (!movie) movie = std::make_unique<MovieWriter>(opt_.movie_path, img.width, img.height,
+                                                        opt_.movie);
+      movie->add(img);
+    }
+  } catch (const std::exception& e) {
+    error = e.what();
+  }
+  std::lock_guard<std::mutex> lock(mu_);
+  ++result_.frames;
+  if (!error.empty()) result_.errors.push_back(error);
+}
+
+}  // namespace rockcut::render
