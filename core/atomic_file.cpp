@@ -41,8 +41,13 @@ void fsync_parent_dir(const std::string& path) {
 
 void write_file_atomic(const std::string& path, const std::string& bytes) {
   AtomicFile f(path);
-  int fd = ::open(f.temp_path().c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (fd < 0) throw std::runtime_error("cannot create '" + f.temp_path() + "': " + errno_text());
+  write_file_synced(f.temp_path(), bytes);
+  f.commit();
+}
+
+void write_file_synced(const std::string& path, const std::string& bytes) {
+  int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (fd < 0) throw std::runtime_error("cannot create '" + path + "': " + errno_text());
   size_t done = 0;
   while (done < bytes.size()) {
     ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
@@ -50,13 +55,12 @@ void write_file_atomic(const std::string& path, const std::string& bytes) {
     if (n < 0) {
       int err = errno;
       ::close(fd);
-      throw std::runtime_error("cannot write '" + f.temp_path() + "': " + std::strerror(err));
+      throw std::runtime_error("cannot write '" + path + "': " + std::strerror(err));
     }
     done += static_cast<size_t>(n);
   }
   if (::fsync(fd) != 0 || ::close(fd) != 0)
-    throw std::runtime_error("cannot sync '" + f.temp_path() + "': " + errno_text());
-  f.commit();
+    throw std::runtime_error("cannot sync '" + path + "': " + errno_text());
 }
 
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), temp_(temp_name(path_)) {

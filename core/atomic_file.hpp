@@ -29,6 +29,9 @@ class AtomicFile {
   bool committed_ = false;
 };
 
+// Writes bytes to path (truncating) and fsyncs it, without any rename.
+void write_file_synced(const std::string& path, const std::string& bytes);
+
 // fsync of an existing file, then of its directory (so that a rename is durable).
 void fsync_path(const std::string& path);
 void fsync_parent_dir(const std::string& path);
