@@ -61,14 +61,19 @@ void colour_bar(Image& img, const FrameData& f, const RenderOptions& o, const Vi
   colour_range(*s, o, &lo, &hi);
   // Displacement reads in mm; speed in m/s; bonds as counts.
   const double k = o.mode == ColourMode::kDisplacement ? 1e3 : 1.0;
-  const char* title = o.mode == ColourMode::kDisplacement ? "displacement [mm]"
-                      : o.mode == ColourMode::kSpeed      ? "speed [m/s]"
-                                                          : "broken bonds";
+  // Name and unit on two lines, so the title fits the narrow band.
+  const char* title = o.mode == ColourMode::kDisplacement ? "displacement"
+                      : o.mode == ColourMode::kSpeed      ? "speed"
+                                                          : "broken";
+  const char* unit = o.mode == ColourMode::kDisplacement ? "[mm]"
+                     : o.mode == ColourMode::kSpeed      ? "[m/s]"
+                                                         : "bonds";
   const int x0 = v.scene_x1 + fs / 2, bw = std::max(12, fs);
-  const int y0 = v.scene_y0 + 3 * fs, y1 = v.scene_y1 - 2 * fs;
+  const int y0 = v.scene_y0 + 4 * fs, y1 = v.scene_y1 - 2 * fs;
   if (y1 - y0 < 20) return;
-  font.draw(img, (v.scene_x1 + o.width) / 2, y0 - fs, title, std::max(10, fs * 4 / 5),
-            0x000000, Align::kCentre);
+  const int tf = std::max(10, fs * 4 / 5);
+  font.draw(img, (v.scene_x1 + o.width) / 2, y0 - fs - tf - 2, title, tf, 0x000000, Align::kCentre);
+  font.draw(img, (v.scene_x1 + o.width) / 2, y0 - fs, unit, tf, 0x000000, Align::kCentre);
   for (int y = y0; y < y1; ++y)
     fill_rect(img, x0, y, x0 + bw, y + 1, viridis(float(y1 - 1 - y) / float(y1 - y0 - 1)));
   stroke_rect(img, x0 - 1, y0 - 1, x0 + bw + 1, y1 + 1, 0x000000);
@@ -107,9 +112,11 @@ void Renderer::draw_overlay(Image& img, const FrameData& f, const RenderOptions&
   for (const std::string& g : f.wall_group_names) has_pick |= g == "pick";
   if (o.show_walls && has_pick) row.box_item("pick", o.pick_colour);
   if (o.show_discs && o.mode == ColourMode::kFragment) {
-    row.box_item("fragment", fragment_colour(1));
-    row.box_item("rock body", o.rock_colour);
-    row.box_item("crushed", o.crushed_colour);
+    // On the caption row, right: the crack legend fills the second row.
+    LegendRow top{img, font, o.width - fs / 2, v.scene_y1 + row_h / 2 + fs / 2, fs};
+    top.box_item("fragment", fragment_colour(1));
+    top.box_item("rock body", o.rock_colour);
+    top.box_item("crushed", o.crushed_colour);
   }
 }
 
