@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -263,4 +264,23 @@ TEST(ResultsH5, DescribeSummarisesTheFile) {
   EXPECT_NE(d.find("cracks   7 (4 tensile, 3 shear)"), std::string::npos) << d;
   EXPECT_NE(d.find("history  3 rows: Fc penetration"), std::string::npos) << d;
   EXPECT_NE(d.find("name \"unit\""), std::string::npos) << d;
+}
+
+TEST(ResultsH5, AppendSpeed) {
+  // Informational: 10 frames of 50k discs, each flushed.
+  std::string path = temp_dir() + "/speed.h5";
+  Model m = fixture::random_model(8, 50000, 100000, 10, 10);
+  ResultsWriter w(path, provenance(), kScene, 1);
+  w.write_static(m);
+  std::vector<int32_t> frag(m.p.size(), 1);
+  auto t0 = std::chrono::steady_clock::now();
+  for (int f = 0; f < 10; ++f) {
+    m.step = f;
+    w.append_frame(m, frag);
+  }
+  w.close();
+  double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("results: 10 frames x 50000 discs in %.3f s (%.1f ms/frame), file %.1f MB\n", s, 100 * s,
+              slurp(path).size() / 1e6);
+  EXPECT_EQ(ResultsReader(path).frames(), 10u);
 }
