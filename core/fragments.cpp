@@ -178,6 +178,30 @@ std::vector<uint8_t> discs_touching_walls(const ParticleState& p, const WallSet&
   return out;
 }
 
+// Disc count, area, area-weighted centroid and Feret length of each chip.
+static std::vector<Fragment> chip_stats(const ParticleState& p, const std::vector<uint32_t>& chip_roots,
+                                         const std::vector<std::vector<uint32_t>>& members) {
+  std::vector<Fragment> chips(chip_roots.size());
+  std::vector<double> cx, cy, cr;
+  for (size_t k = 0; k < chips.size(); ++k) {
+    Fragment& f = chips[k];
+    f.first_disc = chip_roots[k];
+    f.discs = static_cast<int>(members[k].size());
+    cx.clear(), cy.clear(), cr.clear();
+    for (uint32_t i : members[k]) {
+      const double a = kPi * p.r[i] * p.r[i];
+      f.area += a;
+      f.cx += a * p.x[i];
+      f.cy += a * p.y[i];
+      cx.push_back(p.x[i]), cy.push_back(p.y[i]), cr.push_back(p.r[i]);
+    }
+    f.cx /= f.area;
+    f.cy /= f.area;
+    f.feret = feret_diameter(cx, cy, cr);
+  }
+  return chips;
+}
+
 FragmentResult find_fragments(const ParticleState& p, const BondState& bonds,
                               const std::vector<uint8_t>& boundary,
                               const std::vector<uint32_t>& initial_bonds, const FragmentParams& fp) {
@@ -229,24 +253,7 @@ FragmentResult find_fragments(const ParticleState& p, const BondState& bonds,
     }
     if (res.id[i] >= 1) members[slot[root[i]]].push_back(i);
   }
-  std::vector<Fragment> chips(chip_roots.size());
-  std::vector<double> cx, cy, cr;
-  for (size_t k = 0; k < chips.size(); ++k) {
-    Fragment& f = chips[k];
-    f.first_disc = chip_roots[k];
-    f.discs = static_cast<int>(members[k].size());
-    cx.clear(), cy.clear(), cr.clear();
-    for (uint32_t i : members[k]) {
-      const double a = kPi * p.r[i] * p.r[i];
-      f.area += a;
-      f.cx += a * p.x[i];
-      f.cy += a * p.y[i];
-      cx.push_back(p.x[i]), cy.push_back(p.y[i]), cr.push_back(p.r[i]);
-    }
-    f.cx /= f.area;
-    f.cy /= f.area;
-    f.feret = feret_diameter(cx, cy, cr);
-  }
+  std::vector<Fragment> chips = chip_stats(p, chip_roots, members);
   std::vector<size_t> order(chips.size());
   std::iota(order.begin(), order.end(), size_t{0});
   std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
