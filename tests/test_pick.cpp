@@ -6,6 +6,7 @@
 
 #include "core/analytical.hpp"
 #include "core/pick.hpp"
+#include "kernels/wall_geometry.hpp"
 
 using namespace rockcut;
 
@@ -171,6 +172,30 @@ TEST(Pick, LeadingPointAndPenetration) {
   const double gap = x_entry - (round.tip_x + 0.002);
   EXPECT_EQ(pick_penetration(round, x_entry, 0.5 * gap), 0.0);
   EXPECT_NEAR(pick_penetration(round, x_entry, gap + 0.0015), 0.0015, 1e-15);
+}
+
+// The engine's wall kernels see the outline as intended: a disc centre below
+// the tip is nearest to (tip_x, -h), one ahead of it to the arc's foremost point.
+TEST(Pick, EngineClosestPointsOnTheOutline) {
+  const PickParams pp = paper_pick(0.002);
+  const auto w = make_pick(pp, 0);
+  auto nearest = [&](double px, double py) {
+    kernels::Closest best{0, 0, 1e300, 0};
+    for (const Wall& s : w) {
+      const kernels::Closest c = s.shape == WallShape::kArc
+                                     ? kernels::closest_on_arc(px, py, s.cx, s.cy, s.rho, s.a0, s.a1)
+                                     : kernels::closest_on_segment(px, py, s.ax, s.ay, s.bx, s.by);
+      if (c.d2 < best.d2) best = c;
+    }
+    return best;
+  };
+  kernels::Closest c = nearest(pp.tip_x, -pp.cut_depth - 0.5e-3);
+  EXPECT_NEAR(c.qx, pp.tip_x, 1e-15);
+  EXPECT_NEAR(c.qy, -pp.cut_depth, 1e-15);
+  EXPECT_NEAR(std::sqrt(c.d2), 0.5e-3, 1e-15);
+  c = nearest(pp.tip_x + 0.004, -pp.cut_depth + 0.002);
+  EXPECT_NEAR(c.qx, pp.tip_x + 0.002, 1e-15);
+  EXPECT_NEAR(std::sqrt(c.d2), 0.002, 1e-15);
 }
 
 TEST(Pick, BadParametersNameTheKey) {
