@@ -22,11 +22,14 @@ std::string disc_text(const ParticleState& p, size_t q) {
 void Engine::check_stability() const {
   const ParticleState& p = m_.p;
   const double dt_ok = m_.params.sim.dt_safety * m_.dt_critical;
-  auto fail = [&](const std::string& what, double factor) {
+  // A step above the estimate is the likely cause; else the estimate itself was
+  // not enough (a fast wall, a violent impact) and half the step is the suggestion.
+  auto fail = [&](const std::string& what, double) {
     std::ostringstream o;
+    const double suggest = m_.dt > dt_ok * (1.0 + 1e-9) ? dt_ok : 0.5 * m_.dt;
     o << "unstable at step " << m_.step << " (t = " << m_.time << " s): " << what
       << "; timestep " << m_.dt << " s, critical estimate " << m_.dt_critical
-      << " s; a stable timestep would be at most " << dt_ok / factor << " s";
+      << " s; a stable timestep would be at most " << suggest << " s";
     throw Unstable(o.str());
   };
   double vmax2 = 0.0;

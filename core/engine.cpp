@@ -66,7 +66,7 @@ double Engine::estimate_critical_dt() {
   double dt = 1e300;
   // Translation: sqrt(m / sum k_n); rotation: sqrt(I / (r^2 sum k_s)) (PFC's estimate).
   // A disc with no contact is rated by its own stiffness, so its first contact is safe.
-#pragma omp parallel for schedule(static) reduction(min : dt)
+#pragma omp parallel for schedule(static) reduction(min : dt) if (n > 2048)
   for (long q = 0; q < n; ++q) {
     double kn_sum = wall_k[q], ks_sum = wall_k[q];
     for (uint32_t a = c.adj_start[q]; a < c.adj_start[q + 1]; ++a) {
@@ -95,7 +95,7 @@ double Engine::gather_and_integrate() {
   const bool walls = plan_.walls;
   const long n = static_cast<long>(p.size());
   double maxd2 = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : maxd2)
+#pragma omp parallel for schedule(static) reduction(max : maxd2) if (n > 2048)
   for (long q = 0; q < n; ++q) {
     double fx = p.m[q] * gx, fy = p.m[q] * gy, t = 0.0;
     if (walls) {

@@ -11,6 +11,9 @@
 namespace rockcut {
 namespace {
 
+// Below this many items a parallel region costs more than it saves.
+constexpr long kParallelMin = 2048;
+
 // Counting sort of the discs into square cells of side 2 r_max + skin.
 void build_cells(const ParticleState& p, double skin, Scratch& s) {
   const size_t n = p.size();
@@ -31,6 +34,12 @@ void build_cells(const ParticleState& p, double skin, Scratch& s) {
   s.nx = static_cast<int>(std::min(w / s.cell, 4095.0)) + 1;
   s.ny = static_cast<int>(std::min(h / s.cell, 4095.0)) + 1;
   s.cell = std::max({s.cell, w / s.nx * (1.0 + 1e-12), h / s.ny * (1.0 + 1e-12)});
+  const double max_cells = std::max(64.0, 4.0 * double(n));
+  if (double(s.nx) * s.ny > max_cells) {
+    s.cell = std::max(s.cell, std::max(w, h) / std::sqrt(max_cells));
+    s.nx = static_cast<int>(w / s.cell) + 1;
+    s.ny = static_cast<int>(h / s.cell) + 1;
+  }
   const size_t nc = size_t(s.nx) * s.ny;
   s.cell_start.assign(nc + 1, 0);
   s.cell_items.resize(n);
@@ -51,7 +60,7 @@ void candidate_pairs(const ParticleState& p, double skin, Scratch& s, std::vecto
   const int nthreads = omp_get_max_threads();
   s.pairs.resize(nthreads);
   const long n = static_cast<long>(p.size());
-#pragma omp parallel
+#pragma omp parallel if (n > kParallelMin)
   {
     std::vector<uint64_t>& mine = s.pairs[omp_get_thread_num()];
     mine.clear();
