@@ -9,6 +9,7 @@
 
 #include "core/engine.hpp"
 #include "core/scene.hpp"
+#include "core/scene_box.hpp"
 #include "kernels/contact_laws.hpp"
 
 namespace rockcut {
@@ -127,23 +128,22 @@ void bond_box(const Config& cfg, Model& m) {
   }
 }
 
-int run_box(const Config& cfg, const RunOptions& opt) {
+}  // namespace
+
+Model build_box_model(const Config& cfg) {
   Model m;
   apply_sim_keys(cfg, m.params.sim);
   build_box(cfg, m);
   {
     // Relax the lattice overlaps with strong local damping before anything else.
-    Model& r = m;
-    const SimParams keep = r.params.sim;
-    r.params.sim.damping = DampingKind::kLocal;
-    r.params.sim.local_damping = 0.9;
-    Engine relax(r);
+    const SimParams keep = m.params.sim;
+    m.params.sim.damping = DampingKind::kLocal;
+    m.params.sim.local_damping = 0.9;
+    Engine relax(m);
     relax.run(cfg.integer("box.relax_steps"));
-    r.params.sim = keep;
-    for (size_t k = 0; k < r.p.size(); ++k) {
-      r.p.x0[k] = r.p.x[k];
-      r.p.y0[k] = r.p.y[k];
-    }
+    m.params.sim = keep;
+    m.p.x0 = m.p.x;
+    m.p.y0 = m.p.y;
   }
   bond_box(cfg, m);
   for (Wall& w : m.walls.walls)
@@ -151,6 +151,14 @@ int run_box(const Config& cfg, const RunOptions& opt) {
   m.step = 0;
   m.time = 0.0;
   m.dt = 0.0;
+  m.cracks.clear();
+  return m;
+}
+
+namespace {
+
+int run_box(const Config& cfg, const RunOptions& opt) {
+  Model m = build_box_model(cfg);
   Engine e(m);
   const int64_t steps = cfg.integer("box.steps"), every = cfg.integer("output.history_every");
   std::vector<std::vector<double>> hist;
