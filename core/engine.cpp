@@ -32,7 +32,13 @@ Engine::Engine(Model& m) : m_(m) {
     m_.bonds.pb_fs.resize(m_.bonds.size(), 0.0);
     m_.bonds.pb_m.resize(m_.bonds.size(), 0.0);
   }
-  rebuild_neighbours(m_, s_);
+  // A model restored from a checkpoint keeps its lists as they were, so that a
+  // resumed run rebuilds (and re-estimates dt) at exactly the same steps.
+  if (m_.need_rebuild || m_.contacts.adj_start.size() != n + 1) {
+    rebuild_neighbours(m_, s_);
+  } else if (!m_.walls.empty()) {
+    link_wall_ends(m_.walls, s_);
+  }
   if (m_.dt <= 0.0) update_timestep();
 }
 
