@@ -1,0 +1,268 @@
+// rockcut: automatic calibration by secant / fixed-point iterations on lab runs.
+#include "core/calibrate.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+#include <sys/stat.h>
+
+namespace rockcut {
+
+CalibrationOptions calibration_defaults() {
+  CalibrationOptions o;
+  o.ucs_spec.shape = SpecimenShape::kRectangle;
+  o.ucs_spec.width = 0.025;
+  o.ucs_spec.height = 0.05;
+  o.brazilian_spec = o.ucs_spec;
+  o.brazilian_spec.shape = SpecimenShape::kCircle;
+  o.brazilian_spec.diameter = 0.04;
+  o.ucs_spec.kn = o.brazilian_spec.kn = 4e10;
+  return o;
+}
+
+namespace {
+
+// A specimen for a seed, from the cache directory if it is there.
+Specimen get_specimen(const SpecimenSpec& spec, uint64_t seed, const std::string& dir,
+                      const char* tag) {
+  if (!dir.empty()) {
+    char name[64];
+    std::snprintf(name, sizeof name, "/%s-seed%llu.txt", tag, (unsigned long long)seed);
+    const std::string path = dir + name;
+    struct stat st;
+    if (stat(path.c_str(), &st) == 0) {
+      Specimen s = load_specimen(path);
+      const SpecimenSpec& a = s.spec;
+      if (a.shape == spec.shape && a.width == spec.width && a.height == spec.height &&
+          a.diameter == spec.diameter && a.rmin == spec.rmin && a.rmax == spec.rmax &&
+          a.porosity == spec.porosity && s.seed == seed)
+        return s;
+    }
+    Specimen s = make_specimen(spec, seed);
+    save_specimen(s, path);
+    return s;
+  }
+  return make_specimen(spec, seed);
+}
+
+Material make_material(const CalibrationOptions& o, double kn, double ratio, double tn,
+                       double beta) {
+  Material m;
+  m.name = o.name;
+  m.density = o.density;
+  m.kn = kn;
+  m.ks = kn / ratio;
+  m.mu = o.friction;
+  m.bond = BondModel::kContact;
+  m.tn_mean = tn;
+  m.tn_std = o.std_over_mean * tn;
+  m.ts_mean = beta * tn;
+  m.ts_std = o.std_over_mean * beta * tn;
+  return m;
+}
+
+// Next x from a secant on (x, y) pairs aiming at y_target; the first step uses slope0.
+double secant(const std::vector<double>& x, const std::vector<double>& y, double y_target,
+              double slope0) {
+  const size_t n = x.size();
+  double slope = slope0;
+  if (n >= 2 && std::fabs(x[n - 1] - x[n - 2]) > 1e-12) {
+    const double s = (y[n - 1] - y[n - 2]) / (x[n - 1] - x[n - 2]);
+    if (s * slope0 > 0.0) slope = s;  // keep the known sign of the dependence
+  }
+  return x[n - 1] + (y_target - y[n - 1]) / slope;
+}
+
+struct Ctx {
+  const CalibrationTarget& t;
+  const CalibrationOptions& o;
+  CalibrationResult& r;
+  std::vector<Specimen> ucs, braz;
+};
+
+void note(Ctx& c, const std::string& line) {
+  c.r.log.push_back(line);
+  if (c.o.verbose) std::fprintf(stderr, "calibrate %s: %s\n", c.o.name.c_str(), line.c_str());
+}
+
+// Stage 1: kn/ks from nu, kn from E, on elastic runs of the first seed.
+void elastic_stage(Ctx& c, double& kn, double& ratio, double& dnu_dratio) {
+  LabOptions lo = c.o.lab;
+  lo.unbreakable = true;
+  lo.stop_stress = 0.5 * c.t.ucs;
+  std::vector<double> xs, ys;
+  for (int k = 0; k < c.o.max_elastic_runs; ++k) {
+    const Material m = make_material(c.o, kn, ratio, 1.0, 1.0);
+    const UcsResult u = run_ucs(c.ucs[0], m, lo, c.o.seeds[0]);
+    ++c.r.lab_runs;
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "elastic: kn %.4g N/m kn/ks %.3f -> E %.3f GPa nu %.4f (%.1f s)",
+                  kn, ratio, u.E * 1e-9, u.nu, u.seconds);
+    note(c, buf);
+    xs.push_back(ratio);
+    ys.push_back(u.nu);
+    kn *= c.t.E / u.E;
+    const bool ok_nu = std::fabs(u.nu - c.t.nu) < c.o.tol_nu;
+    if (ok_nu && std::fabs(u.E / c.t.E - 1.0) < c.o.tol_E) break;
+    if (!ok_nu)
+      ratio = std::clamp(secant(xs, ys, c.t.nu, 0.08), c.o.kn_over_ks_min, c.o.kn_over_ks_max);
+  }
+  dnu_dratio = 0.08;
+  if (xs.size() >= 2) {
+    const size_t n = xs.size();
+    const double s = (ys[n - 1] - ys[n - 2]) / (xs[n - 1] - xs[n - 2]);
+    if (s > 0.0 && std::isfinite(s)) dnu_dratio = s;
+  }
+}
+
+struct Macro {
+  double ucs, tensile, E, nu;
+};
+
+Macro run_pair(Ctx& c, const Material& m, size_t seed_index) {
+  const UcsResult u = run_ucs(c.ucs[seed_index], m, c.o.lab, c.o.seeds[seed_index]);
+  const BrazilianResult b = run_brazilian(c.braz[seed_index], m, c.o.lab, c.o.seeds[seed_index]);
+  c.r.lab_runs += 2;
+  char buf[300];
+  std::snprintf(buf, sizeof buf,
+                "seed %llu: kn %.4g kn/ks %.3f tn %.4g N ts/tn %.3f -> UCS %.2f MPa sigma_t %.3f "
+                "MPa E %.3f GPa nu %.4f (cracks %d+%d, %d+%d; %.1f + %.1f s)",
+                (unsigned long long)c.o.seeds[seed_index], m.kn, m.kn / m.ks, m.tn_mean,
+                m.ts_mean / m.tn_mean, u.ucs * 1e-6, b.sigma_t * 1e-6, u.E * 1e-9, u.nu,
+                u.tensile, u.shear, b.tensile, b.shear, u.seconds, b.seconds);
+  note(c, buf);
+  return {u.ucs, b.sigma_t, u.E, u.nu};
+}
+
+Stat stat_of(const std::vector<double>& v) {
+  Stat s;
+  double lo = 1e300, hi = -1e300;
+  for (double x : v) s.mean += x / double(v.size()), lo = std::min(lo, x), hi = std::max(hi, x);
+  s.spread = hi - lo;
+  return s;
+}
+
+}  // namespace
+
+CalibrationResult calibrate(const CalibrationTarget& t, const CalibrationOptions& o) {
+  if (!(t.ucs > 0 && t.tensile > 0 && t.E > 0 && t.nu > 0 && t.nu < 0.5))
+    throw std::runtime_error("calibrate: target needs positive UCS, tensile, E and 0 < nu < 0.5");
+  if (o.seeds.empty()) throw std::runtime_error("calibrate: no seeds");
+  const double t0 = omp_get_wtime();
+  CalibrationResult r;
+  Ctx c{t, o, r, {}, {}};
+  for (uint64_t s : o.seeds) {
+    c.ucs.push_back(get_specimen(o.ucs_spec, s, o.specimen_dir, "ucs"));
+    c.braz.push_back(get_specimen(o.brazilian_spec, s, o.specimen_dir, "brazilian"));
+    r.specimens.push_back("UCS seed " + std::to_string(s) + ": " + specimen_report(c.ucs.back()));
+    r.specimens.push_back("Brazilian seed " + std::to_string(s) + ": " +
+                          specimen_report(c.braz.back()));
+  }
+  // Starting point: E ~ 0.3 kn / t and sigma_t ~ 0.2 tn / (1 mm) on these packings.
+  double kn = t.E / 0.3, ratio = 1.5, dnu = 0.08;  // dnu: d nu / d(kn/ks), for the record
+  elastic_stage(c, kn, ratio, dnu);
+  double tn = t.tensile * 5e-3 * (0.5 * (o.ucs_spec.rmin + o.ucs_spec.rmax) / 0.5e-3);
+  double beta = 2.0;
+  std::vector<double> lb, lr;
+  const double want = std::log(t.ucs / t.tensile);
+  for (int it = 0; it < o.max_strength_iterations; ++it) {
+    ++r.iterations;
+    const Macro mm = run_pair(c, make_material(o, kn, ratio, tn, beta), 0);
+    const bool done = std::fabs(mm.ucs / t.ucs - 1) < o.tol_ucs &&
+                      std::fabs(mm.tensile / t.tensile - 1) < o.tol_tensile &&
+                      std::fabs(mm.E / t.E - 1) < o.tol_E && std::fabs(mm.nu - t.nu) < o.tol_nu;
+    // E correction from the full test (strengths barely depend on kn); kn/ks stays
+    // at its elastic-stage value (nu of the full test is noisier than the elastic one).
+    kn *= t.E / mm.E;
+    if (done) break;
+    lb.push_back(std::log(beta));
+    lr.push_back(std::log(mm.ucs / mm.tensile));
+    const double nb = std::exp(secant(lb, lr, want, 0.5));
+    const double beta_new = std::clamp(nb, o.ratio_min, o.ratio_max);
+    // When the ratio is out of reach, match UCS (the stronger constraint on E and
+    // the failure mode) and let sigma_t fall where it does.
+    const bool capped = beta_new != nb && beta == beta_new;
+    tn *= capped ? t.ucs / mm.ucs : std::sqrt((t.tensile / mm.tensile) * (t.ucs / mm.ucs) *
+                                              std::exp(-(std::log(beta_new) - std::log(beta)) * 0.5));
+    beta = beta_new;
+  }
+  r.material = make_material(o, kn, ratio, tn, beta);
+  r.spec = o.ucs_spec;
+  std::vector<double> u, s, e, n;
+  for (size_t k = 0; k < o.seeds.size(); ++k) {
+    const Macro mm = run_pair(c, r.material, k);
+    u.push_back(mm.ucs), s.push_back(mm.tensile), e.push_back(mm.E), n.push_back(mm.nu);
+  }
+  r.ucs = stat_of(u), r.tensile = stat_of(s), r.E = stat_of(e), r.nu = stat_of(n);
+  r.met = std::fabs(r.E.mean / t.E - 1) <= 0.05 && std::fabs(r.ucs.mean / t.ucs - 1) <= 0.05 &&
+          std::fabs(r.nu.mean - t.nu) <= 0.03 && std::fabs(r.tensile.mean / t.tensile - 1) <= 0.10;
+  r.seconds = omp_get_wtime() - t0;
+  return r;
+}
+
+CalibrationRecord calibration_record(const CalibrationResult& r, const CalibrationTarget& t,
+                                     const CalibrationOptions& o) {
+  CalibrationRecord c;
+  c.present = true;
+  c.target_ucs_MPa = t.ucs * 1e-6, c.target_tensile_MPa = t.tensile * 1e-6;
+  c.target_E_GPa = t.E * 1e-9, c.target_poisson = t.nu;
+  c.ucs_MPa = r.ucs.mean * 1e-6, c.ucs_spread_MPa = r.ucs.spread * 1e-6;
+  c.tensile_MPa = r.tensile.mean * 1e-6, c.tensile_spread_MPa = r.tensile.spread * 1e-6;
+  c.E_GPa = r.E.mean * 1e-9, c.E_spread_GPa = r.E.spread * 1e-9;
+  c.poisson = r.nu.mean, c.poisson_spread = r.nu.spread;
+  c.seeds = int(o.seeds.size());
+  c.iterations = r.iterations;
+  c.seconds = r.seconds;
+  c.platen_speed_m_per_s = o.lab.platen_speed;
+  return c;
+}
+
+void write_calibration_report(const CalibrationResult& r, const CalibrationTarget& t,
+                              const CalibrationOptions& o, const std::string& path) {
+  std::ofstream f(path);
+  if (!f) throw std::runtime_error("calibrate: cannot write " + path);
+  char b[400];
+  f << "# Calibration of " << o.name << "\n\n";
+  f << "Produced by `calibrate()` (core/calibrate.cpp); seeds";
+  for (uint64_t s : o.seeds) f << " " << s;
+  f << ". Mean ± spread (max − min) over the seeds.\n\n";
+  f << "| property | target | achieved | error |\n|---|---|---|---|\n";
+  auto row = [&](const char* name, double tv, const Stat& s, double scale, const char* unit, bool abs) {
+    const double err = abs ? s.mean - tv : 100.0 * (s.mean / tv - 1.0);
+    std::snprintf(b, sizeof b, "| %s | %.4g %s | %.4g ± %.2g %s | %+.3g%s |\n", name, tv * scale,
+                  unit, s.mean * scale, s.spread * scale, unit, err * (abs ? 1 : 1), abs ? "" : " %");
+    f << b;
+  };
+  row("UCS", t.ucs, r.ucs, 1e-6, "MPa", false);
+  row("tensile (Brazilian)", t.tensile, r.tensile, 1e-6, "MPa", false);
+  row("E", t.E, r.E, 1e-9, "GPa", false);
+  row("Poisson's ratio", t.nu, r.nu, 1.0, "", true);
+  std::snprintf(b, sizeof b, "\nUCS / sigma_t: target %.2f, achieved %.2f.\n", t.ucs / t.tensile,
+                r.ucs.mean / r.tensile.mean);
+  f << b;
+  f << (r.met ? "\nAll done-when tolerances met (E, UCS within 5 %, nu within 0.03, sigma_t within 10 %).\n"
+              : "\n**Not all done-when tolerances met** (E, UCS within 5 %, nu within 0.03, sigma_t within 10 %); see the log.\n");
+  const Material& m = r.material;
+  std::snprintf(b, sizeof b,
+                "\n## Micro parameters\n\nkn = %.4g N/m, kn/ks = %.4g, friction = %.2f, contact bond "
+                "tn = %.4g ± %.3g N, ts = %.4g ± %.3g N (ts/tn = %.3f), density %.0f kg/m³.\n",
+                m.kn, m.kn / m.ks, m.mu, m.tn_mean, m.tn_std, m.ts_mean, m.ts_std,
+                m.ts_mean / m.tn_mean, m.density);
+  f << b;
+  std::snprintf(b, sizeof b,
+                "\n## Cost\n\n%d lab runs (%d strength iterations), %.1f s wall on 1 thread "
+                "(platen speed %.3g m/s each).\n\n## Specimens\n\n",
+                r.lab_runs, r.iterations, r.seconds, o.lab.platen_speed);
+  f << b;
+  for (const auto& s : r.specimens) f << "- " << s << "\n";
+  f << "\n## Run log\n\n```\n";
+  for (const auto& l : r.log) f << l << "\n";
+  f << "```\n";
+  if (!f) throw std::runtime_error("calibrate: write failed for " + path);
+}
+
+}  // namespace rockcut
