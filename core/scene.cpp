@@ -69,6 +69,7 @@ void register_scene_type(SceneType t) {
 void register_builtin_scenes() {
   if (!scenes().empty()) return;
   register_box_scene();
+  register_cut_scene();
 }
 
 const SceneType& scene_type(const std::string& name) {

@@ -11,12 +11,37 @@
 
 namespace rockcut {
 
+// Pictures are render/'s business, not core's: a scene hands what it wants drawn to
+// an observer that tools/ supplies (render/scene_sink.* implements it).
+struct FrameRequest {
+  std::string file;            // output path of the image ("" for a movie frame only)
+  bool movie = false;          // also (or only) a movie frame
+  std::string caption;
+  std::vector<int32_t> fragment;   // per disc, for the fragment colour mode; may be empty
+  double window[4] = {0, 0, 0, 0};  // world window x0, y0, x1, y1 [m]; all 0 = whole scene
+};
+struct PlotRequest {
+  std::string file, title, xlabel, ylabel;
+  std::vector<double> x;
+  std::vector<std::pair<std::string, std::vector<double>>> series;
+};
+class FrameSink {
+ public:
+  virtual ~FrameSink() = default;
+  // Takes a snapshot of the model at once (the caller continues stepping).
+  virtual void frame(const Model& m, const FrameRequest& req) = 0;
+  virtual void plot(const PlotRequest& req) = 0;
+  // Waits for pending work; returns a note for the summary (e.g. the movie's status).
+  virtual nlohmann::json finish() = 0;
+};
+
 struct RunOptions {
   std::string out_dir;
   std::string scene_path;   // as given on the command line
   int threads = 0;          // 0: OpenMP default
   bool quiet = false;
   bool resume = false;      // continue from out_dir's last checkpoint
+  FrameSink* sink = nullptr;  // pictures; nullptr draws nothing
 };
 
 struct SceneType {
@@ -47,5 +72,6 @@ void write_csv(const std::string& dir, const std::string& name,
 
 // Registration functions of the scene modules.
 void register_box_scene();
+void register_cut_scene();
 
 }  // namespace rockcut

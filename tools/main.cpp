@@ -2,12 +2,16 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "core/config.hpp"
 #include "core/engine.hpp"
 #include "core/scene.hpp"
+#ifdef ROCKCUT_HAVE_RENDER
+#include "render/scene_sink.hpp"
+#endif
 
 namespace {
 
@@ -15,6 +19,19 @@ int cmd_run(const std::string& scene, const std::vector<std::string>& sets,
             rockcut::RunOptions opt) {
   opt.scene_path = scene;
   const rockcut::Config cfg = rockcut::load_config(scene, sets);
+#ifdef ROCKCUT_HAVE_RENDER
+  // Scenes that draw declare output.colour_mode; the sink draws what they ask for.
+  std::unique_ptr<rockcut::render::RenderSink> sink;
+  if (cfg.values.count("output.colour_mode")) {
+    rockcut::render::SinkOptions so;
+    so.mode = rockcut::render::parse_colour_mode(cfg.str("output.colour_mode"));
+    so.map_width = static_cast<int>(cfg.integer("output.image_width_px"));
+    so.map_height = static_cast<int>(cfg.integer("output.image_height_px"));
+    if (cfg.num("output.movie_every_mm") > 0) so.movie_path = opt.out_dir + "/crack_movie.mp4";
+    sink = std::make_unique<rockcut::render::RenderSink>(so);
+    opt.sink = sink.get();
+  }
+#endif
   return rockcut::run_scene(cfg, opt);
 }
 

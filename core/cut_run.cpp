@@ -1,0 +1,292 @@
+// rockcut: driving a cut: the pick advances, the force history, crack maps, movie
+// frames and HDF5 frames are taken at fixed penetrations, checkpoints on a clock.
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "core/checkpoint.hpp"
+#include "core/cut_scene.hpp"
+#include "core/engine.hpp"
+#include "core/fragments.hpp"
+#include "core/progress.hpp"
+#include "core/provenance.hpp"
+#include "core/results_h5.hpp"
+#include "core/signals.hpp"
+
+namespace rockcut {
+
+nlohmann::json cut_summary(const Config& cfg, const CutSetup& s, Model& m,
+                           const nlohmann::json& st, double wall_s);
+std::vector<std::string> cut_history_names();
+
+namespace {
+
+// The driver's own state, checkpointed beside the Model as JSON.
+struct CutState {
+  double work = 0;                  // integral of F_c along the travel [J]
+  size_t next_map = 0;
+  double next_movie = 0, next_hist = 0;
+  double acc_fc = 0, acc_fn = 0;    // sums since the last history row
+  int64_t acc_n = 0;
+  double x_entry = 0, tip_x = 0;    // the block's entry face, the pick's start
+  double wall_s = 0;                // run time before a resume [s]
+  int64_t steps = 0;
+  std::vector<std::vector<double>> hist;
+
+  nlohmann::json to_json() const {
+    return {{"work", work}, {"next_map", next_map}, {"next_movie", next_movie},
+            {"next_hist", next_hist}, {"acc_fc", acc_fc}, {"acc_fn", acc_fn}, {"acc_n", acc_n},
+            {"x_entry", x_entry}, {"tip_x", tip_x}, {"wall_s", wall_s}, {"steps", steps},
+            {"hist", hist}};
+  }
+  void from_json(const nlohmann::json& j) {
+    work = j.at("work"); next_map = j.at("next_map"); next_movie = j.at("next_movie");
+    next_hist = j.at("next_hist"); acc_fc = j.at("acc_fc"); acc_fn = j.at("acc_fn");
+    acc_n = j.at("acc_n"); x_entry = j.at("x_entry"); tip_x = j.at("tip_x");
+    wall_s = j.at("wall_s"); steps = j.at("steps");
+    hist = j.at("hist").get<std::vector<std::vector<double>>>();
+  }
+};
+
+struct CutRunner {
+  const Config& cfg;
+  const RunOptions& opt;
+  CutSetup s;
+  Model m;
+  CutState st;
+  int pick = 0, fixed = 0;
+  std::unique_ptr<ResultsWriter> h5;
+  std::vector<uint32_t> initial_bonds;
+
+  CutRunner(const Config& c, const RunOptions& o) : cfg(c), opt(o), s(cut_setup(c)) {}
+
+  double travel() const { return s.speed * m.time; }
+  double penetration() const { return cut_penetration(s, travel()); }
+  bool done() const {
+    return s.stop_travel > 0 ? travel() >= s.stop_travel : penetration() >= s.stop_penetration;
+  }
+
+  void start() {
+    if (opt.resume) {
+      nlohmann::json js;
+      std::string toml, note;
+      if (!load_checkpoint(opt.out_dir, m, js, toml, &note))
+        throw ConfigError(opt.out_dir + ": --resume: no checkpoint in this folder");
+      if (!note.empty()) std::fprintf(stderr, "rockcut: %s\n", note.c_str());
+      if (toml != cfg.to_toml())
+        throw ConfigError(opt.out_dir + ": --resume: the scene differs from the checkpoint's");
+      st.from_json(js);
+      s.x_entry = st.x_entry;
+      s.pick.tip_x = st.tip_x;
+    } else {
+      m = build_cut_model(cfg, s, opt.out_dir);
+      st.x_entry = s.x_entry;
+      st.tip_x = s.pick.tip_x;
+    }
+    pick = m.walls.group("pick");
+    fixed = m.walls.group("fixed");
+    initial_bonds = bonds_per_disc(m.bonds, m.p.size(), false);
+    if (cfg.flag("output.results_h5")) {
+      h5 = std::make_unique<ResultsWriter>(opt.out_dir + "/results.h5", provenance(),
+                                           cfg.to_toml(), cfg.integer("seed"));
+      h5->write_static(m);
+    }
+  }
+
+  std::vector<int32_t> fragment_ids() const {
+    const auto boundary = discs_touching_walls(m.p, m.walls, {fixed}, 0.05 * s.spec.rmin);
+    const FragmentResult fr = find_fragments(m.p, m.bonds, boundary, initial_bonds);
+    return std::vector<int32_t>(fr.id.begin(), fr.id.end());
+  }
+
+  std::string caption(double pen) const {
+    size_t tens = 0;
+    for (const CrackEvent& c : m.cracks) tens += c.type == CrackType::kTensile;
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "%s  r = %.1f mm  penetration %.2f mm  tensile %zu  shear %zu",
+                  s.mat.name.c_str(), s.pick.corner_radius * 1e3, pen * 1e3, tens,
+                  m.cracks.size() - tens);
+    return buf;
+  }
+
+  void frame(double pen, bool map, bool movie) {
+    FrameRequest req;
+    req.movie = movie;
+    req.caption = caption(pen);
+    const std::vector<int32_t> ids = fragment_ids();
+    req.fragment = ids;
+    if (s.window_size > 0) {
+      const PickPoint tip = pick_tip_point(s.pick, travel());
+      const double w = s.window_size,
+                   h = w * cfg.integer("output.image_height_px") / cfg.integer("output.image_width_px");
+      const double cy = std::min(-s.pick.cut_depth + 0.45 * h, 0.5 * h - 0.15 * h);
+      req.window[0] = tip.x - 0.35 * w;
+      req.window[1] = cy - 0.5 * h;
+      req.window[2] = tip.x + 0.65 * w;
+      req.window[3] = cy + 0.5 * h;
+    }
+    if (map) {
+      char name[64];
+      std::snprintf(name, sizeof name, "/crackmap_%.2fmm.png", pen * 1e3);
+      req.file = opt.out_dir + name;
+      if (h5) h5->append_frame(m, ids);
+    }
+    if (opt.sink) opt.sink->frame(m, req);
+  }
+
+  void history_row(double pen) {
+    size_t tens = 0;
+    for (const CrackEvent& c : m.cracks) tens += c.type == CrackType::kTensile;
+    const double n = st.acc_n > 0 ? double(st.acc_n) : 1.0;
+    st.hist.push_back({pen * 1e3, travel() * 1e3, m.time, st.acc_fc / n, st.acc_fn / n,
+                       double(tens), double(m.cracks.size() - tens), kinetic_energy(m.p), st.work});
+    st.acc_fc = st.acc_fn = 0;
+    st.acc_n = 0;
+  }
+
+  // Takes whatever is due at this penetration.
+  void observe(bool movie_on) {
+    const double pen = penetration();
+    while (pen >= st.next_hist) {
+      history_row(pen);
+      st.next_hist += s.history_every;
+    }
+    bool map = false, movie = false;
+    while (st.next_map < s.maps_at.size() && pen >= s.maps_at[st.next_map]) {
+      map = true;
+      ++st.next_map;
+    }
+    if (movie_on && pen >= st.next_movie) {
+      movie = true;
+      while (st.next_movie <= pen) st.next_movie += s.movie_every;
+    }
+    if (map || movie) frame(pen, map, movie);
+  }
+
+  int loop() {
+    Engine e(m);
+    install_stop_handlers();
+    ProgressOptions po;
+    if (opt.quiet) po.mode = ProgressMode::kQuiet;
+    Progress progress("cut", "mm", po);
+    const bool movie_on = opt.sink && s.movie_every > 0;
+    const int64_t ck_steps = cfg.integer("output.checkpoint_every");
+    const double ck_secs = cfg.num("output.checkpoint_every_s");
+    const auto t0 = std::chrono::steady_clock::now();
+    auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+    double last_ck = 0;
+    if (m.step == 0) observe(movie_on);
+    while (!done() && !stop_requested()) {
+      m.penetration = penetration();
+      const double t_before = m.time;
+      e.step();
+      ++st.steps;
+      const double fc = -m.walls.group_fx[pick], fn = m.walls.group_fy[pick];
+      st.work += fc * s.speed * (m.time - t_before);
+      st.acc_fc += fc;
+      st.acc_fn += fn;
+      ++st.acc_n;
+      observe(movie_on);
+      if ((ck_steps > 0 && m.step % ck_steps == 0) || (ck_secs > 0 && elapsed() - last_ck >= ck_secs)) {
+        checkpoint(elapsed());
+        last_ck = elapsed();
+      }
+      progress.update(m.step, penetration() * 1e3, m.cracks.size(),
+                      s.stop_travel > 0 ? travel() / s.stop_travel : penetration() / s.stop_penetration);
+    }
+    progress.finish(m.step, penetration() * 1e3, m.cracks.size());
+    const double wall = elapsed();
+    checkpoint(wall);
+    return finish(wall, stop_requested());
+  }
+
+  void checkpoint(double elapsed) {
+    CutState keep = st;
+    keep.wall_s += elapsed;
+    save_checkpoint(opt.out_dir, m, keep.to_json(), cfg.to_toml());
+  }
+
+  int finish(double wall, bool interrupted) {
+    const double total = st.wall_s + wall;
+    nlohmann::json j = cut_summary(cfg, s, m, st.to_json(), total);
+    j["steps"] = st.steps;
+    j["particle_steps_per_s"] = total > 0 ? double(m.p.size()) * double(st.steps) / total : 0.0;
+    j["interrupted"] = interrupted;
+    j["resumed"] = opt.resume;
+    const std::vector<std::string> names = cut_history_names();
+    write_csv(opt.out_dir, "history.csv", names, st.hist);
+    std::vector<std::vector<double>> cols(names.size());
+    for (const auto& row : st.hist)
+      for (size_t c = 0; c < names.size(); ++c) cols[c].push_back(row[c]);
+    if (opt.sink) {
+      PlotRequest pr;
+      pr.file = opt.out_dir + "/force.png";
+      pr.title = "Cutting force against penetration (" + s.mat.name + ")";
+      pr.xlabel = "penetration [mm]";
+      pr.ylabel = "force [kN per m of thickness]";
+      pr.x = cols[0];
+      std::vector<double> fc, fnn;
+      for (double v : cols[3]) fc.push_back(v * 1e-3);
+      for (double v : cols[4]) fnn.push_back(v * 1e-3);
+      pr.series = {{"F_c (cutting)", fc}, {"F_n (normal)", fnn}};
+      opt.sink->plot(pr);
+      PlotRequest cr = pr;
+      cr.file = opt.out_dir + "/cracks.png";
+      cr.title = "Microcracks against penetration";
+      cr.ylabel = "cracks";
+      cr.series = {{"tensile", cols[5]}, {"shear", cols[6]}};
+      opt.sink->plot(cr);
+      j["images"] = opt.sink->finish();
+    }
+    if (h5) {
+      h5->write_cracks(m.cracks);
+      h5->write_history(names, cols);
+      h5->close();
+    }
+    write_cracks_csv();
+    write_json(opt.out_dir, "summary.json", j);
+    if (!opt.quiet)
+      std::printf("cut: %zu discs, %lld steps, %.1f s; peak F_c %.3g kN/m; %d tensile, %d shear cracks; main chip %.1f mm\n",
+                  m.p.size(), static_cast<long long>(st.steps), total,
+                  j.value("peak_cutting_force_N", 0.0) * 1e-3, j["cracks"]["tensile"].get<int>(),
+                  j["cracks"]["shear"].get<int>(), j.value("main_chip_length_mm", 0.0));
+    if (interrupted) {
+      std::fprintf(stderr, "rockcut: stopped by signal %d; checkpoint written, resume with --resume\n", stop_signal());
+      return 128 + stop_signal();
+    }
+    return 0;
+  }
+
+  void write_cracks_csv() const {
+    std::vector<std::vector<double>> rows;
+    for (const CrackEvent& c : m.cracks)
+      rows.push_back({double(c.step), c.time, c.x * 1e3, c.y * 1e3, c.angle, c.length * 1e3,
+                      double(int(c.type)), double(m.p.id[c.i]), double(m.p.id[c.j]), c.energy,
+                      c.penetration * 1e3});
+    write_csv(opt.out_dir, "cracks.csv",
+              {"step", "time_s", "x_mm", "y_mm", "angle_rad", "length_mm", "type_0tensile_1shear",
+               "disc_a", "disc_b", "energy_J", "penetration_mm"},
+              rows);
+  }
+};
+
+}  // namespace
+
+int run_cut(const Config& cfg, const RunOptions& opt) {
+  CutRunner r(cfg, opt);
+  r.start();
+  return r.loop();
+}
+
+void register_scene_type(SceneType t);
+
+void register_cut_scene() {
+  register_scene_type({"cut", "a conical pick cutting a bonded rock block (the paper's Fig. 5)",
+                       cut_schema(), run_cut});
+}
+
+}  // namespace rockcut

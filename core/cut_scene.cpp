@@ -1,0 +1,166 @@
+// rockcut: the pick-cutting scene: keys, the block and the pick.
+#include "core/cut_scene.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "core/bonds.hpp"
+#include "core/fragments.hpp"
+
+namespace rockcut {
+
+Schema cut_schema() {
+  return {
+      {"material", KeyType::kString, "rock5", "", "material name (materials/NAME.toml) or path to a material file"},
+      {"block.width_mm", KeyType::kFloat, "60", "mm", "rock block width along the cut", 5, 2000},
+      {"block.height_mm", KeyType::kFloat, "35", "mm", "rock block height (must exceed the cut depth)", 2, 2000},
+      {"block.rmin_mm", KeyType::kFloat, "0", "mm", "smallest disc radius; 0 takes the material's", 0, 100},
+      {"block.rmax_mm", KeyType::kFloat, "0", "mm", "largest disc radius; 0 takes the material's", 0, 100},
+      {"block.porosity", KeyType::kFloat, "0", "", "target 2D porosity; 0 takes the material's", 0, 0.5},
+      {"block.specimen_file", KeyType::kString, "", "", "specimen cache: loaded if it exists, else generated and saved there"},
+      {"pick.cone_angle_deg", KeyType::kFloat, "75", "deg", "included angle of the conical tip, theta", 10, 170},
+      {"pick.attack_angle_deg", KeyType::kFloat, "40", "deg", "pick axis against the cutting direction, phi", 5, 85},
+      {"pick.corner_radius_mm", KeyType::kFloat, "2", "mm", "tip corner radius; 0 for a sharp apex", 0, 10},
+      {"pick.shank_diameter_mm", KeyType::kFloat, "20", "mm", "shank diameter d", 1, 200},
+      {"pick.cut_depth_mm", KeyType::kFloat, "15", "mm", "cutting thickness h: the tip's depth below the top", 0.5, 500},
+      {"pick.speed_m_s", KeyType::kFloat, "0.5", "m/s", "pick speed along the cut (the paper: 1 m/min = 0.0167 m/s)", 1e-5, 100},
+      {"pick.friction", KeyType::kFloat, "0.5", "", "pick-rock friction coefficient", 0, 10},
+      {"pick.kn_N_per_m", KeyType::kFloat, "0", "N/m", "pick wall stiffness; 0 takes the material's particle kn", 0, 1e16},
+      {"pick.start_gap_mm", KeyType::kFloat, "0.05", "mm", "gap between the pick and the block at the start", 0, 100},
+      {"cut.stop_penetration_mm", KeyType::kFloat, "2", "mm", "stop at this penetration", 0.01, 1000},
+      {"cut.stop_travel_mm", KeyType::kFloat, "0", "mm", "stop after this pick travel instead; 0 for off", 0, 10000},
+      {"output.maps_at_mm", KeyType::kFloatList, "[0.5, 1.0, 1.5, 2.0]", "mm", "penetrations of the crack-map images (and HDF5 frames)", 0, 1e4},
+      {"output.movie_every_mm", KeyType::kFloat, "0.02", "mm", "penetration between movie frames; 0 for no movie", 0, 100},
+      {"output.history_every_mm", KeyType::kFloat, "0.01", "mm", "penetration between force-history rows", 1e-4, 100},
+      {"output.window_mm", KeyType::kFloat, "45", "mm", "side of the image window around the tip; 0 for the whole block", 0, 1e4},
+      {"output.image_width_px", KeyType::kInt, "1600", "px", "crack-map width", 64, 8192},
+      {"output.image_height_px", KeyType::kInt, "1000", "px", "crack-map height", 64, 8192},
+      {"output.colour_mode", KeyType::kString, "plain", "", "disc colours of the crack maps", -1e308, 1e308, {"plain", "fragment", "broken_bonds", "displacement", "speed"}},
+      {"output.results_h5", KeyType::kBool, "true", "", "write results.h5 (H5MD) with frames at output.maps_at_mm"},
+  };
+}
+
+CutSetup cut_setup(const Config& cfg) {
+  CutSetup s;
+  const std::string& name = cfg.str("material");
+  s.material_path = std::filesystem::exists(name) ? name : find_material(name);
+  s.mat = load_material(s.material_path, &s.spec, &s.record);
+  const double W = cfg.num("block.width_mm") * 1e-3, H = cfg.num("block.height_mm") * 1e-3;
+  if (cfg.num("block.rmin_mm") > 0) s.spec.rmin = cfg.num("block.rmin_mm") * 1e-3;
+  if (cfg.num("block.rmax_mm") > 0) s.spec.rmax = cfg.num("block.rmax_mm") * 1e-3;
+  if (cfg.num("block.porosity") > 0) s.spec.porosity = cfg.num("block.porosity");
+  if (s.spec.rmin > s.spec.rmax) cfg.fail("block.rmin_mm", "larger than the largest radius");
+  s.spec.shape = SpecimenShape::kRectangle;
+  s.spec.x0 = 0.0;
+  s.spec.y0 = -H;
+  s.spec.width = W;
+  s.spec.height = H;
+  s.spec.density = s.mat.density;
+  s.spec.kn = s.mat.kn;
+  PickParams& p = s.pick;
+  p.cone_angle = cfg.num("pick.cone_angle_deg") * M_PI / 180.0;
+  p.attack_angle = cfg.num("pick.attack_angle_deg") * M_PI / 180.0;
+  p.corner_radius = cfg.num("pick.corner_radius_mm") * 1e-3;
+  p.shank_diameter = cfg.num("pick.shank_diameter_mm") * 1e-3;
+  p.cut_depth = cfg.num("pick.cut_depth_mm") * 1e-3;
+  if (p.cut_depth >= H) cfg.fail("pick.cut_depth_mm", "not less than block.height_mm");
+  p.mu = cfg.num("pick.friction");
+  p.kn = p.ks = cfg.num("pick.kn_N_per_m") > 0 ? cfg.num("pick.kn_N_per_m") : s.mat.kn;
+  try {
+    (void)pick_geometry(p);
+  } catch (const std::exception& e) {
+    cfg.fail("pick.corner_radius_mm", e.what());
+  }
+  // Place the leading point start_gap ahead of the entry face x = 0.
+  s.x_entry = 0.0;
+  p.tip_x = 0.0;
+  p.tip_x = s.x_entry - cfg.num("pick.start_gap_mm") * 1e-3 - pick_leading_x(p);
+  s.speed = cfg.num("pick.speed_m_s");
+  s.stop_penetration = cfg.num("cut.stop_penetration_mm") * 1e-3;
+  s.stop_travel = cfg.num("cut.stop_travel_mm") * 1e-3;
+  for (double v : cfg.list("output.maps_at_mm")) s.maps_at.push_back(v * 1e-3);
+  s.movie_every = cfg.num("output.movie_every_mm") * 1e-3;
+  s.history_every = cfg.num("output.history_every_mm") * 1e-3;
+  s.window_size = cfg.num("output.window_mm") * 1e-3;
+  if (s.speed > kQuasiStaticSpeed)
+    std::fprintf(stderr,
+                 "rockcut: warning: %s: pick.speed_m_s = %g is above %g m/s, where the cut's "
+                 "peak force and crack count were checked to be quasi-static (docs/cutting.md)\n",
+                 cfg.file.c_str(), s.speed, kQuasiStaticSpeed);
+  return s;
+}
+
+double cut_penetration(const CutSetup& s, double travel) {
+  return pick_penetration(s.pick, s.x_entry, travel);
+}
+
+namespace {
+
+Wall fixed_segment(double ax, double ay, double bx, double by, const Material& mat, int group) {
+  Wall w;
+  w.ax = ax; w.ay = ay; w.bx = bx; w.by = by;
+  w.kn = w.ks = mat.kn;
+  w.mu = mat.mu;
+  w.group = group;
+  return w;
+}
+
+Specimen block_specimen(const Config& cfg, const CutSetup& s, const std::string& out_dir) {
+  const std::string& cache = cfg.str("block.specimen_file");
+  const uint64_t seed = static_cast<uint64_t>(cfg.integer("seed"));
+  if (!cache.empty() && std::filesystem::exists(cache)) {
+    Specimen sp = load_specimen(cache);
+    if (sp.seed != seed || std::fabs(sp.spec.width - s.spec.width) > 1e-12 ||
+        std::fabs(sp.spec.height - s.spec.height) > 1e-12 ||
+        std::fabs(sp.spec.rmin - s.spec.rmin) > 1e-15 || std::fabs(sp.spec.rmax - s.spec.rmax) > 1e-15)
+      cfg.fail("block.specimen_file", "the cached specimen was made with another seed or block");
+    return sp;
+  }
+  Specimen sp = make_specimen(s.spec, seed);
+  if (!cache.empty()) {
+    std::filesystem::path dir = std::filesystem::path(cache).parent_path();
+    if (!dir.empty()) std::filesystem::create_directories(dir);
+    save_specimen(sp, cache);
+  }
+  save_specimen(sp, out_dir + "/specimen.txt");
+  return sp;
+}
+
+}  // namespace
+
+Model build_cut_model(const Config& cfg, CutSetup& s, const std::string& out_dir) {
+  Model m;
+  apply_sim_keys(cfg, m.params.sim);
+  m.params.materials = {s.mat};
+  const Specimen sp = block_specimen(cfg, s, out_dir);
+  add_specimen_discs(m, sp, 0);
+  // The entry face is where the discs start.
+  double xmin = 1e300;
+  for (size_t k = 0; k < m.p.size(); ++k) xmin = std::min(xmin, m.p.x[k] - m.p.r[k]);
+  const double shift = xmin - s.x_entry;
+  s.x_entry = xmin;
+  s.pick.tip_x += shift;
+  const double W = s.spec.width, H = s.spec.height;
+  const int body = m.walls.group("fixed");
+  m.walls.walls.push_back(fixed_segment(-0.5 * W, -H, W, -H, s.mat, body));  // bottom
+  m.walls.walls.push_back(fixed_segment(W, -H, W, 0.5 * H, s.mat, body));   // far side
+  const uint64_t seed = static_cast<uint64_t>(cfg.integer("seed"));
+  install_bonds(m, s.mat, s.spec.gap_tol * 0.5 * (s.spec.rmin + s.spec.rmax), seed ^ 0x9e3779b97f4a7c15ull);
+  const int pick = m.walls.group("pick");
+  for (Wall w : make_pick(s.pick, pick)) {
+    w.vx = s.speed;
+    m.walls.walls.push_back(w);
+  }
+  const PickPoint tip = pick_tip_point(s.pick, 0.0);
+  m.walls.group_refx[pick] = tip.x;
+  m.walls.group_refy[pick] = tip.y;
+  m.step = 0;
+  m.time = 0.0;
+  m.dt = 0.0;
+  m.cracks.clear();
+  m.need_rebuild = true;  // the pick and the fixed walls joined after the bonds
+  return m;
+}
+
+}  // namespace rockcut

@@ -1,0 +1,88 @@
+// rockcut: the summary of a finished cut: the paper's results and their definitions
+// (docs/cut-results.md), beside the paper's own numbers.
+#include <algorithm>
+#include <cmath>
+
+#include "core/analytical.hpp"
+#include "core/cut_analysis.hpp"
+#include "core/cut_scene.hpp"
+#include "core/fragments.hpp"
+
+namespace rockcut {
+
+std::vector<std::string> cut_history_names() {
+  return {"penetration_mm", "travel_mm", "time_s", "Fc_N", "Fn_N", "tensile", "shear",
+          "kinetic_J", "work_J"};
+}
+
+namespace {
+
+nlohmann::json analytical_estimates(const CutSetup& s) {
+  if (!s.record.present || s.record.ucs_MPa <= 0 || s.record.tensile_MPa <= 0)
+    return {{"note", "the material file has no calibrated UCS and tensile strength"}};
+  CuttingCase c;
+  c.ucs = s.record.ucs_MPa * 1e6;
+  c.sigma_t = s.record.tensile_MPa * 1e6;
+  c.cut_depth = s.pick.cut_depth;
+  c.cone_angle = s.pick.cone_angle;
+  c.rake = M_PI / 2 - s.pick.attack_angle - s.pick.cone_angle / 2;
+  c.tool_friction = s.pick.mu;
+  c.width = s.pick.shank_diameter;
+  const ForceEstimates f = cutting_force_estimates(c);
+  return {{"evans_N", f.evans}, {"goktan_N", f.goktan}, {"nishimatsu_N", f.nishimatsu},
+          {"evans_N_per_m", f.evans_per_m}, {"goktan_N_per_m", f.goktan_per_m},
+          {"nishimatsu_N_per_m", f.nishimatsu_per_m}, {"width_assumed_m", c.width},
+          {"note", "3D estimates for a conical pick [N]; the *_per_m values divide by the width "
+                   "assumed (the shank diameter), to compare with the 2D force per metre of thickness"}};
+}
+
+}  // namespace
+
+nlohmann::json cut_summary(const Config& cfg, const CutSetup& s, Model& m,
+                           const nlohmann::json& st, double wall_s) {
+  nlohmann::json j = base_summary(cfg, m, wall_s, st.at("steps").get<int64_t>());
+  const auto hist = st.at("hist").get<std::vector<std::vector<double>>>();
+  ForceHistory fh;
+  double peak = 0, peak_pen = 0;
+  for (const auto& row : hist) {
+    fh.penetration.push_back(row[0] * 1e-3);
+    fh.fc.push_back(row[3]);
+    if (row[3] > peak) peak = row[3], peak_pen = row[0];
+  }
+  const int fixed = m.walls.group("fixed");
+  const auto boundary = discs_touching_walls(m.p, m.walls, {fixed}, 0.05 * s.spec.rmin);
+  const auto initial = bonds_per_disc(m.bonds, m.p.size(), false);
+  const FragmentResult fr = find_fragments(m.p, m.bonds, boundary, initial);
+  CutAnalysisParams cp;
+  cp.porosity = s.spec.porosity;
+  cp.cut_depth = s.pick.cut_depth;
+  cp.thickness = m.params.sim.thickness;
+  const double travel = s.speed * m.time;
+  const CutAnalysis a = analyse_cut(m.p, m.bonds, m.cracks, fr, initial,
+                                    pick_tip_point(s.pick, travel), fh, cp);
+  nlohmann::json aj = to_json(a);
+  for (auto it = aj.begin(); it != aj.end(); ++it)
+    if (it.key() != "cracks") j[it.key()] = it.value();
+  j["peak_cutting_force_N"] = peak;
+  j["peak_penetration_mm"] = peak_pen;
+  j["mean_cutting_force_N"] = a.mean_force;
+  j["penetration_mm"] = cut_penetration(s, travel) * 1e3;
+  j["travel_mm"] = travel * 1e3;
+  j["thickness_m"] = m.params.sim.thickness;
+  j["force_unit"] = "N per thickness_m of disc thickness (2D)";
+  j["material"] = {{"name", s.mat.name}, {"file", s.material_path},
+                   {"ucs_MPa", s.record.ucs_MPa}, {"tensile_MPa", s.record.tensile_MPa},
+                   {"E_GPa", s.record.E_GPa}, {"poisson", s.record.poisson}};
+  j["pick"] = {{"corner_radius_mm", s.pick.corner_radius * 1e3},
+               {"cone_angle_deg", s.pick.cone_angle * 180 / M_PI},
+               {"attack_angle_deg", s.pick.attack_angle * 180 / M_PI},
+               {"cut_depth_mm", s.pick.cut_depth * 1e3}, {"speed_m_s", s.speed}};
+  j["analytical"] = analytical_estimates(s);
+  j["paper"] = {{"main_chip_length_mm_simulation", 33}, {"main_chip_length_mm_experiment", 38}};
+  j["quasi_static_speed_limit_m_s"] = kQuasiStaticSpeed;
+  j["specimen"] = {{"discs", m.p.size()}, {"rmin_mm", s.spec.rmin * 1e3},
+                   {"rmax_mm", s.spec.rmax * 1e3}, {"porosity", s.spec.porosity}};
+  return j;
+}
+
+}  // namespace rockcut

@@ -1,0 +1,35 @@
+// rockcut: the pictures of a run: crack maps, the movie and plots, drawn off the
+// stepping thread from snapshots (core hands them over through FrameSink).
+#pragma once
+#include <memory>
+#include <string>
+
+#include "core/scene.hpp"
+#include "render/async_writer.hpp"
+#include "render/renderer.hpp"
+
+namespace rockcut::render {
+
+struct SinkOptions {
+  int map_width = 1600, map_height = 1000;     // crack maps [px]
+  int movie_width = 1280, movie_height = 800;  // movie frames [px]
+  ColourMode mode = ColourMode::kPlain;
+  std::string movie_path;                      // "" for no movie
+  std::string ffmpeg = "ffmpeg";
+};
+
+class RenderSink : public FrameSink {
+ public:
+  explicit RenderSink(const SinkOptions& o);
+  void frame(const Model& m, const FrameRequest& req) override;
+  void plot(const PlotRequest& req) override;
+  nlohmann::json finish() override;
+
+ private:
+  SinkOptions opt_;
+  std::unique_ptr<AsyncFrameWriter> maps_, movie_;
+  nlohmann::json notes_ = nlohmann::json::object();
+  double draw_wait_s_ = 0;
+};
+
+}  // namespace rockcut::render
