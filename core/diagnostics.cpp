@@ -60,6 +60,31 @@ void Engine::check_stability() const {
   }
 }
 
+namespace {
+template <class T>
+size_t cap(const std::vector<T>& v) { return v.capacity() * sizeof(T); }
+}  // namespace
+
+size_t Engine::memory_bytes() const {
+  const ParticleState& p = m_.p;
+  size_t b = cap(p.x) + cap(p.y) + cap(p.vx) + cap(p.vy) + cap(p.w) + cap(p.theta) + cap(p.fx) +
+             cap(p.fy) + cap(p.t) + cap(p.r) + cap(p.inv_m) + cap(p.inv_i) + cap(p.m) +
+             cap(p.inertia) + cap(p.x0) + cap(p.y0) + cap(p.mat) + cap(p.fix) + cap(p.id);
+  const BondState& bs = m_.bonds;
+  b += cap(bs.i) + cap(bs.j) + cap(bs.tn) + cap(bs.ts) + cap(bs.intact) + cap(bs.break_step) +
+       cap(bs.pb_fn) + cap(bs.pb_fs) + cap(bs.pb_m);
+  const ContactList& c = m_.contacts;
+  b += cap(c.i) + cap(c.j) + cap(c.fn) + cap(c.fs) + cap(c.bond) + cap(c.fx) + cap(c.fy) +
+       cap(c.ti) + cap(c.tj) + cap(c.kn) + cap(c.adj_start) + cap(c.adj_idx) + cap(c.adj_sign);
+  const WallContactList& wc = m_.wall_contacts;
+  b += cap(wc.p) + cap(wc.w) + cap(wc.fn) + cap(wc.fs) + cap(m_.x_ref) + cap(m_.y_ref);
+  b += cap(s_.cell_start) + cap(s_.cell_items) + cap(s_.ksum) + cap(s_.wfx) + cap(s_.wfy) +
+       cap(s_.wt) + cap(s_.own_a) + cap(s_.own_b);
+  for (const auto& v : s_.pairs) b += cap(v);
+  for (const auto& v : s_.breaks) b += cap(v);
+  return b;
+}
+
 double kinetic_energy(const ParticleState& p) {
   double e = 0.0;
   for (size_t q = 0; q < p.size(); ++q)

@@ -43,6 +43,7 @@ Engine::Engine(Model& m) : m_(m) {
 }
 
 void Engine::update_timestep() {
+  ++times_.dt_estimates;
   m_.dt_critical = estimate_critical_dt();
   const SimParams& sp = m_.params.sim;
   if (sp.dt_user > 0.0) {
@@ -143,6 +144,7 @@ void Engine::step() {
   double t0 = omp_get_wtime();
   if (m_.need_rebuild) {
     rebuild_neighbours(m_, s_);
+    ++times_.rebuilds;
     update_timestep();
   } else if (sp.dt_every > 0 && m_.step % sp.dt_every == 0) {
     update_timestep();

@@ -26,6 +26,7 @@ struct Unstable : std::runtime_error {
 // Wall-clock seconds spent in each stage since the engine was made.
 struct StageTimes {
   double neighbour = 0, contacts = 0, breaks = 0, walls = 0, integrate = 0, guard = 0;
+  int64_t rebuilds = 0, dt_estimates = 0;
 };
 
 class Engine {
@@ -44,6 +45,9 @@ class Engine {
 
   const StepPlan& plan() const { return plan_; }
   const StageTimes& times() const { return times_; }
+  // Bytes held by every per-disc, per-contact and per-bond array of the model and
+  // of the engine's scratch (capacities, not sizes).
+  size_t memory_bytes() const;
   Model& model() { return m_; }
   // Forces a neighbour rebuild at the next step (after moving discs by hand).
   void invalidate() { m_.need_rebuild = true; }
