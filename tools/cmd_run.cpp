@@ -1,0 +1,61 @@
+// rockcut run SCENE --out DIR [--set key=value]... [--threads N] [--quiet] [--resume]
+#include <memory>
+
+#include "core/config.hpp"
+#include "core/scene.hpp"
+#include "tools/commands.hpp"
+#ifdef ROCKCUT_HAVE_RENDER
+#include "render/scene_sink.hpp"
+#endif
+
+namespace rockcut::tools {
+namespace {
+
+struct RunArgs {
+  std::string scene;
+  std::vector<std::string> sets;
+  RunOptions opt;
+};
+
+int run(const RunArgs& a) {
+  RunOptions opt = a.opt;
+  opt.scene_path = a.scene;
+  const Config cfg = load_config(a.scene, a.sets);
+#ifdef ROCKCUT_HAVE_RENDER
+  // Scenes that draw declare output.colour_mode; the sink draws what they ask for.
+  std::unique_ptr<render::RenderSink> sink;
+  if (cfg.values.count("output.colour_mode")) {
+    render::SinkOptions so;
+    so.mode = render::parse_colour_mode(cfg.str("output.colour_mode"));
+    so.map_width = static_cast<int>(cfg.integer("output.image_width_px"));
+    so.map_height = static_cast<int>(cfg.integer("output.image_height_px"));
+    if (cfg.num("output.movie_every_mm") > 0) so.movie_path = opt.out_dir + "/crack_movie.mp4";
+    sink = std::make_unique<render::RenderSink>(so);
+    opt.sink = sink.get();
+  }
+#endif
+  return run_scene(cfg, opt);
+}
+
+const RegisterCommand reg("run", [](CLI::App& app) -> std::function<int()> {
+  auto a = std::make_shared<RunArgs>();
+  app.description("run a scene file");
+  app.add_option("scene", a->scene, "scene file (TOML)")->required();
+  app.add_option("--out", a->opt.out_dir, "output folder")->required();
+  app.add_option("--set", a->sets, "override a scene key: key=value (repeatable)");
+  app.add_option("--threads", a->opt.threads, "OpenMP threads (default: all)")->check(CLI::Range(0, 1024));
+  app.add_flag("--quiet", a->opt.quiet, "no progress output");
+  app.add_flag("--resume", a->opt.resume, "continue from the output folder's last checkpoint");
+  return [a] { return run(*a); };
+});
+
+const RegisterCommand help("scene-help", [](CLI::App& app) -> std::function<int()> {
+  app.description("print every scene key with its unit, default and range (Markdown)");
+  return [] {
+    std::fputs(scene_help_markdown().c_str(), stdout);
+    return 0;
+  };
+});
+
+}  // namespace
+}  // namespace rockcut::tools
