@@ -70,6 +70,7 @@ void register_builtin_scenes() {
   if (!scenes().empty()) return;
   register_box_scene();
   register_cut_scene();
+  register_lab_scenes();
 }
 
 const SceneType& scene_type(const std::string& name) {

@@ -73,5 +73,6 @@ void write_csv(const std::string& dir, const std::string& name,
 // Registration functions of the scene modules.
 void register_box_scene();
 void register_cut_scene();
+void register_lab_scenes();
 
 }  // namespace rockcut
