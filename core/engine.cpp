@@ -64,7 +64,8 @@ double Engine::estimate_critical_dt() {
   const ParticleState& p = m_.p;
   const ContactList& c = m_.contacts;
   const long n = static_cast<long>(p.size());
-  std::vector<double> wall_k(n, 0.0);
+  std::vector<double>& wall_k = s_.ksum;  // reused: no allocation per estimate
+  wall_k.assign(n, 0.0);
   for (size_t q = 0; q < m_.wall_contacts.size(); ++q)
     if (m_.wall_contacts.fn[q] > 0.0) {
       const Wall& wl = m_.walls.walls[m_.wall_contacts.w[q]];
@@ -80,7 +81,7 @@ double Engine::estimate_critical_dt() {
       const uint32_t k = c.adj_idx[a];
       if (c.kn[k] <= 0.0) continue;
       kn_sum += c.kn[k];
-      ks_sum += kernels::series(mt_.ks[p.mat[c.i[k]]], mt_.ks[p.mat[c.j[k]]]);
+      ks_sum += mt_.ks_pair[p.mat[c.i[k]] * mt_.count + p.mat[c.j[k]]];
     }
     if (kn_sum <= 0.0) {
       kn_sum = mt_.kn[p.mat[q]];
@@ -93,50 +94,114 @@ double Engine::estimate_critical_dt() {
   return dt < 1e300 ? dt : 1.0;
 }
 
-double Engine::gather_and_integrate() {
+namespace {
+
+// Sum of the contact forces on each disc, damping and the centred-difference update,
+// one pass over the discs. kWalls adds the wall forces; kDamp applies local damping;
+// kGravity adds m g. Returns the largest squared displacement since the rebuild.
+template <bool kWalls, bool kDamp, bool kGravity>
+double gather_kernel(Model& m_, Scratch& s_, double alpha) {
   ParticleState& p = m_.p;
   const ContactList& c = m_.contacts;
-  const SimParams& sp = m_.params.sim;
-  const double dt = m_.dt, gx = sp.gx, gy = sp.gy;
-  const double alpha = plan_.damping == DampingKind::kLocal ? sp.local_damping : 0.0;
-  const bool walls = plan_.walls;
+  const double dt = m_.dt, gx = m_.params.sim.gx, gy = m_.params.sim.gy;
   const long n = static_cast<long>(p.size());
+  // Raw restrict pointers: the arrays never alias, and the compiler then keeps the
+  // bases in registers instead of reloading them through the vectors after each store.
+  const uint32_t* __restrict row = s_.row.data();
+  const uint32_t* __restrict col = s_.col.data();
+  const uint32_t* __restrict col_idx = s_.col_idx.data();
+  const double* __restrict cfx = c.fx.data();
+  const double* __restrict cfy = c.fy.data();
+  const double* __restrict cti = c.ti.data();
+  const double* __restrict ctj = c.tj.data();
+  double* __restrict wfx = s_.wfx.data();
+  double* __restrict wfy = s_.wfy.data();
+  double* __restrict wt = s_.wt.data();
+  double* __restrict x = p.x.data();
+  double* __restrict y = p.y.data();
+  double* __restrict th = p.theta.data();
+  double* __restrict vx = p.vx.data();
+  double* __restrict vy = p.vy.data();
+  double* __restrict w = p.w.data();
+  double* __restrict pfx = p.fx.data();
+  double* __restrict pfy = p.fy.data();
+  double* __restrict pt = p.t.data();
+  const double* __restrict mass = p.m.data();
+  const double* __restrict inv_m = p.inv_m.data();
+  const double* __restrict inv_i = p.inv_i.data();
+  const uint8_t* __restrict fixity = p.fix.data();
+  const double* __restrict xr = m_.x_ref.data();
+  const double* __restrict yr = m_.y_ref.data();
   double maxd2 = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : maxd2) if (n > 2048)
   for (long q = 0; q < n; ++q) {
-    double fx = p.m[q] * gx, fy = p.m[q] * gy, t = 0.0;
-    if (walls) {
-      fx += s_.wfx[q];
-      fy += s_.wfy[q];
-      t += s_.wt[q];
-      s_.wfx[q] = s_.wfy[q] = s_.wt[q] = 0.0;
+    double fx = 0.0, fy = 0.0, t = 0.0;
+    if (kGravity) fx = mass[q] * gx, fy = mass[q] * gy;
+    if (kWalls) {
+      fx += wfx[q];
+      fy += wfy[q];
+      t += wt[q];
+      wfx[q] = wfy[q] = wt[q] = 0.0;
     }
-    for (uint32_t a = c.adj_start[q]; a < c.adj_start[q + 1]; ++a) {
-      const uint32_t k = c.adj_idx[a];
-      const double sg = c.adj_sign[a];
-      fx += sg * c.fx[k];
-      fy += sg * c.fy[k];
-      t += sg > 0 ? c.tj[k] : c.ti[k];
+    // Contacts where q is j (force +f), then where q is i (force -f): the CSR order.
+    for (uint32_t a = col[q]; a < col[q + 1]; ++a) {
+      const uint32_t k = col_idx[a];
+      fx += cfx[k];
+      fy += cfy[k];
+      t += ctj[k];
     }
-    p.fx[q] = fx;
-    p.fy[q] = fy;
-    p.t[q] = t;
-    const uint8_t fix = p.fix[q];
-    if (alpha > 0.0) {
-      fx = kernels::local_damping(fx, p.vx[q], alpha);
-      fy = kernels::local_damping(fy, p.vy[q], alpha);
-      t = kernels::local_damping(t, p.w[q], alpha);
+    for (uint32_t k = row[q]; k < row[q + 1]; ++k) {
+      fx -= cfx[k];
+      fy -= cfy[k];
+      t += cti[k];
     }
-    if (!(fix & kFixX)) p.vx[q] = kernels::advance_velocity(p.vx[q], fx, p.inv_m[q], dt);
-    if (!(fix & kFixY)) p.vy[q] = kernels::advance_velocity(p.vy[q], fy, p.inv_m[q], dt);
-    if (!(fix & kFixRot)) p.w[q] = kernels::advance_velocity(p.w[q], t, p.inv_i[q], dt);
-    p.x[q] += p.vx[q] * dt;
-    p.y[q] += p.vy[q] * dt;
-    p.theta[q] += p.w[q] * dt;
-    const double ddx = p.x[q] - m_.x_ref[q], ddy = p.y[q] - m_.y_ref[q];
+    pfx[q] = fx;
+    pfy[q] = fy;
+    pt[q] = t;
+    double ux = vx[q], uy = vy[q], uw = w[q];
+    if (kDamp) {
+      fx = kernels::local_damping(fx, ux, alpha);
+      fy = kernels::local_damping(fy, uy, alpha);
+      t = kernels::local_damping(t, uw, alpha);
+    }
+    const uint8_t fix = fixity[q];
+    if (!(fix & kFixX)) ux = kernels::advance_velocity(ux, fx, inv_m[q], dt);
+    if (!(fix & kFixY)) uy = kernels::advance_velocity(uy, fy, inv_m[q], dt);
+    if (!(fix & kFixRot)) uw = kernels::advance_velocity(uw, t, inv_i[q], dt);
+    vx[q] = ux;
+    vy[q] = uy;
+    w[q] = uw;
+    const double nx = x[q] + ux * dt, ny = y[q] + uy * dt;
+    x[q] = nx;
+    y[q] = ny;
+    th[q] += uw * dt;
+    const double ddx = nx - xr[q], ddy = ny - yr[q];
     maxd2 = std::max(maxd2, ddx * ddx + ddy * ddy);
   }
   return maxd2;
+}
+
+template <bool kWalls, bool kDamp>
+double gather_gravity(Model& m, Scratch& s, double alpha, bool gravity) {
+  return gravity ? gather_kernel<kWalls, kDamp, true>(m, s, alpha)
+                 : gather_kernel<kWalls, kDamp, false>(m, s, alpha);
+}
+
+}  // namespace
+
+double Engine::gather_and_integrate() {
+  const size_t n = m_.p.size();
+  // Someone changed the contact list by hand since the rebuild: re-derive the plan.
+  if (s_.row.size() != n + 1 || s_.row[n] != m_.contacts.size() ||
+      s_.col_idx.size() != m_.contacts.size())
+    build_gather_plan(n, m_.contacts, s_);
+  const double alpha = plan_.damping == DampingKind::kLocal ? m_.params.sim.local_damping : 0.0;
+  const bool g = m_.params.sim.gx != 0.0 || m_.params.sim.gy != 0.0;
+  if (plan_.walls)
+    return alpha > 0.0 ? gather_gravity<true, true>(m_, s_, alpha, g)
+                       : gather_gravity<true, false>(m_, s_, alpha, g);
+  return alpha > 0.0 ? gather_gravity<false, true>(m_, s_, alpha, g)
+                     : gather_gravity<false, false>(m_, s_, alpha, g);
 }
 
 void Engine::step() {

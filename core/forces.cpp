@@ -34,14 +34,22 @@ MaterialTable material_table(const Params& params) {
     t.pb_kn.push_back(mat.pb_kn);
     t.pb_ks.push_back(mat.pb_ks);
   }
+  t.count = params.materials.size();
+  for (size_t a = 0; a < t.count; ++a)
+    for (size_t b = 0; b < t.count; ++b) {
+      t.kn_pair.push_back(series(t.kn[a], t.kn[b]));
+      t.ks_pair.push_back(series(t.ks[a], t.ks[b]));
+      t.mu_pair.push_back(std::min(t.mu[a], t.mu[b]));
+    }
   return t;
 }
 
 namespace {
 
 // One pass over the pair list. kBond selects the bond law at compile time;
-// kViscous adds contact dashpots. (MEM: ~20 doubles per contact; FLOPS: ~60)
-template <int kBond, bool kViscous>
+// kViscous adds contact dashpots; kOneMat skips the material lookups of a
+// one-material model. (MEM: ~20 doubles per contact; FLOPS: ~60)
+template <int kBond, bool kViscous, bool kOneMat>
 void contact_kernel(Model& m, Scratch& s, const MaterialTable& mt) {
   const ParticleState& p = m.p;
   ContactList& c = m.contacts;
@@ -65,16 +73,16 @@ void contact_kernel(Model& m, Scratch& s, const MaterialTable& mt) {
         c.fn[k] = c.fs[k] = c.fx[k] = c.fy[k] = c.ti[k] = c.tj[k] = c.kn[k] = 0.0;
         continue;
       }
-      const double d = std::sqrt(d2);
-      const double nx = dx / d, ny = dy / d, tx = -ny, ty = nx;
+      const double d = std::sqrt(d2), inv_d = 1.0 / d;
+      const double nx = dx * inv_d, ny = dy * inv_d, tx = -ny, ty = nx;
       const double overlap = rsum - d;
       const double ai = p.r[i] - 0.5 * overlap, aj = p.r[j] - 0.5 * overlap;
       const double dvx = p.vx[j] - p.vx[i], dvy = p.vy[j] - p.vy[i];
       const double vs = dvx * tx + dvy * ty - aj * p.w[j] - ai * p.w[i];
       const double dus = vs * dt;
-      const uint16_t mi = p.mat[i], mj = p.mat[j];
-      const double kn = series(mt.kn[mi], mt.kn[mj]), ks = series(mt.ks[mi], mt.ks[mj]);
-      const double mu = std::min(mt.mu[mi], mt.mu[mj]);
+      const uint16_t mi = kOneMat ? 0 : p.mat[i], mj = kOneMat ? 0 : p.mat[j];
+      const size_t pm = kOneMat ? 0 : mi * mt.count + mj;
+      const double kn = mt.kn_pair[pm], ks = mt.ks_pair[pm], mu = mt.mu_pair[pm];
       double fn = c.fn[k], fs = c.fs[k];
       double fbn = 0.0, fbs = 0.0, mb = 0.0, kstiff = kn;
       if (kBond == int(BondModel::kContact) && bonded) {
@@ -128,10 +136,11 @@ void contact_kernel(Model& m, Scratch& s, const MaterialTable& mt) {
 
 template <int kBond>
 void contact_dispatch_viscous(Model& m, Scratch& s, const MaterialTable& mt, bool viscous) {
+  const bool one = mt.count == 1;
   if (viscous)
-    contact_kernel<kBond, true>(m, s, mt);
+    one ? contact_kernel<kBond, true, true>(m, s, mt) : contact_kernel<kBond, true, false>(m, s, mt);
   else
-    contact_kernel<kBond, false>(m, s, mt);
+    one ? contact_kernel<kBond, false, true>(m, s, mt) : contact_kernel<kBond, false, false>(m, s, mt);
 }
 
 }  // namespace

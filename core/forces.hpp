@@ -18,6 +18,10 @@ StepPlan plan_for(const Model& m);
 // Per-material constants the kernels read, flattened for the hot loops.
 struct MaterialTable {
   std::vector<double> kn, ks, mu, pb_lambda, pb_kn, pb_ks;
+  // Per material pair (a * count + b): series kn, ks and the smaller friction, so the
+  // contact kernel does no division for them.
+  size_t count = 0;
+  std::vector<double> kn_pair, ks_pair, mu_pair;
 };
 MaterialTable material_table(const Params& params);
 

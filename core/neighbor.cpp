@@ -191,6 +191,23 @@ void link_wall_ends(const WallSet& ws, Scratch& s) {
     }
 }
 
+void build_gather_plan(size_t n, const ContactList& c, Scratch& s) {
+  s.row.assign(n + 1, 0);
+  s.col.assign(n + 1, 0);
+  for (size_t k = 0; k < c.size(); ++k) {
+    ++s.row[c.i[k] + 1];
+    ++s.col[c.j[k] + 1];
+  }
+  for (size_t q = 0; q < n; ++q) {
+    s.row[q + 1] += s.row[q];
+    s.col[q + 1] += s.col[q];
+  }
+  s.col_idx.resize(c.size());
+  std::vector<uint32_t>& fill = s.pairs_fill;
+  fill.assign(s.col.begin(), s.col.end() - 1);
+  for (size_t k = 0; k < c.size(); ++k) s.col_idx[fill[c.j[k]]++] = static_cast<uint32_t>(k);
+}
+
 void rebuild_neighbours(Model& m, Scratch& s) {
   std::vector<uint64_t> cand;
   if (m.p.size() > 0) {
@@ -199,6 +216,7 @@ void rebuild_neighbours(Model& m, Scratch& s) {
   }
   merge_contacts(cand, m.bonds, m.contacts);
   build_adjacency(m.p.size(), m.contacts);
+  build_gather_plan(m.p.size(), m.contacts, s);
   if (!m.walls.empty()) {
     link_wall_ends(m.walls, s);
     rebuild_wall_contacts(m);

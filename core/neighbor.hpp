@@ -10,6 +10,9 @@ namespace rockcut {
 // history by its (i, j) key, then the CSR adjacency and the disc-wall list.
 void rebuild_neighbours(Model& m, Scratch& s);
 
+// The gather plan of s (row, col, col_idx) from the contact list.
+void build_gather_plan(size_t n, const ContactList& c, Scratch& s);
+
 // True when some disc (or wall) moved far enough that a pair may have entered the
 // skin: 2 max|dx| >= skin or max|dx| + wall travel >= skin.
 bool needs_rebuild(const Model& m, double max_disp2);

@@ -28,6 +28,11 @@ struct Scratch {
   std::vector<double> ksum;
   // Per disc: force and torque from walls this step, read (and cleared) by the gather.
   std::vector<double> wfx, wfy, wt;
+  // Gather plan, built with the adjacency: contacts are sorted by (i, j), so those
+  // where disc q is i are the contiguous range [row[q], row[q+1]); those where q is
+  // j are listed in col_idx[col[q] .. col[q+1]), in contact order. Same summation
+  // order as ContactList's CSR, without its sign array and branch.
+  std::vector<uint32_t> row, col, col_idx, pairs_fill;
 };
 
 }  // namespace rockcut
