@@ -66,22 +66,42 @@ double Engine::estimate_critical_dt() {
   const long n = static_cast<long>(p.size());
   std::vector<double>& wall_k = s_.ksum;  // reused: no allocation per estimate
   wall_k.assign(n, 0.0);
-  for (size_t q = 0; q < m_.wall_contacts.size(); ++q)
-    if (m_.wall_contacts.fn[q] > 0.0) {
-      const Wall& wl = m_.walls.walls[m_.wall_contacts.w[q]];
-      wall_k[m_.wall_contacts.p[q]] += kernels::series(mt_.kn[p.mat[m_.wall_contacts.p[q]]], wl.kn);
-    }
-  double dt = 1e300;
+  // Every wall within the skin counts, touching or not: a wall may be far stiffer
+  // than the discs, and a fast one reaches a disc between two estimates.
+  double vwall = 0.0;
+  for (size_t q = 0; q < m_.wall_contacts.size(); ++q) {
+    const Wall& wl = m_.walls.walls[m_.wall_contacts.w[q]];
+    wall_k[m_.wall_contacts.p[q]] += kernels::series(mt_.kn[p.mat[m_.wall_contacts.p[q]]], wl.kn);
+  }
+  for (const Wall& wl : m_.walls.walls) {
+    const double reach = wl.shape == WallShape::kSegment
+                             ? std::max(std::hypot(wl.ax - wl.px, wl.ay - wl.py),
+                                        std::hypot(wl.bx - wl.px, wl.by - wl.py))
+                             : std::hypot(wl.cx - wl.px, wl.cy - wl.py) + wl.rho;
+    vwall = std::max(vwall, std::hypot(wl.vx, wl.vy) + std::fabs(wl.omega) * reach);
+  }
+  // A wall must not cross more than half the skin in one step (after the safety
+  // factor), or it could pass discs that are not in its contact list yet.
+  double dt = vwall > 0.0 ? 0.5 * m_.skin / vwall / m_.params.sim.dt_safety : 1e300;
   // Translation: sqrt(m / sum k_n); rotation: sqrt(I / (r^2 sum k_s)) (PFC's estimate).
   // A disc with no contact is rated by its own stiffness, so its first contact is safe.
-#pragma omp parallel for schedule(static) reduction(min : dt) if (n > 2048)
+  double v2max = 0.0;
+#pragma omp parallel for schedule(static) reduction(min : dt) reduction(max : v2max) if (n > 2048)
   for (long q = 0; q < n; ++q) {
     double kn_sum = wall_k[q], ks_sum = wall_k[q];
     for (uint32_t a = c.adj_start[q]; a < c.adj_start[q + 1]; ++a) {
-      const uint32_t k = c.adj_idx[a];
-      if (c.kn[k] <= 0.0) continue;
-      kn_sum += c.kn[k];
-      ks_sum += mt_.ks_pair[p.mat[c.i[k]] * mt_.count + p.mat[c.j[k]]];
+      const uint32_t k = c.adj_idx[a], i = c.i[k], j = c.j[k];
+      const size_t pm = p.mat[i] * mt_.count + p.mat[j];
+      double kk = c.kn[k];
+      // Not evaluated yet (a fresh list): rate it by geometry, as the kernel will.
+      if (kk <= 0.0) {
+        const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], rs = p.r[i] + p.r[j];
+        const bool bonded = c.bond[k] >= 0 && m_.bonds.intact[c.bond[k]];
+        if (bonded || dx * dx + dy * dy < rs * rs) kk = mt_.kn_pair[pm];
+      }
+      if (kk <= 0.0) continue;
+      kn_sum += kk;
+      ks_sum += mt_.ks_pair[pm];
     }
     if (kn_sum <= 0.0) {
       kn_sum = mt_.kn[p.mat[q]];
@@ -90,7 +110,11 @@ double Engine::estimate_critical_dt() {
     if (p.inv_m[q] > 0.0) dt = std::min(dt, std::sqrt(p.m[q] / kn_sum));
     if (p.inv_i[q] > 0.0 && ks_sum > 0.0)
       dt = std::min(dt, std::sqrt(p.inertia[q] / (ks_sum * p.r[q] * p.r[q])));
+    v2max = std::max(v2max, p.vx[q] * p.vx[q] + p.vy[q] * p.vy[q]);
   }
+  // Kinematic limit: the fastest disc crosses at most a quarter of the skin per
+  // step (after the safety factor); the guard stops a run at half of it.
+  if (v2max > 0.0) dt = std::min(dt, 0.25 * m_.skin / std::sqrt(v2max) / m_.params.sim.dt_safety);
   return dt < 1e300 ? dt : 1.0;
 }
 
