@@ -73,6 +73,8 @@ size_t install_bonds(Model& m, const Material& mat, double gap_tol, uint64_t see
     b.pb_m.push_back(0.0);
     ++added;
   }
+  // Walls added after this, or a new Engine, must see a fresh list.
+  m.need_rebuild = true;
   return added;
 }
 

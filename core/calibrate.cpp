@@ -112,9 +112,8 @@ void elastic_stage(Ctx& c, double& kn, double& ratio, double& dnu_dratio) {
       ratio = std::clamp(secant(xs, ys, c.t.nu, 0.08), c.o.kn_over_ks_min, c.o.kn_over_ks_max);
   }
   dnu_dratio = 0.08;
-  if (xs.size() >= 2) {
-    const size_t n = xs.size();
-    const double s = (ys[n - 1] - ys[n - 2]) / (xs[n - 1] - xs[n - 2]);
+  if (xs.size() >= 2 && std::fabs(xs.back() - xs.front()) > 1e-6) {
+    const double s = (ys.back() - ys.front()) / (xs.back() - xs.front());
     if (s > 0.0 && std::isfinite(s)) dnu_dratio = s;
   }
 }
@@ -163,40 +162,46 @@ CalibrationResult calibrate(const CalibrationTarget& t, const CalibrationOptions
                           specimen_report(c.braz.back()));
   }
   // Starting point: E ~ 0.3 kn / t and sigma_t ~ 0.2 tn / (1 mm) on these packings.
-  double kn = t.E / 0.3, ratio = 1.5, dnu = 0.08;  // dnu: d nu / d(kn/ks), for the record
+  double kn = t.E / 0.3, ratio = 1.5, dnu = 0.08;  // dnu: d nu / d(kn/ks)
   elastic_stage(c, kn, ratio, dnu);
   double tn = t.tensile * 5e-3 * (0.5 * (o.ucs_spec.rmin + o.ucs_spec.rmax) / 0.5e-3);
   double beta = 2.0;
   std::vector<double> lb, lr;
   const double want = std::log(t.ucs / t.tensile);
+  std::vector<double> u, s, e, n;
+  bool capped = false;
   for (int it = 0; it < o.max_strength_iterations; ++it) {
     ++r.iterations;
-    const Macro mm = run_pair(c, make_material(o, kn, ratio, tn, beta), 0);
+    // Every seed each iteration: one small specimen scatters by ~10 %, and the mean
+    // is what the done-when criteria judge.
+    r.material = make_material(o, kn, ratio, tn, beta);
+    u.clear(), s.clear(), e.clear(), n.clear();
+    for (size_t k = 0; k < o.seeds.size(); ++k) {
+      const Macro mm = run_pair(c, r.material, k);
+      u.push_back(mm.ucs), s.push_back(mm.tensile), e.push_back(mm.E), n.push_back(mm.nu);
+    }
+    const Macro mm{stat_of(u).mean, stat_of(s).mean, stat_of(e).mean, stat_of(n).mean};
     const bool done = std::fabs(mm.ucs / t.ucs - 1) < o.tol_ucs &&
                       std::fabs(mm.tensile / t.tensile - 1) < o.tol_tensile &&
                       std::fabs(mm.E / t.E - 1) < o.tol_E && std::fabs(mm.nu - t.nu) < o.tol_nu;
-    // E correction from the full test (strengths barely depend on kn); kn/ks stays
-    // at its elastic-stage value (nu of the full test is noisier than the elastic one).
+    if (done || it + 1 == o.max_strength_iterations) break;
+    // Stiffness corrections from the full test (strengths barely depend on kn);
+    // nu by the elastic stage's slope, damped (the full-test nu is noisier).
     kn *= t.E / mm.E;
-    if (done) break;
+    if (mm.nu > 0.0 && mm.nu < 0.5)
+      ratio = std::clamp(ratio + 0.7 * (t.nu - mm.nu) / dnu, o.kn_over_ks_min, o.kn_over_ks_max);
+    // ts/tn by a secant on the strength ratio; tn from sigma_t (mostly set by tn),
+    // or from UCS once ts/tn is at its bound and the ratio out of reach.
     lb.push_back(std::log(beta));
     lr.push_back(std::log(mm.ucs / mm.tensile));
     const double nb = std::exp(secant(lb, lr, want, 0.5));
     const double beta_new = std::clamp(nb, o.ratio_min, o.ratio_max);
-    // When the ratio is out of reach, match UCS (the stronger constraint on E and
-    // the failure mode) and let sigma_t fall where it does.
-    const bool capped = beta_new != nb && beta == beta_new;
-    tn *= capped ? t.ucs / mm.ucs : std::sqrt((t.tensile / mm.tensile) * (t.ucs / mm.ucs) *
-                                              std::exp(-(std::log(beta_new) - std::log(beta)) * 0.5));
+    capped = beta_new != nb && std::fabs(beta_new - beta) < 1e-12;
+    tn *= capped ? t.ucs / mm.ucs : t.tensile / mm.tensile;
     beta = beta_new;
   }
-  r.material = make_material(o, kn, ratio, tn, beta);
   r.spec = o.ucs_spec;
-  std::vector<double> u, s, e, n;
-  for (size_t k = 0; k < o.seeds.size(); ++k) {
-    const Macro mm = run_pair(c, r.material, k);
-    u.push_back(mm.ucs), s.push_back(mm.tensile), e.push_back(mm.E), n.push_back(mm.nu);
-  }
+  r.spec.diameter = o.brazilian_spec.diameter;
   r.ucs = stat_of(u), r.tensile = stat_of(s), r.E = stat_of(e), r.nu = stat_of(n);
   r.met = std::fabs(r.E.mean / t.E - 1) <= 0.05 && std::fabs(r.ucs.mean / t.ucs - 1) <= 0.05 &&
           std::fabs(r.nu.mean - t.nu) <= 0.03 && std::fabs(r.tensile.mean / t.tensile - 1) <= 0.10;

@@ -33,7 +33,7 @@ struct CalibrationOptions {
   double density = 2700.0;               // [kg/m^3]
   double friction = 0.5;                 // Table 1
   double std_over_mean = 0.25;           // strength deviation / mean (Table 1)
-  double ratio_min = 0.5, ratio_max = 6.0;  // bounds on ts/tn
+  double ratio_min = 0.5, ratio_max = 4.0;  // bounds on ts/tn (UCS/sigma_t saturates near 6.4 above ~1.7)
   double kn_over_ks_min = 0.5, kn_over_ks_max = 10.0;
   int max_elastic_runs = 5, max_strength_iterations = 6;
   double tol_E = 0.02, tol_nu = 0.01, tol_ucs = 0.03, tol_tensile = 0.05;  // stage exits
@@ -52,7 +52,7 @@ struct Stat {
 
 struct CalibrationResult {
   Material material;
-  SpecimenSpec spec;                     // the UCS spec (radii, porosity)
+  SpecimenSpec spec;                     // the UCS spec; diameter = the Brazilian one
   Stat ucs, tensile, E, nu;              // achieved [Pa], [Pa], [Pa], [-]
   int lab_runs = 0, iterations = 0;      // all lab runs; strength-stage iterations
   double seconds = 0.0;

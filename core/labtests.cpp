@@ -68,11 +68,14 @@ void count_cracks(const Model& m, int& tensile, int& shear) {
   for (const CrackEvent& c : m.cracks) (c.type == CrackType::kTensile ? tensile : shear)++;
 }
 
-// Mean x of a set of discs.
-double mean_x(const ParticleState& p, const std::vector<uint32_t>& set) {
-  double s = 0.0;
-  for (uint32_t k : set) s += p.x[k];
-  return set.empty() ? 0.0 : s / double(set.size());
+// Median x of a set of discs: robust to a side disc that spalls off (a mean was
+// thrown far by one flying disc at high ts/tn).
+double side_x(const ParticleState& p, const std::vector<uint32_t>& set) {
+  if (set.empty()) return 0.0;
+  std::vector<double> xs(set.size());
+  for (size_t k = 0; k < set.size(); ++k) xs[k] = p.x[set[k]];
+  std::nth_element(xs.begin(), xs.begin() + xs.size() / 2, xs.end());
+  return xs[xs.size() / 2];
 }
 
 // E, nu (tangent fits over the window before the peak) and the crack initiation stress.
@@ -138,7 +141,7 @@ UcsResult run_ucs(const Specimen& s, const Material& mat, const LabOptions& o, u
   r.bonds = m.bonds.size();
   r.settle_cracks = settle(e, m, o, o.platen_speed);
   const int64_t step0 = m.step;
-  const double w0 = mean_x(m.p, right) - mean_x(m.p, left);
+  const double w0 = side_x(m.p, right) - side_x(m.p, left);
   const Wall& wt = m.walls.walls[0];
   const Wall& wb = m.walls.walls[1];
   double peak = 0.0, first = -1.0;
@@ -155,7 +158,7 @@ UcsResult run_ucs(const Specimen& s, const Material& mat, const LabOptions& o, u
     UcsRow row;
     row.step = m.step;
     row.strain_axial = eax;
-    row.strain_lateral = (mean_x(m.p, right) - mean_x(m.p, left) - w0) / w0;
+    row.strain_lateral = (side_x(m.p, right) - side_x(m.p, left) - w0) / w0;
     row.stress = stress;
     count_cracks(m, row.tensile, row.shear);
     r.curve.push_back(row);

@@ -69,7 +69,7 @@ struct BrazilianResult {
 // Uniaxial compression of a rectangular specimen between two platens that replace
 // the generation box's top and bottom walls (the side walls are removed). Bonds are
 // installed with bond_seed. Axial strain from the platen gap, lateral strain from the
-// mean x of the discs that touched each side wall.
+// median x of the discs that touched each side wall.
 UcsResult run_ucs(const Specimen& s, const Material& mat, const LabOptions& o, uint64_t bond_seed);
 
 // Brazilian test of a circular specimen between two flat platens.

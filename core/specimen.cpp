@@ -298,6 +298,7 @@ Specimen make_specimen(const SpecimenSpec& spec, uint64_t seed) {
   // One step for the contact forces of the final state (positions as they were).
   {
     const std::vector<double> x = m.p.x, y = m.p.y;
+    m.need_rebuild = true;
     eng = std::make_unique<Engine>(m);
     eng->step();
     m.p.x = x;
