@@ -1,0 +1,74 @@
+// rockcut calibrate (--rock rockN | --ucs-MPa U --tensile-MPa T --E-GPa E --poisson NU)
+//                   [--name NAME] [--out-dir DIR] [--seeds 1,2,3]
+// Finds the micro parameters that reproduce a target with a bounded number of lab
+// runs; writes DIR/NAME.toml (loadable by scenes as material = "NAME") and
+// DIR/NAME-calibration.md.
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "core/calibrate.hpp"
+#include "core/config.hpp"
+#include "core/material_io.hpp"
+#include "core/paper_reference.hpp"
+#include "tools/commands.hpp"
+
+namespace rockcut::tools {
+namespace {
+
+struct CalArgs {
+  std::string rock, name, out_dir = "materials";
+  double ucs = 0, tensile = 0, E = 0, nu = -1;
+  std::vector<uint64_t> seeds = {1, 2, 3};
+  bool quiet = false;
+};
+
+int calibrate_cmd(CalArgs a) {
+  CalibrationTarget t;
+  if (!a.rock.empty()) {
+    const std::string digits = a.rock.rfind("rock", 0) == 0 ? a.rock.substr(4) : a.rock;
+    const int k = digits.size() == 1 && digits[0] >= '1' && digits[0] <= '5' ? digits[0] - '0' : 0;
+    if (k == 0) throw ConfigError("--rock '" + a.rock + "': expected rock1 ... rock5 (Table 2)");
+    const auto& row = paper::kTable2[k - 1];
+    t = {row.ucs_MPa * 1e6, row.tensile_MPa * 1e6, row.E_GPa * 1e9, row.poisson};
+    if (a.name.empty()) a.name = "rock" + std::to_string(k);
+  } else {
+    if (a.ucs <= 0 || a.tensile <= 0 || a.E <= 0 || a.nu < 0 || a.nu >= 0.5)
+      throw ConfigError("calibrate: give --rock rockN or all of --ucs-MPa, --tensile-MPa, --E-GPa, --poisson");
+    t = {a.ucs * 1e6, a.tensile * 1e6, a.E * 1e9, a.nu};
+    if (a.name.empty()) a.name = "custom";
+  }
+  CalibrationOptions opt = calibration_defaults();
+  opt.name = a.name;
+  opt.seeds = a.seeds;
+  opt.verbose = !a.quiet;
+  const CalibrationResult r = calibrate(t, opt);
+  std::filesystem::create_directories(a.out_dir);
+  const CalibrationRecord rec = calibration_record(r, t, opt);
+  save_material(a.out_dir + "/" + a.name + ".toml", r.material, r.spec, &rec);
+  write_calibration_report(r, t, opt, a.out_dir + "/" + a.name + "-calibration.md");
+  std::printf("calibrate %s: UCS %.1f MPa (target %.1f), tensile %.2f (%.2f), E %.1f GPa (%.1f), "
+              "nu %.3f (%.3f); %d lab runs, %.0f s; %s\n",
+              a.name.c_str(), r.ucs.mean * 1e-6, t.ucs * 1e-6, r.tensile.mean * 1e-6, t.tensile * 1e-6,
+              r.E.mean * 1e-9, t.E * 1e-9, r.nu.mean, t.nu, r.lab_runs, r.seconds,
+              r.met ? "all targets met" : "NOT all targets met (see the report)");
+  return 0;
+}
+
+const RegisterCommand reg("calibrate", [](CLI::App& app) -> std::function<int()> {
+  auto a = std::make_shared<CalArgs>();
+  app.description("calibrate micro parameters to a rock's UCS, tensile strength, E and nu");
+  app.add_option("--rock", a->rock, "a Table 2 row: rock1 ... rock5");
+  app.add_option("--ucs-MPa", a->ucs, "target uniaxial compressive strength [MPa]");
+  app.add_option("--tensile-MPa", a->tensile, "target Brazilian tensile strength [MPa]");
+  app.add_option("--E-GPa", a->E, "target Young's modulus [GPa]");
+  app.add_option("--poisson", a->nu, "target Poisson's ratio");
+  app.add_option("--name", a->name, "material name (default: the rock's)");
+  app.add_option("--out-dir", a->out_dir, "where to write NAME.toml and NAME-calibration.md");
+  app.add_option("--seeds", a->seeds, "verification seeds")->delimiter(',');
+  app.add_flag("--quiet", a->quiet, "no progress lines");
+  return [a] { return calibrate_cmd(*a); };
+});
+
+}  // namespace
+}  // namespace rockcut::tools
