@@ -94,7 +94,7 @@ TEST(LabTests, UcsAndBrazilianOnRandomSpecimen) {
   mat.ts_mean = 6e4;
   mat.ts_std = 1.5e4;
   LabOptions o;
-  o.platen_speed = 0.1;
+  o.platen_speed = 0.2;  // fast, to keep the test short; the rates are compared in docs/
   const UcsResult u = run_ucs(s, mat, o, 1);
   EXPECT_GT(u.ucs, 5e6);
   EXPECT_GT(u.E, 0.1 * mat.kn);
