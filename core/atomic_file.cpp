@@ -68,6 +68,12 @@ AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), temp_(temp_na
   std::remove(temp_.c_str());  // a stale temp of an earlier process with our pid
 }
 
+AtomicFile::AtomicFile(std::string path, std::string temp)
+    : path_(std::move(path)), temp_(std::move(temp)) {
+  if (path_.empty() || temp_.empty() || temp_ == path_)
+    throw std::runtime_error("atomic file '" + path_ + "': bad temp name '" + temp_ + "'");
+}
+
 AtomicFile::AtomicFile(AtomicFile&& o) noexcept
     : path_(std::move(o.path_)), temp_(std::move(o.temp_)), committed_(o.committed_) {
   o.committed_ = true;  // the moved-from object must not remove our temp

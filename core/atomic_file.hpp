@@ -13,6 +13,9 @@ void write_file_atomic(const std::string& path, const std::string& bytes);
 class AtomicFile {
  public:
   explicit AtomicFile(std::string path);
+  // A temp of the caller's choosing, left as it is if it exists (a writer that reopens
+  // its own unfinished temp, e.g. results.h5.partial on --resume).
+  AtomicFile(std::string path, std::string temp);
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
   AtomicFile(AtomicFile&& o) noexcept;

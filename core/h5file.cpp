@@ -359,6 +359,15 @@ void File::append_raw(const std::string& obj, hid_t type, const void* data, size
   if (count > 0 && H5Dwrite(d, type, ms, fs, H5P_DEFAULT, data) < 0) fail(obj, "cannot write frame");
 }
 
+void File::resize_series(const std::string& obj, hsize_t n) {
+  Hid d(H5Dopen2(file_, obj.c_str(), H5P_DEFAULT));
+  if (!d.valid()) fail(obj, "cannot open dataset to resize");
+  Dims dims = shape(obj);
+  if (dims.empty()) fail(obj, "cannot resize a scalar dataset");
+  dims[0] = n;
+  if (H5Dset_extent(d, dims.data()) < 0) fail(obj, "cannot resize dataset to " + std::to_string(n));
+}
+
 Dims File::shape(const std::string& obj) const {
   if (!is_dataset(obj)) fail(obj, "dataset missing");
   Hid d(H5Dopen2(file_, obj.c_str(), H5P_DEFAULT));

@@ -95,6 +95,9 @@ class File {
     append_raw(obj, native<T>(), &value, 1);
   }
 
+  // Shrinks (or grows) an extendable dataset to n entries along dimension 0.
+  void resize_series(const std::string& obj, hsize_t n);
+
   Dims shape(const std::string& obj) const;
   // Whole dataset, converted to T by HDF5.
   template <class T>

@@ -1,7 +1,10 @@
 // rockcut: the results file, HDF5 laid out after H5MD 1.1, plus an XDMF sidecar for ParaView.
 #include "core/results_h5.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
@@ -54,7 +57,7 @@ std::string xdmf_path_for(const std::string& h5_path) {
 
 ResultsWriter::ResultsWriter(const std::string& path, const nlohmann::json& prov,
                              const std::string& scene_toml, uint64_t seed)
-    : path_(path), h5tmp_(path) {
+    : path_(path), h5tmp_(path, path + ".partial") {
   file_ = std::make_unique<h5::File>(h5::File::create(h5tmp_.temp_path()));
   h5::File& f = *file_;
   f.ensure_group("/h5md");
@@ -69,6 +72,74 @@ ResultsWriter::ResultsWriter(const std::string& path, const nlohmann::json& prov
   f.ensure_group("/parameters");
   f.set_attr("/parameters", "scene_toml", scene_toml);
   f.set_attr("/parameters", "seed", std::to_string(seed));  // a string: uint64 fits exactly
+  f.flush();
+}
+
+ResultsWriter::ResultsWriter(Reopen, const std::string& path)
+    : path_(path), h5tmp_(path, path + ".partial") {}
+
+std::unique_ptr<ResultsWriter> ResultsWriter::resume(const std::string& path,
+                                                     const nlohmann::json& prov,
+                                                     const std::string& scene_toml, uint64_t seed,
+                                                     const Model& m, std::string* note) {
+  const std::string partial = path + ".partial";
+  std::string why;
+  if (!std::ifstream(partial) && std::ifstream(path) && std::rename(path.c_str(), partial.c_str()) != 0)
+    why = "cannot rename '" + path + "' to '" + partial + "'";
+  if (why.empty() && !std::ifstream(partial)) why = "no '" + partial + "' or '" + path + "' to continue";
+  if (why.empty()) {
+    try {
+      std::unique_ptr<ResultsWriter> w(new ResultsWriter(Reopen{}, path));
+      w->reopen(scene_toml, seed, m);
+      return w;
+    } catch (const std::exception& e) {
+      why = e.what();
+    }
+  }
+  if (note) *note = "results file started anew (frames before the checkpoint are lost): " + why;
+  auto w = std::make_unique<ResultsWriter>(path, prov, scene_toml, seed);
+  w->write_static(m);
+  return w;
+}
+
+// Keeps what the killed (or stopped) run wrote up to the checkpoint's step.
+void ResultsWriter::reopen(const std::string& scene_toml, uint64_t seed, const Model& m) {
+  const std::string tmp = h5tmp_.temp_path();
+  {
+    const ResultsReader r(tmp);  // validates shapes; throws naming the file
+    if (r.scene_toml() != scene_toml) throw std::runtime_error("'" + tmp + "' holds another scene");
+    if (r.seed() != seed) throw std::runtime_error("'" + tmp + "' holds another seed");
+  }
+  file_ = std::make_unique<h5::File>(h5::File::open_rw(tmp));
+  h5::File& f = *file_;
+  ids_ = f.read<uint32_t>(kRock + "/id");
+  n_ = ids_.size();
+  for (size_t k = 0; k < n_; ++k) slot_.emplace(ids_[k], k);
+  for (size_t k = 0; k < m.p.size(); ++k)
+    if (!slot_.count(m.p.id.size() == m.p.size() ? m.p.id[k] : uint32_t(k)))
+      throw std::runtime_error("'" + tmp + "' lacks disc id " + std::to_string(m.p.id[k]));
+  walls_ = f.shape("/walls/value").at(1);
+  if (walls_ != m.walls.walls.size()) throw std::runtime_error("'" + tmp + "' has another wall count");
+  if (f.shape("/bonds/i").at(0) != m.bonds.size()) throw std::runtime_error("'" + tmp + "' has another bond table");
+  // Frames up to the checkpoint's step stay (steps increase along the file).
+  const std::vector<int64_t> steps = f.read<int64_t>(kRock + "/position/step");
+  frames_ = 0;
+  while (size_t(frames_) < steps.size() && steps[frames_] <= m.step) ++frames_;
+  for (const char* g : {"position", "velocity", "angular_velocity", "speed", "fragment_id"})
+    for (const char* d : {"/step", "/time", "/value"}) f.resize_series(kRock + "/" + g + d, frames_);
+  for (const char* d : {"/step", "/time", "/value"}) f.resize_series(std::string("/walls") + d, frames_);
+  times_ = f.read<double>(kRock + "/position/time");
+  // Cracks are written in log order: keep those of the checkpoint's log.
+  const std::vector<int64_t> cs = f.read<int64_t>("/cracks/step");
+  size_t keep = 0;
+  while (keep < cs.size() && keep < m.cracks.size() && cs[keep] <= m.step) ++keep;
+  for (const char* c : kCrackCols) f.resize_series(std::string("/cracks/") + c, keep);
+  cracks_written_ = keep;
+  history_names_ = f.list("/observables/history");
+  for (const auto& n : history_names_) f.resize_series("/observables/history/" + n, 0);
+  history_rows_ = 0;
+  write_bond_state(m.bonds);
+  static_done_ = true;
   f.flush();
 }
 
@@ -247,8 +318,13 @@ void ResultsWriter::write_history(const std::vector<std::string>& names,
       file_->create_series<double>("/observables/history/" + n, {});
     }
     history_names_ = names;
-  } else if (names != history_names_) {
-    throw std::runtime_error(path_ + ": history columns changed between calls");
+  } else {
+    // A reopened file lists its columns in HDF5's (alphabetical) order: compare as sets.
+    std::vector<std::string> a = names, b = history_names_;
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    if (a != b) throw std::runtime_error(path_ + ": history columns changed between calls");
+    history_names_ = names;
   }
   size_t rows = cols.empty() ? 0 : cols[0].size();
   for (size_t c = 0; c < cols.size(); ++c)

@@ -21,13 +21,23 @@ inline constexpr int kWallColumns = 11;  // shape group ax ay bx by cx cy rho a0
 inline constexpr int32_t kFragmentUnknown = -2;  // caller gave none
 inline constexpr int32_t kFragmentRemoved = -3;  // disc no longer in the model
 
-// Writes results.h5 (through a temp file: it appears under its final name only at close)
-// and, at close, the XDMF sidecar beside it (same stem, .xdmf). Every append is flushed,
-// so the temp file is a valid, readable HDF5 file between appends.
+// Writes results.h5 (through the temp PATH.partial: it appears under its final name only
+// at close) and, at close, the XDMF sidecar beside it (same stem, .xdmf). Every append is
+// flushed, so the temp file is a valid, readable HDF5 file between appends.
 class ResultsWriter {
  public:
   ResultsWriter(const std::string& path, const nlohmann::json& provenance,
                 const std::string& scene_toml, uint64_t seed);
+  // For --resume from a checkpoint of model m: reopens PATH.partial (left by a killed
+  // run) or else PATH (closed by a run stopped on a signal; it becomes PATH.partial again
+  // until close), keeps the frames and cracks up to m.step and drops the rest, and drops
+  // the history (the driver rewrites it whole at close). Static data is already there:
+  // do not call write_static. Without a usable file (none, damaged, another scene, seed
+  // or disc set) it starts a new one, calls write_static(m) and says why in *note.
+  static std::unique_ptr<ResultsWriter> resume(const std::string& path,
+                                               const nlohmann::json& provenance,
+                                               const std::string& scene_toml, uint64_t seed,
+                                               const Model& m, std::string* note = nullptr);
   ~ResultsWriter();  // without close(): the temp is removed, nothing appears
   ResultsWriter(const ResultsWriter&) = delete;
   ResultsWriter& operator=(const ResultsWriter&) = delete;
@@ -52,6 +62,9 @@ class ResultsWriter {
   void write_bond_state(const BondState& b);
   void write_walls(const Model& m);
   std::string xdmf_text() const;
+  struct Reopen {};
+  ResultsWriter(Reopen, const std::string& path);
+  void reopen(const std::string& scene_toml, uint64_t seed, const Model& m);
 
   std::string path_;
   AtomicFile h5tmp_;

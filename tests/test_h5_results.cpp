@@ -73,7 +73,7 @@ TEST(ResultsH5, RoundTripEveryTable) {
   std::string path = temp_dir() + "/results.h5";
   std::vector<Model> snaps = write_run(path);
   ASSERT_TRUE(file_exists(path));
-  ASSERT_FALSE(file_exists(path + ".tmp." + std::to_string(getpid())));
+  ASSERT_FALSE(file_exists(path + ".partial"));
   ResultsReader r(path);
   ASSERT_EQ(r.frames(), 3u);
   ASSERT_EQ(r.discs(), snaps[0].p.size());
@@ -135,7 +135,7 @@ TEST(ResultsH5, TempFileIsValidAfterEachAppend) {
   Model m = fixture::random_model(9, 20, 10, 2, 3);
   ResultsWriter w(path, provenance(), kScene, 1);
   w.write_static(m);
-  std::string tmp = path + ".tmp." + std::to_string(getpid());
+  std::string tmp = path + ".partial";
   for (int f = 0; f < 3; ++f) {
     m.step = f;
     w.append_frame(m, {});
@@ -152,7 +152,7 @@ TEST(ResultsH5, WriterDestroyedWithoutCloseLeavesNothing) {
     w.write_static(fixture::random_model(2, 5, 2, 1, 1));
   }
   EXPECT_FALSE(file_exists(path));
-  EXPECT_FALSE(file_exists(path + ".tmp." + std::to_string(getpid())));
+  EXPECT_FALSE(file_exists(path + ".partial"));
 }
 
 TEST(ResultsH5, RemovedDiscsKeepTheirSlot) {
