@@ -47,6 +47,12 @@ execute_process(COMMAND git rev-parse --short=12 HEAD
   OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 if(NOT ROCKCUT_GIT_HASH)
   set(ROCKCUT_GIT_HASH "unknown")
+else()
+  execute_process(COMMAND git diff --quiet HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+    RESULT_VARIABLE ROCKCUT_DIRTY ERROR_QUIET)
+  if(ROCKCUT_DIRTY)
+    set(ROCKCUT_GIT_HASH "${ROCKCUT_GIT_HASH}-dirty")
+  endif()
 endif()
 
 add_subdirectory(kernels)

@@ -7,6 +7,7 @@
 
 #include "core/config.hpp"
 #include "core/engine.hpp"
+#include "core/provenance.hpp"
 #include "core/scene.hpp"
 #include "tools/commands.hpp"
 
@@ -21,7 +22,9 @@ int main(int argc, char** argv) {
   rockcut::register_builtin_scenes();
   CLI::App app{"rockcut: 2D bonded-particle DEM of rock cutting by a roadheader pick"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string(ROCKCUT_VERSION) + " (" + ROCKCUT_GIT_HASH + ")");
+  const nlohmann::json prov = rockcut::provenance();
+  app.set_version_flag("--version", prov["version"].get<std::string>() + " (" +
+                                        prov["git_hash"].get<std::string>() + ")");
   std::map<CLI::App*, std::function<int()>> actions;
   for (auto& c : rockcut::tools::command_registry()) {
     CLI::App* sub = app.add_subcommand(c.name, "");
