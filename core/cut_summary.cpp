@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/analytical.hpp"
+#include "core/checkpoint.hpp"
 #include "core/cut_analysis.hpp"
 #include "core/cut_scene.hpp"
 #include "core/fragments.hpp"
@@ -80,6 +81,7 @@ nlohmann::json cut_summary(const Config& cfg, const CutSetup& s, Model& m,
   j["analytical"] = analytical_estimates(s);
   j["paper"] = {{"main_chip_length_mm_simulation", 33}, {"main_chip_length_mm_experiment", 38}};
   j["quasi_static_speed_limit_m_s"] = kQuasiStaticSpeed;
+  j["state_hash"] = model_hash(m);  // bit identity of a resumed run (io engineer)
   j["specimen"] = {{"discs", m.p.size()}, {"rmin_mm", s.spec.rmin * 1e3},
                    {"rmax_mm", s.spec.rmax * 1e3}, {"porosity", s.spec.porosity}};
   return j;
