@@ -123,11 +123,12 @@ struct CutRunner {
       const PickPoint tip = pick_tip_point(s.pick, travel());
       const double w = s.window_size,
                    h = w * cfg.integer("output.image_height_px") / cfg.integer("output.image_width_px");
-      const double cy = std::min(-s.pick.cut_depth + 0.45 * h, 0.5 * h - 0.15 * h);
-      req.window[0] = tip.x - 0.35 * w;
-      req.window[1] = cy - 0.5 * h;
-      req.window[2] = tip.x + 0.65 * w;
-      req.window[3] = cy + 0.5 * h;
+      // The top surface just inside the upper edge, the tip a quarter in from the left.
+      const double top = std::min(0.1 * h, 0.4 * h + s.pick.cut_depth);
+      req.window[0] = tip.x - 0.25 * w;
+      req.window[1] = top - h;
+      req.window[2] = tip.x + 0.75 * w;
+      req.window[3] = top;
     }
     if (map) {
       char name[64];
