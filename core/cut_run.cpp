@@ -91,9 +91,16 @@ struct CutRunner {
     fixed = m.walls.group("fixed");
     initial_bonds = bonds_per_disc(m.bonds, m.p.size(), false);
     if (cfg.flag("output.results_h5")) {
-      h5 = std::make_unique<ResultsWriter>(opt.out_dir + "/results.h5", provenance(),
-                                           cfg.to_toml(), cfg.integer("seed"));
-      h5->write_static(m);
+      const std::string path = opt.out_dir + "/results.h5";
+      if (opt.resume) {
+        // Keeps the frames and cracks written before the checkpoint.
+        std::string note;
+        h5 = ResultsWriter::resume(path, provenance(), cfg.to_toml(), cfg.integer("seed"), m, &note);
+        if (!note.empty()) std::fprintf(stderr, "rockcut: %s\n", note.c_str());
+      } else {
+        h5 = std::make_unique<ResultsWriter>(path, provenance(), cfg.to_toml(), cfg.integer("seed"));
+        h5->write_static(m);
+      }
     }
   }
 
