@@ -8,3 +8,7 @@ foreach(src ${ROCKCUT_BENCH_SOURCES})
     target_link_libraries(${name} PRIVATE rockcut_render)
   endif()
 endforeach()
+
+# Peer benchmark against LAMMPS (bench/peers/run.sh): specimen exporter and rockcut timer.
+add_executable(peer_bench ${CMAKE_CURRENT_SOURCE_DIR}/peers/peer_bench.cpp)
+target_link_libraries(peer_bench PRIVATE rockcut_core)
