@@ -3,7 +3,7 @@
 set -euo pipefail
 pkgs=(build-essential cmake pkg-config git libeigen3-dev libtomlplusplus-dev libcli11-dev
       nlohmann-json3-dev libhdf5-dev libosmesa6-dev libpng-dev libfreetype-dev
-      fonts-dejavu-core libgtest-dev libbenchmark-dev ffmpeg python3-h5py
+      fonts-dejavu-core libgtest-dev libbenchmark-dev ffmpeg python3-h5py parallel
       clang-14 libclang-rt-14-dev)  # the last two: tests/fuzz (libFuzzer)
 missing=()
 for p in "${pkgs[@]}"; do
