@@ -1,0 +1,79 @@
+// The cut scene end to end on a small block: every summary key the issue names is
+// present, and the counts agree with the crack log and the history.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string run_small_cut(const std::string& out, const std::string& extra) {
+  const std::string data = ROCKCUT_TEST_DATA;
+  fs::remove_all(out);
+  const std::string cmd = std::string(ROCKCUT_BINARY) + " run " + data + "/../../scenes/cut.toml --out " +
+                          out + " --quiet --threads 2 --set material=" + data + "/prov5.toml" +
+                          " --set block.width_mm=30 --set block.height_mm=20 --set pick.cut_depth_mm=8" +
+                          " --set cut.stop_penetration_mm=0.6 --set output.movie_every_mm=0" +
+                          " --set output.image_width_px=320 --set output.image_height_px=200" +
+                          " --set output.maps_at_mm=[0.3,0.6] " + extra;
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  return out;
+}
+
+size_t lines_of(const std::string& path) {
+  std::ifstream in(path);
+  size_t n = 0;
+  std::string line;
+  while (std::getline(in, line)) ++n;
+  return n;
+}
+
+}  // namespace
+
+TEST(CutScene, SummaryKeysPresentAndConsistent) {
+  const std::string out = run_small_cut(fs::temp_directory_path() / "rockcut_cut_scene", "");
+  std::ifstream in(out + "/summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  for (const char* k : {"peak_cutting_force_N", "mean_cutting_force_N", "fragments", "main_chip_length_mm",
+                        "crushed_area_mm2", "radial_cracks", "cut_area_mm2", "thickness_m", "analytical",
+                        "specific_energy", "provenance", "seed", "scene"})
+    EXPECT_TRUE(s.contains(k)) << k;
+  for (const char* k : {"crack_proxy_per_mm2", "work_MJ_per_m3", "force_over_section_MJ_per_m3"})
+    EXPECT_TRUE(s["specific_energy"].contains(k)) << k;
+  const int tensile = s["cracks"]["tensile"], shear = s["cracks"]["shear"];
+  EXPECT_GT(tensile + shear, 0);
+  // Crack counts equal the crack log's length (cracks.csv has a header line).
+  EXPECT_EQ(lines_of(out + "/cracks.csv"), size_t(tensile + shear) + 1);
+  // The force rises above zero and the history reaches the stop penetration.
+  EXPECT_GT(s["peak_cutting_force_N"].get<double>(), 0.0);
+  EXPECT_GE(s["penetration_mm"].get<double>(), 0.6);
+  EXPECT_TRUE(fs::exists(out + "/crackmap_0.30mm.png"));
+  EXPECT_TRUE(fs::exists(out + "/force.png"));
+  EXPECT_FALSE(s["provenance"]["git_hash"].get<std::string>().empty());
+  EXPECT_EQ(s["cracks"]["total"].get<int>(), tensile + shear);
+}
+
+TEST(CutScene, SameSeedSameResultOnOneAndTwoThreads) {
+  const std::string a = run_small_cut(fs::temp_directory_path() / "rockcut_cut_t2", "--set output.results_h5=false");
+  const std::string b = fs::temp_directory_path() / "rockcut_cut_t1";
+  fs::remove_all(b);
+  const std::string data = ROCKCUT_TEST_DATA;
+  const std::string cmd = std::string(ROCKCUT_BINARY) + " run " + data + "/../../scenes/cut.toml --out " + b +
+                          " --quiet --threads 1 --set material=" + data + "/prov5.toml" +
+                          " --set block.width_mm=30 --set block.height_mm=20 --set pick.cut_depth_mm=8" +
+                          " --set cut.stop_penetration_mm=0.6 --set output.movie_every_mm=0" +
+                          " --set output.image_width_px=320 --set output.image_height_px=200" +
+                          " --set output.maps_at_mm=[0.3,0.6] --set output.results_h5=false";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  nlohmann::json sa = nlohmann::json::parse(std::ifstream(a + "/summary.json"));
+  nlohmann::json sb = nlohmann::json::parse(std::ifstream(b + "/summary.json"));
+  EXPECT_EQ(sa["state_hash"], sb["state_hash"]);
+  EXPECT_EQ(sa["cracks"], sb["cracks"]);
+  EXPECT_EQ(sa["peak_cutting_force_N"], sb["peak_cutting_force_N"]);
+}
