@@ -39,8 +39,8 @@ double cut_penetration(const CutSetup& s, double travel);
 Schema cut_schema();
 int run_cut(const Config& cfg, const RunOptions& opt);
 
-// Above this pick speed the default cut's peak force and crack count drift from the
-// slow-pick reference by more than 10% (docs/cutting.md, quasi-static check).
-constexpr double kQuasiStaticSpeed = 1.0;  // [m/s]
+// Above this pick speed the default cut's peak force rises by more than ~15% over
+// the slowest pick measured (0.25 m/s: +13% at 0.5, +53% at 1 m/s; docs/cutting.md).
+constexpr double kQuasiStaticSpeed = 0.5;  // [m/s]
 
 }  // namespace rockcut
