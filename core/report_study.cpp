@@ -1,0 +1,234 @@
+// rockcut: the corner-radius and rock-strength studies: tables, statistics, trends.
+#include "core/report_study.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/atomic_file.hpp"
+#include "core/material_io.hpp"
+#include "core/paper_reference.hpp"
+
+namespace fs = std::filesystem;
+
+namespace rockcut {
+
+std::vector<std::string> study_quick_sets() {
+  return {"block.width_mm=30", "block.height_mm=14", "pick.cut_depth_mm=6", "cut.stop_penetration_mm=1.0",
+          "output.maps_at_mm=[1.0]", "output.movie_every_mm=0"};
+}
+
+namespace {
+
+std::vector<std::string> base_sets(bool quick) {
+  if (quick) return study_quick_sets();
+  return {"cut.stop_penetration_mm=" + std::to_string(paper::kStudyPenetration_mm), "output.maps_at_mm=[2.0]",
+          "output.movie_every_mm=0"};
+}
+
+std::string fmt(double v, int prec = 3) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*g", prec, v);
+  return b;
+}
+
+}  // namespace
+
+StudySpec corner_radius_study(const std::string& scene, const std::string& material, int seeds, bool quick) {
+  StudySpec s{"corner-radius", scene, {}, seeds, quick, base_sets(quick)};
+  for (double r : paper::kCornerRadii_mm)
+    s.cases.push_back({"r" + fmt(r), r, 5, material});
+  return s;
+}
+
+StudySpec rock_strength_study(const std::string& scene, const std::vector<std::string>& materials, int seeds,
+                              bool quick) {
+  if (materials.size() != 5) throw std::runtime_error("rock-strength study: expected 5 materials");
+  StudySpec s{"rock-strength", scene, {}, seeds, quick, base_sets(quick)};
+  for (int k = 0; k < 5; ++k)
+    s.cases.push_back({"rock" + std::to_string(k + 1), paper::kRockStudyCornerRadius_mm, k + 1, materials[k]});
+  return s;
+}
+
+std::vector<std::string> rock_materials(const std::string& out_dir, std::string* note) {
+  std::vector<std::string> found;
+  for (int k = 1; k <= 5; ++k) {
+    try {
+      found.push_back(find_material("rock" + std::to_string(k)));
+    } catch (const std::exception&) {
+      break;
+    }
+  }
+  if (found.size() == 5) {
+    if (note) note->clear();
+    return found;
+  }
+  // Provisional: rock 5 about the paper's scale, the others by Table 1's ratios.
+  std::vector<std::string> out;
+  const fs::path dir = fs::path(out_dir) / "materials";
+  fs::create_directories(dir);
+  for (int k = 1; k <= 5; ++k) {
+    const double f = paper::kTable1Scale[k - 1] / paper::kTable1Scale[4];
+    Material m;
+    m.name = "prov" + std::to_string(k);
+    m.density = 2700.0;
+    m.kn = 8.0e10 * f;
+    m.ks = m.kn / 2.5;
+    m.mu = 0.5;
+    m.bond = BondModel::kContact;
+    m.tn_mean = 6.0e4 * f, m.tn_std = 1.5e4 * f, m.ts_mean = 1.2e5 * f, m.ts_std = 3.0e4 * f;
+    SpecimenSpec spec;
+    spec.rmin = 0.4e-3, spec.rmax = 0.6e-3, spec.porosity = 0.16;
+    const std::string p = (dir / (m.name + ".toml")).string();
+    save_material(p, m, spec);
+    out.push_back(p);
+  }
+  if (note)
+    *note = "materials/rock1..5.toml were not all found (" + std::to_string(found.size()) +
+            " found): the rock-strength results use PROVISIONAL, UNCALIBRATED materials prov1..prov5 "
+            "(stiffness and bond strengths scaled 1 : 1.5 : 2 : 3 : 4 as in Table 1), written to " + dir.string();
+  return out;
+}
+
+SweepTable study_table(const StudySpec& s, const std::string& out_dir) {
+  SweepTable t;
+  t.file = s.kind + " study";
+  t.columns = {"seed", "material", "pick.corner_radius_mm", "block.specimen_file"};
+  const std::string spec_dir = fs::absolute(fs::path(out_dir) / "specimens").string();
+  for (const StudyCase& c : s.cases)
+    for (int seed = 1; seed <= s.seeds; ++seed) {
+      SweepRow row;
+      row.name = c.label + "-s" + std::to_string(seed);
+      row.scene = fs::absolute(s.scene).lexically_normal().string();
+      row.cells = {std::to_string(seed), c.material, fmt(c.corner_radius_mm, 10),
+                   spec_dir + "/seed-" + std::to_string(seed) + ".txt"};
+      for (size_t k = 0; k < t.columns.size(); ++k) row.sets.emplace_back(t.columns[k], row.cells[k]);
+      for (const std::string& kv : s.sets) {
+        const size_t eq = kv.find('=');
+        if (eq == std::string::npos) throw std::runtime_error("--set " + kv + ": expected key=value");
+        row.sets.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
+      }
+      t.rows.push_back(row);
+    }
+  return t;
+}
+
+SweepResult run_study(const StudySpec& s, const SweepTable& t, const SweepOptions& o) {
+  std::vector<size_t> first, rest;
+  for (size_t r = 0; r < t.rows.size(); ++r) (r < size_t(s.seeds) ? first : rest).push_back(r);
+  SweepResult a = run_sweep(t, o, &first);
+  if (a.stopped) return a;
+  const SweepResult b = run_sweep(t, o, &rest);
+  for (size_t r : rest) a.rows[r] = b.rows[r];
+  a.done += b.done, a.skipped += b.skipped, a.failed += b.failed, a.interrupted += b.interrupted;
+  a.stopped = b.stopped;
+  a.seconds += b.seconds;
+  return a;
+}
+
+const std::vector<StudyMetric>& study_metrics() {
+  static const std::vector<StudyMetric> m = {
+      {"cracks.total", "n (cracks)"},
+      {"cracks.tensile", "tensile cracks"},
+      {"cracks.shear", "shear cracks"},
+      {"cut_area_mm2", "S [mm2]"},
+      {"specific_energy.crack_proxy_per_mm2", "n/S [1/mm2]"},
+      {"crushed_area_mm2", "crushed area [mm2]"},
+      {"crushing_zone_area_mm2", "crushing zone [mm2]"},
+      {"radial_cracks", "radial cracks"},
+      {"fragments.count", "fragments"},
+      {"main_chip_length_mm", "main chip [mm]"},
+      {"peak_cutting_force_N", "peak Fc [N/m]"},
+      {"mean_cutting_force_N", "mean Fc [N/m]"},
+      {"specific_energy.work_MJ_per_m3", "work/volume [MJ/m3]"},
+      {"specific_energy.force_over_section_MJ_per_m3", "mean Fc/(h t) [MJ/m3]"},
+      {"wall_time_s", "run time [s]"},
+  };
+  return m;
+}
+
+namespace {
+
+MeanSd mean_sd(const std::vector<double>& v) {
+  MeanSd r;
+  r.n = static_cast<int>(v.size());
+  if (v.empty()) return r;
+  for (double x : v) r.mean += x;
+  r.mean /= v.size();
+  if (v.size() > 1) {
+    double ss = 0;
+    for (double x : v) ss += (x - r.mean) * (x - r.mean);
+    r.sd = std::sqrt(ss / (v.size() - 1));
+  }
+  return r;
+}
+
+}  // namespace
+
+StudyStats study_stats(const StudySpec& s, const SweepTable& t, const SweepOptions& o) {
+  StudyStats st;
+  st.spec = s;
+  const auto& metrics = study_metrics();
+  for (size_t c = 0; c < s.cases.size(); ++c) {
+    CaseStats cs;
+    cs.c = s.cases[c];
+    std::vector<std::vector<double>> vals(metrics.size());
+    for (int seed = 0; seed < s.seeds; ++seed) {
+      const SweepRow& row = t.rows[c * s.seeds + seed];
+      const std::string dir = sweep_row_dir(o, row);
+      if (seed == 0) cs.seed1_dir = dir;
+      std::ifstream in(dir + "/summary.json");
+      nlohmann::json j;
+      if (!in || !(in >> j) || j.value("interrupted", false)) {
+        ++st.failed_runs;
+        continue;
+      }
+      const auto flat = flatten_numeric(j);
+      for (size_t k = 0; k < metrics.size(); ++k)
+        for (const auto& [key, v] : flat)
+          if (key == metrics[k].key) vals[k].push_back(v);
+    }
+    for (const auto& v : vals) cs.m.push_back(mean_sd(v));
+    st.cases.push_back(cs);
+  }
+  return st;
+}
+
+const MeanSd& stat(const CaseStats& c, const std::string& key) {
+  const auto& metrics = study_metrics();
+  for (size_t k = 0; k < metrics.size(); ++k)
+    if (key == metrics[k].key) return c.m.at(k);
+  throw std::runtime_error("study: unknown metric " + key);
+}
+
+std::string default_cut_scene() {
+  if (fs::exists("scenes/cut.toml")) return fs::absolute("scenes/cut.toml").string();
+  return std::string(ROCKCUT_SOURCE_DIR) + "/scenes/cut.toml";
+}
+
+StudyRun run_named_study(const std::string& kind, const std::string& out_dir, const std::string& scene,
+                         int seeds, bool quick, const std::vector<std::string>& sets, SweepOptions o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  StudyRun run;
+  const std::vector<std::string> mats = rock_materials(out_dir, &run.note);
+  StudySpec spec;
+  if (kind == "corner-radius") spec = corner_radius_study(scene, mats[4], seeds, quick);
+  else if (kind == "rock-strength") spec = rock_strength_study(scene, mats, seeds, quick);
+  else throw std::runtime_error("unknown study \"" + kind + "\" (expected corner-radius or rock-strength)");
+  spec.sets.insert(spec.sets.end(), sets.begin(), sets.end());
+  o.out_dir = (fs::path(out_dir) / "runs").string();
+  const SweepTable t = study_table(spec, out_dir);
+  run.sweep = run_study(spec, t, o);
+  run.stats = study_stats(spec, t, o);
+  run.trends = kind == "corner-radius" ? corner_radius_trends(run.stats) : rock_strength_trends(run.stats);
+  write_study_tables(run.stats, run.trends, out_dir);
+  write_sweep_csv(t, o);
+  run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return run;
+}
+
+}  // namespace rockcut
