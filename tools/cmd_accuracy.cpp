@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -195,7 +196,10 @@ std::vector<Case> make_cases(const AccArgs& a) {
   add_group(cs, "collision dt", "sim.dt_safety", "collision", {0.1, 0.2, 0.4, 0.8}, {},
             [](double) { return std::vector<std::string>{}; });
   std::vector<std::string> ucs = {"material=" + a.material};
+  // The material's calibration specimen (25 x 50 mm for rock5), not the scene's 50 x 100 mm
+  // (4x the discs, 2x the steps); a smaller one in --quick.
   if (q) ucs.insert(ucs.end(), {"specimen.width_mm=12", "specimen.height_mm=24"});
+  else ucs.insert(ucs.end(), {"specimen.width_mm=25", "specimen.height_mm=50"});
   auto ucs_cached = ucs;
   ucs_cached.push_back("specimen.file=" + a.out + "/ucs_specimen.txt");
   add_group(cs, "ucs platen speed", "lab.platen_speed_m_s", "ucs",
@@ -209,11 +213,10 @@ std::vector<Case> make_cases(const AccArgs& a) {
   };
   add_group(cs, "ucs disc size", "radius scale", "ucs", list({0.6, 0.75, 1.0, 1.33}, {0.75, 1.0}), ucs,
             radii("specimen"));
-  // Cut: a 40 x 22 mm block, h = 10 mm, to 1.5 mm penetration (the default 60 x 35 mm,
-  // h = 15 mm, 2 mm cut costs ~3x more a run); smaller in --quick.
+  // Cut: scenes/cut.toml's own 60 x 35 mm block, h = 15 mm, 2 mm penetration; a
+  // 20 x 10 mm block, h = 4 mm, 0.75 mm in --quick.
   std::vector<std::string> cut = {"material=" + a.material, "output.movie_every_mm=0", "output.maps_at_mm=[]"};
   if (q) cut.insert(cut.end(), {"block.width_mm=20", "block.height_mm=10", "pick.cut_depth_mm=4", "cut.stop_penetration_mm=0.75"});
-  else cut.insert(cut.end(), {"block.width_mm=40", "block.height_mm=22", "pick.cut_depth_mm=10", "cut.stop_penetration_mm=1.5"});
   auto cut_cached = cut;
   cut_cached.push_back("block.specimen_file=" + a.out + "/cut_specimen.txt");
   add_group(cs, "cut pick speed", "pick.speed_m_s", "cut", list({0.1, 0.25, 0.5, 1.0, 2.0}, {0.25, 0.5, 1.0}),
@@ -298,7 +301,18 @@ void write_png(const std::vector<Result>& rs, const std::string& path) {
     s.x.push_back(std::log10(r.wall_s));
     s.y.push_back(std::log10(e));
   }
-  for (auto& [g, s] : by_group) ps.series.push_back(s);
+  for (auto& [g, s] : by_group) {
+    // Points in wall-time order, so the line runs from cheap to expensive.
+    std::vector<size_t> idx(s.x.size());
+    for (size_t k = 0; k < idx.size(); ++k) idx[k] = k;
+    std::sort(idx.begin(), idx.end(), [&s](size_t a, size_t b) { return s.x[a] < s.x[b]; });
+    render::Series sorted = s;
+    for (size_t k = 0; k < idx.size(); ++k) {
+      sorted.x[k] = s.x[idx[k]];
+      sorted.y[k] = s.y[idx[k]];
+    }
+    ps.series.push_back(sorted);
+  }
   if (ps.series.empty()) return;
   render::write_png(render::plot_lines(ps), path);
 }
