@@ -22,14 +22,17 @@ int run(const RunArgs& a) {
   opt.scene_path = a.scene;
   const Config cfg = load_config(a.scene, a.sets);
 #ifdef ROCKCUT_HAVE_RENDER
-  // Scenes that draw declare output.colour_mode; the sink draws what they ask for.
+  // Every scene but the engine's box draws something (maps, a movie, plots); the sink
+  // draws what the scene asks for, with the scene's image keys where it has them.
   std::unique_ptr<render::RenderSink> sink;
-  if (cfg.values.count("output.colour_mode")) {
+  if (cfg.scene != "box") {
     render::SinkOptions so;
-    so.mode = render::parse_colour_mode(cfg.str("output.colour_mode"));
-    so.map_width = static_cast<int>(cfg.integer("output.image_width_px"));
-    so.map_height = static_cast<int>(cfg.integer("output.image_height_px"));
-    if (cfg.num("output.movie_every_mm") > 0) so.movie_path = opt.out_dir + "/crack_movie.mp4";
+    if (cfg.values.count("output.colour_mode")) {
+      so.mode = render::parse_colour_mode(cfg.str("output.colour_mode"));
+      so.map_width = static_cast<int>(cfg.integer("output.image_width_px"));
+      so.map_height = static_cast<int>(cfg.integer("output.image_height_px"));
+      if (cfg.num("output.movie_every_mm") > 0) so.movie_path = opt.out_dir + "/crack_movie.mp4";
+    }
     sink = std::make_unique<render::RenderSink>(so);
     opt.sink = sink.get();
   }
