@@ -20,16 +20,16 @@ Schema lab_schema(bool ucs) {
       {"specimen.rmax_mm", KeyType::kFloat, "0", "mm", "largest disc radius; 0 takes the material's", 0, 100},
       {"specimen.porosity", KeyType::kFloat, "0", "", "target 2D porosity; 0 takes the material's", 0, 0.5},
       {"specimen.file", KeyType::kString, "", "", "specimen cache: loaded if it exists, else generated and saved there"},
-      {"lab.platen_speed_m_s", KeyType::kFloat, "0.05", "m/s", "speed of each platen toward the other", 1e-6, 100},
+      {"lab.platen_speed_m_s", KeyType::kFloat, "0.1", "m/s", "speed of each platen toward the other (halving it changes UCS by 1.4%, docs/calibration.md)", 1e-6, 100},
       {"lab.platen_friction", KeyType::kFloat, "0", "", "platen-rock friction coefficient", 0, 10},
       {"lab.stop_fraction", KeyType::kFloat, "0.7", "", "stop when the post-peak load falls below this fraction of the peak", 0.05, 0.99},
       {"lab.max_strain", KeyType::kFloat, "0.03", "", "hard stop on the axial strain (platen travel / size)", 1e-4, 0.5},
   };
   if (ucs) {
-    s.push_back({"specimen.width_mm", KeyType::kFloat, "50", "mm", "specimen width", 1, 1e4});
-    s.push_back({"specimen.height_mm", KeyType::kFloat, "100", "mm", "specimen height (loading direction)", 1, 1e4});
+    s.push_back({"specimen.width_mm", KeyType::kFloat, "0", "mm", "specimen width; 0 takes the material's calibration specimen (25 mm for the shipped rocks)", 0, 1e4});
+    s.push_back({"specimen.height_mm", KeyType::kFloat, "0", "mm", "specimen height (loading direction); 0 takes the material's (50 mm)", 0, 1e4});
   } else {
-    s.push_back({"specimen.diameter_mm", KeyType::kFloat, "50", "mm", "disc diameter", 1, 1e4});
+    s.push_back({"specimen.diameter_mm", KeyType::kFloat, "0", "mm", "disc diameter; 0 takes the material's (40 mm)", 0, 1e4});
   }
   return s;
 }
@@ -55,12 +55,12 @@ LabSetup lab_setup(const Config& cfg, bool ucs) {
   if (ucs) {
     ls.spec.shape = SpecimenShape::kRectangle;
     ls.spec.x0 = ls.spec.y0 = 0.0;
-    ls.spec.width = cfg.num("specimen.width_mm") * 1e-3;
-    ls.spec.height = cfg.num("specimen.height_mm") * 1e-3;
+    if (cfg.num("specimen.width_mm") > 0) ls.spec.width = cfg.num("specimen.width_mm") * 1e-3;
+    if (cfg.num("specimen.height_mm") > 0) ls.spec.height = cfg.num("specimen.height_mm") * 1e-3;
   } else {
     ls.spec.shape = SpecimenShape::kCircle;
     ls.spec.x0 = ls.spec.y0 = 0.0;
-    ls.spec.diameter = cfg.num("specimen.diameter_mm") * 1e-3;
+    if (cfg.num("specimen.diameter_mm") > 0) ls.spec.diameter = cfg.num("specimen.diameter_mm") * 1e-3;
   }
   ls.lab.platen_speed = cfg.num("lab.platen_speed_m_s");
   ls.lab.platen_mu = cfg.num("lab.platen_friction");
