@@ -168,6 +168,8 @@ double median(std::vector<double> v) {
 int main(int argc, char** argv) try {
   const Options o = parse(argc, argv);
   Model start = make_model(o.discs);
+  // LAMMPS starts with no shear history: drop the relaxation's shear forces here too.
+  std::fill(start.contacts.fs.begin(), start.contacts.fs.end(), 0.0);
   {
     // One fixed step for both codes: rockcut's own estimate (0.8 of critical).
     Model probe = start;

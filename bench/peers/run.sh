@@ -4,7 +4,7 @@
 # For 5k, 20k and 80k discs: rockcut on 2 and 1 OpenMP threads, LAMMPS on 2 MPI ranks,
 # median of 3 runs each; particle-steps/s, the ratio, 1->2 thread scaling and the cost
 # per particle-step. Env: PEERS_OUT (work folder, default /tmp/rockcut-peers),
-# PEERS_SIZES ("discs:steps ...", default "5000:1000 20000:300 80000:100"), PEERS_REPEATS.
+# PEERS_SIZES ("discs:steps ...", default "5000:2000 20000:500 80000:150"), PEERS_REPEATS.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 BUILD=${1:-build}
@@ -19,15 +19,20 @@ if ! command -v lmp >/dev/null || ! command -v mpirun >/dev/null; then
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq lammps openmpi-bin >/dev/null
 fi
 OUT=${PEERS_OUT:-/tmp/rockcut-peers}
-SIZES=${PEERS_SIZES:-"5000:1000 20000:300 80000:100"}
+SIZES=${PEERS_SIZES:-"5000:2000 20000:500 80000:150"}
 REPEATS=${PEERS_REPEATS:-3}
 mkdir -p "$OUT"
+CORES=$(nproc --all)
+# Idle OpenMP threads sleep instead of spinning (OMP_WAIT_POLICY=passive), as idle MPI
+# ranks yield under --oversubscribe: on the shared, loaded 2 cores a spinning thread
+# takes the core its partner needs (10x slower at 20k discs). PEERS_WAIT overrides.
+export OMP_WAIT_POLICY=${PEERS_WAIT:-passive}
 export OMP_NUM_THREADS=1 OMPI_MCA_btl_vader_single_copy_mechanism=none
 
 median() { sort -g | awk '{a[NR]=$1} END {print (NR%2 ? a[(NR+1)/2] : 0.5*(a[NR/2]+a[NR/2+1]))}'; }
 field() { sed -n "s/.*\b$1=\([^ ]*\).*/\1/p"; }
 
-echo "load average at start: $(cut -d' ' -f1-3 /proc/loadavg) on $(nproc) cores"
+echo "load average at start: $(cut -d' ' -f1-3 /proc/loadavg) on $CORES cores, OMP_WAIT_POLICY=$OMP_WAIT_POLICY"
 echo "lammps: $(lmp -h 2>/dev/null | sed -n 's/^Large-scale.*Simulator - //p' | head -1)"
 ROWS=()
 for spec in $SIZES; do
@@ -60,5 +65,5 @@ echo "| discs | bonds | steps | rockcut 2 thr [p-steps/s] | LAMMPS 2 ranks [p-st
 echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
 printf '%s\n' "${ROWS[@]}"
 echo
-echo "medians of $REPEATS runs; load average at the end: $(cut -d' ' -f1-3 /proc/loadavg) on $(nproc) cores"
+echo "medians of $REPEATS runs; load average at the end: $(cut -d' ' -f1-3 /proc/loadavg) on $CORES cores, OMP_WAIT_POLICY=$OMP_WAIT_POLICY"
 echo "(work files, LAMMPS inputs and logs in $OUT)"
