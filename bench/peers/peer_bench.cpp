@@ -1,7 +1,7 @@
 // rockcut peer benchmark: one bonded box specimen, timed in rockcut and written out
 // as a LAMMPS data file and input script that model the same discs, bonds and loading.
 //
-//   peer_bench --discs N --steps S --out DIR [--repeats R] [--threads 1,2]
+//   peer_bench --discs N --steps S --out DIR [--repeats R] [--threads 1,2] [--kn-over-ks K]
 //
 // Writes DIR/data.lmp, DIR/in.lmp and DIR/rockcut.txt (one line per thread count:
 // "rockcut threads=T discs=N bonds=B steps=S median_psps=X runs=r1,r2,r3 ke_J=K").
@@ -41,6 +41,7 @@ struct Options {
   int repeats = 3;
   std::vector<int> threads = {1, 2};
   std::string out;
+  double kn_over_ks = 2.5;  // particle kn/ks; 100 makes rockcut's bond shear negligible
 };
 
 std::string num(double v) {
@@ -59,6 +60,7 @@ Options parse(int argc, char** argv) {
     else if (k == "--steps") o.steps = std::stol(v);
     else if (k == "--repeats") o.repeats = std::stoi(v);
     else if (k == "--out") o.out = v;
+    else if (k == "--kn-over-ks") o.kn_over_ks = std::stod(v);
     else if (k == "--threads") {
       o.threads.clear();
       std::stringstream ss(v);
@@ -75,7 +77,7 @@ Options parse(int argc, char** argv) {
 }
 
 // The box scene with equal discs, contact bonds of one strength, no damping.
-Model make_model(long discs) {
+Model make_model(long discs, double kn_over_ks) {
   register_builtin_scenes();
   const double s = 2.0 * kRadius_mm * std::sqrt(0.9069 / kAreaFraction);
   const double side = std::sqrt(double(discs) * s * s * 0.8660254037844386);
@@ -84,7 +86,8 @@ Model make_model(long discs) {
       "box.rmin_mm=" + num(kRadius_mm), "box.rmax_mm=" + num(kRadius_mm),
       "box.area_fraction=" + num(kAreaFraction), "box.bond=contact",
       "box.top_speed_m_s=" + num(kTopSpeed), "box.tn_N=" + num(kTensile_N),
-      "box.ts_N=" + num(kShear_N), "box.strength_cov=0", "sim.damping=none"};
+      "box.ts_N=" + num(kShear_N), "box.strength_cov=0", "sim.damping=none",
+      "box.kn_over_ks=" + num(kn_over_ks)};
   return build_box_model(load_config_text("scene = \"box\"\n", "peer-specimen", o));
 }
 
@@ -167,7 +170,7 @@ double median(std::vector<double> v) {
 
 int main(int argc, char** argv) try {
   const Options o = parse(argc, argv);
-  Model start = make_model(o.discs);
+  Model start = make_model(o.discs, o.kn_over_ks);
   // LAMMPS starts with no shear history: drop the relaxation's shear forces here too.
   std::fill(start.contacts.fs.begin(), start.contacts.fs.end(), 0.0);
   {
