@@ -106,34 +106,13 @@ Wall fixed_segment(double ax, double ay, double bx, double by, const Material& m
   return w;
 }
 
-Specimen block_specimen(const Config& cfg, const CutSetup& s, const std::string& out_dir) {
-  const std::string& cache = cfg.str("block.specimen_file");
-  const uint64_t seed = static_cast<uint64_t>(cfg.integer("seed"));
-  if (!cache.empty() && std::filesystem::exists(cache)) {
-    Specimen sp = load_specimen(cache);
-    if (sp.seed != seed || std::fabs(sp.spec.width - s.spec.width) > 1e-12 ||
-        std::fabs(sp.spec.height - s.spec.height) > 1e-12 ||
-        std::fabs(sp.spec.rmin - s.spec.rmin) > 1e-15 || std::fabs(sp.spec.rmax - s.spec.rmax) > 1e-15)
-      cfg.fail("block.specimen_file", "the cached specimen was made with another seed or block");
-    return sp;
-  }
-  Specimen sp = make_specimen(s.spec, seed);
-  if (!cache.empty()) {
-    std::filesystem::path dir = std::filesystem::path(cache).parent_path();
-    if (!dir.empty()) std::filesystem::create_directories(dir);
-    save_specimen(sp, cache);
-  }
-  save_specimen(sp, out_dir + "/specimen.txt");
-  return sp;
-}
-
 }  // namespace
 
 Model build_cut_model(const Config& cfg, CutSetup& s, const std::string& out_dir) {
   Model m;
   apply_sim_keys(cfg, m.params.sim);
   m.params.materials = {s.mat};
-  const Specimen sp = block_specimen(cfg, s, out_dir);
+  const Specimen sp = scene_specimen(cfg, "block.specimen_file", s.spec, out_dir);
   add_specimen_discs(m, sp, 0);
   // The entry face is where the discs start.
   double xmin = 1e300;

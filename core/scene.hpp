@@ -70,6 +70,14 @@ void write_csv(const std::string& dir, const std::string& name,
                const std::vector<std::string>& header,
                const std::vector<std::vector<double>>& rows);
 
+struct Specimen;
+struct SpecimenSpec;
+// The scene's specimen: loaded from the file named by cache_key if it exists (and
+// was made with the same seed and recipe), else generated and saved there; always
+// saved as out_dir/specimen.txt.
+Specimen scene_specimen(const Config& cfg, const std::string& cache_key, const SpecimenSpec& spec,
+                        const std::string& out_dir);
+
 // Registration functions of the scene modules.
 void register_box_scene();
 void register_cut_scene();

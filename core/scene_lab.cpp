@@ -70,20 +70,6 @@ LabSetup lab_setup(const Config& cfg, bool ucs) {
   return ls;
 }
 
-Specimen lab_specimen(const Config& cfg, const LabSetup& ls, const std::string& out_dir) {
-  const std::string& cache = cfg.str("specimen.file");
-  const uint64_t seed = static_cast<uint64_t>(cfg.integer("seed"));
-  if (!cache.empty() && std::filesystem::exists(cache)) {
-    Specimen sp = load_specimen(cache);
-    if (sp.seed != seed) cfg.fail("specimen.file", "the cached specimen was made with another seed");
-    return sp;
-  }
-  Specimen sp = make_specimen(ls.spec, seed);
-  if (!cache.empty()) save_specimen(sp, cache);
-  save_specimen(sp, out_dir + "/specimen.txt");
-  return sp;
-}
-
 nlohmann::json lab_base(const Config& cfg, const LabSetup& ls, const Specimen& sp, double seconds,
                         int64_t steps, size_t discs, size_t bonds, int tensile, int shear) {
   nlohmann::json j;
@@ -107,7 +93,7 @@ nlohmann::json lab_base(const Config& cfg, const LabSetup& ls, const Specimen& s
 
 int run_ucs_scene(const Config& cfg, const RunOptions& opt) {
   const LabSetup ls = lab_setup(cfg, true);
-  const Specimen sp = lab_specimen(cfg, ls, opt.out_dir);
+  const Specimen sp = scene_specimen(cfg, "specimen.file", ls.spec, opt.out_dir);
   const UcsResult r = run_ucs(sp, ls.mat, ls.lab, static_cast<uint64_t>(cfg.integer("seed")) ^ 0x5bd1e995ull);
   write_ucs_csv(r, opt.out_dir + "/stress_strain.csv");
   nlohmann::json j = lab_base(cfg, ls, sp, r.seconds, r.steps, r.discs, r.bonds, r.tensile, r.shear);
@@ -143,7 +129,7 @@ int run_ucs_scene(const Config& cfg, const RunOptions& opt) {
 
 int run_brazilian_scene(const Config& cfg, const RunOptions& opt) {
   const LabSetup ls = lab_setup(cfg, false);
-  const Specimen sp = lab_specimen(cfg, ls, opt.out_dir);
+  const Specimen sp = scene_specimen(cfg, "specimen.file", ls.spec, opt.out_dir);
   const BrazilianResult r =
       run_brazilian(sp, ls.mat, ls.lab, static_cast<uint64_t>(cfg.integer("seed")) ^ 0x5bd1e995ull);
   write_brazilian_csv(r, opt.out_dir + "/force_displacement.csv");
