@@ -29,7 +29,7 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 add_library(rockcut_flags INTERFACE)
 # No FMA contraction: the same bits on every build of the same ISA, and a scalar
 # path that agrees with the vector one.
-target_compile_options(rockcut_flags INTERFACE -Wall -Wextra -ffp-contract=off)
+target_compile_options(rockcut_flags INTERFACE -Wall -Wextra -Wno-missing-field-initializers -ffp-contract=off)
 if(ROCKCUT_NATIVE)
   target_compile_options(rockcut_flags INTERFACE -march=native)
 endif()
