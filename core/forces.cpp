@@ -58,7 +58,7 @@ void contact_kernel(Model& m, Scratch& s, const MaterialTable& mt) {
   const double beta = m.params.sim.viscous_beta;
   const long nc = static_cast<long>(c.size());
   s.breaks.resize(omp_get_max_threads());
-#pragma omp parallel if (nc > 4096)
+#pragma omp parallel if (nc > 16384)
   {
     std::vector<BreakEvent>& brk = s.breaks[omp_get_thread_num()];
     brk.clear();

@@ -11,8 +11,9 @@
 namespace rockcut {
 namespace {
 
-// Below this many items a parallel region costs more than it saves.
-constexpr long kParallelMin = 2048;
+// Below this many discs a parallel region costs more than it saves: the default cut
+// (2,192 discs) ran 13.8 s on 2 threads and 10.5 s on 1 (2026-12-14).
+constexpr long kParallelMin = 8192;
 
 // Counting sort of the discs into square cells of side 2 r_max + skin.
 void build_cells(const ParticleState& p, double skin, Scratch& s) {

@@ -13,11 +13,10 @@ using namespace rockcut;
 using rockcut::test::make_model;
 
 // n discs on a jittered lattice with random velocities, optionally in a box.
-static Model gas(int side, bool walls, double mu, uint64_t seed) {
+static Model gas(int side, bool walls, double mu, uint64_t seed, double s = 2.4e-3) {
   Model m = make_model(1e7, 1e7, mu);
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> ur(0.8e-3, 1.0e-3), uv(-0.5, 0.5);
-  const double s = 2.4e-3;
   for (int a = 0; a < side; ++a)
     for (int b = 0; b < side; ++b) {
       const size_t k = m.p.add((a + 0.5) * s, (b + 0.5) * s, ur(rng), 2700, 1, 0);
@@ -96,12 +95,14 @@ TEST(EngineSystem, PairListMatchesBruteForce) {
   EXPECT_EQ(checked, 20);
 }
 
+// 19,600 discs and ~20,000 pairs: above the sizes where the stages go parallel.
 static uint64_t run_hash(int threads) {
   omp_set_num_threads(threads);
-  Model m = gas(30, true, 0.5, 5);
+  Model m = gas(140, true, 0.5, 5, 2.05e-3);
   m.params.sim.damping = DampingKind::kLocal;
   Engine e(m);
-  e.run(1500);
+  e.run(400);
+  EXPECT_GT(m.contacts.size(), 16384u);
   return state_hash(m);
 }
 
