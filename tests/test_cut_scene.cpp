@@ -13,11 +13,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string run_small_cut(const std::string& out, const std::string& extra) {
+std::string run_small_cut(const std::string& out, const std::string& extra, int threads = 2) {
   const std::string data = ROCKCUT_TEST_DATA;
   fs::remove_all(out);
   const std::string cmd = std::string(ROCKCUT_BINARY) + " run " + data + "/../../scenes/cut.toml --out " +
-                          out + " --quiet --threads 2 --set material=" + data + "/prov5.toml" +
+                          out + " --quiet --threads " + std::to_string(threads) + " --set material=" + data + "/prov5.toml" +
                           " --set block.width_mm=30 --set block.height_mm=20 --set pick.cut_depth_mm=8" +
                           " --set cut.stop_penetration_mm=0.6 --set output.movie_every_mm=0" +
                           " --set output.image_width_px=320 --set output.image_height_px=200" +
@@ -61,16 +61,8 @@ TEST(CutScene, SummaryKeysPresentAndConsistent) {
 
 TEST(CutScene, SameSeedSameResultOnOneAndTwoThreads) {
   const std::string a = run_small_cut(fs::temp_directory_path() / "rockcut_cut_t2", "--set output.results_h5=false");
-  const std::string b = fs::temp_directory_path() / "rockcut_cut_t1";
-  fs::remove_all(b);
-  const std::string data = ROCKCUT_TEST_DATA;
-  const std::string cmd = std::string(ROCKCUT_BINARY) + " run " + data + "/../../scenes/cut.toml --out " + b +
-                          " --quiet --threads 1 --set material=" + data + "/prov5.toml" +
-                          " --set block.width_mm=30 --set block.height_mm=20 --set pick.cut_depth_mm=8" +
-                          " --set cut.stop_penetration_mm=0.6 --set output.movie_every_mm=0" +
-                          " --set output.image_width_px=320 --set output.image_height_px=200" +
-                          " --set output.maps_at_mm=[0.3,0.6] --set output.results_h5=false";
-  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  const std::string b =
+      run_small_cut(fs::temp_directory_path() / "rockcut_cut_t1", "--set output.results_h5=false", 1);
   nlohmann::json sa = nlohmann::json::parse(std::ifstream(a + "/summary.json"));
   nlohmann::json sb = nlohmann::json::parse(std::ifstream(b + "/summary.json"));
   EXPECT_EQ(sa["state_hash"], sb["state_hash"]);
