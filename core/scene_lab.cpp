@@ -109,10 +109,9 @@ int run_ucs_scene(const Config& cfg, const RunOptions& opt) {
     pr.title = "Uniaxial compression (" + ls.mat.name + ")";
     pr.xlabel = "strain [%]";
     pr.ylabel = "axial stress [MPa]";
-    std::vector<double> ea, el, s;
+    std::vector<double> ea, s;
     for (const UcsRow& row : r.curve) {
       ea.push_back(row.strain_axial * 100);
-      el.push_back(-row.strain_lateral * 100);
       s.push_back(row.stress * 1e-6);
     }
     pr.x = ea;
