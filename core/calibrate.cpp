@@ -20,7 +20,8 @@ CalibrationOptions calibration_defaults() {
   o.brazilian_spec = o.ucs_spec;
   o.brazilian_spec.shape = SpecimenShape::kCircle;
   o.brazilian_spec.diameter = 0.04;
-  o.ucs_spec.kn = o.brazilian_spec.kn = 4e10;
+  o.ucs_spec.kn = o.brazilian_spec.kn = kGenerationKn;
+  o.threads = std::max(1, omp_get_max_threads());
   return o;
 }
 
@@ -39,7 +40,7 @@ Specimen get_specimen(const SpecimenSpec& spec, uint64_t seed, const std::string
       const SpecimenSpec& a = s.spec;
       if (a.shape == spec.shape && a.width == spec.width && a.height == spec.height &&
           a.diameter == spec.diameter && a.rmin == spec.rmin && a.rmax == spec.rmax &&
-          a.porosity == spec.porosity && s.seed == seed)
+          a.porosity == spec.porosity && a.kn == spec.kn && s.seed == seed)
         return s;
     }
     Specimen s = make_specimen(spec, seed);
@@ -50,19 +51,45 @@ Specimen get_specimen(const SpecimenSpec& spec, uint64_t seed, const std::string
 }
 
 Material make_material(const CalibrationOptions& o, double kn, double ratio, double tn,
-                       double beta) {
+                       double beta, double cov) {
   Material m;
   m.name = o.name;
   m.density = o.density;
   m.kn = kn;
   m.ks = kn / ratio;
   m.mu = o.friction;
+  if (o.bond == BondModel::kParallel) {
+    // tn stays a force, spread over the bond section 2 lambda R t of a mean disc; the
+    // bond's stiffness per area is the contact's spread the same way, with the same
+    // kn/ks. Strengths and E then stay linear in tn and kn, as for the contact bond.
+    const double area = 2.0 * o.pb_lambda * 0.5 * (o.ucs_spec.rmin + o.ucs_spec.rmax) * 1.0;
+    m.bond = BondModel::kParallel;
+    m.pb_lambda = o.pb_lambda;
+    m.pb_kn = kn / area;
+    m.pb_ks = m.pb_kn / ratio;
+    m.pb_tn_mean = tn / area;
+    m.pb_tn_std = cov * tn / area;
+    m.pb_ts_mean = beta * tn / area;
+    m.pb_ts_std = cov * beta * tn / area;
+    return m;
+  }
   m.bond = BondModel::kContact;
   m.tn_mean = tn;
-  m.tn_std = o.std_over_mean * tn;
+  m.tn_std = cov * tn;
   m.ts_mean = beta * tn;
-  m.ts_std = o.std_over_mean * beta * tn;
+  m.ts_std = cov * beta * tn;
   return m;
+}
+
+// Mean normal and shear strengths and the normal deviation of either bond model, in
+// its own units (N for the contact bond, Pa for the parallel bond).
+struct Strengths {
+  double tn, ts, tn_std;
+  const char* unit;
+};
+Strengths strengths_of(const Material& m) {
+  if (m.bond == BondModel::kParallel) return {m.pb_tn_mean, m.pb_ts_mean, m.pb_tn_std, "Pa"};
+  return {m.tn_mean, m.ts_mean, m.tn_std, "N"};
 }
 
 // Next x from a secant on (x, y) pairs aiming at y_target; the first step uses slope0.
@@ -96,7 +123,7 @@ void elastic_stage(Ctx& c, double& kn, double& ratio, double& dnu_dratio) {
   lo.stop_stress = 0.5 * c.t.ucs;
   std::vector<double> xs, ys;
   for (int k = 0; k < c.o.max_elastic_runs; ++k) {
-    const Material m = make_material(c.o, kn, ratio, 1.0, 1.0);
+    const Material m = make_material(c.o, kn, ratio, 1.0, 1.0, c.o.std_over_mean);
     const UcsResult u = run_ucs(c.ucs[0], m, lo, c.o.seeds[0]);
     ++c.r.lab_runs;
     char buf[200];
@@ -105,6 +132,7 @@ void elastic_stage(Ctx& c, double& kn, double& ratio, double& dnu_dratio) {
     note(c, buf);
     xs.push_back(ratio);
     ys.push_back(u.nu);
+    c.r.elastic_E = u.E;
     kn *= c.t.E / u.E;
     const bool ok_nu = std::fabs(u.nu - c.t.nu) < c.o.tol_nu;
     if (ok_nu && std::fabs(u.E / c.t.E - 1.0) < c.o.tol_E) break;
@@ -122,19 +150,43 @@ struct Macro {
   double ucs, tensile, E, nu;
 };
 
-Macro run_pair(Ctx& c, const Material& m, size_t seed_index) {
-  const UcsResult u = run_ucs(c.ucs[seed_index], m, c.o.lab, c.o.seeds[seed_index]);
-  const BrazilianResult b = run_brazilian(c.braz[seed_index], m, c.o.lab, c.o.seeds[seed_index]);
-  c.r.lab_runs += 2;
-  char buf[300];
-  std::snprintf(buf, sizeof buf,
-                "seed %llu: kn %.4g kn/ks %.3f tn %.4g N ts/tn %.3f -> UCS %.2f MPa sigma_t %.3f "
-                "MPa E %.3f GPa nu %.4f (cracks %d+%d, %d+%d; %.1f + %.1f s)",
-                (unsigned long long)c.o.seeds[seed_index], m.kn, m.kn / m.ks, m.tn_mean,
-                m.ts_mean / m.tn_mean, u.ucs * 1e-6, b.sigma_t * 1e-6, u.E * 1e-9, u.nu,
-                u.tensile, u.shear, b.tensile, b.shear, u.seconds, b.seconds);
-  note(c, buf);
-  return {u.ucs, b.sigma_t, u.E, u.nu};
+// UCS and Brazilian runs of every seed, the seeds spread over the threads (each run
+// is far below the engine's parallel thresholds, so this is where 2 cores pay off).
+// Results and log lines keep the seed order: the same on 1 and 2 threads.
+std::vector<Macro> run_seeds(Ctx& c, const Material& m) {
+  const int n = int(c.o.seeds.size());
+  std::vector<UcsResult> u(n);
+  std::vector<BrazilianResult> b(n);
+  std::vector<std::string> err(n);
+#pragma omp parallel for schedule(dynamic, 1) num_threads(std::max(1, std::min(c.o.threads, 2 * n)))
+  for (int k = 0; k < 2 * n; ++k) {
+    const int i = k / 2;
+    try {
+      if (k % 2 == 0)
+        u[i] = run_ucs(c.ucs[i], m, c.o.lab, c.o.seeds[i]);
+      else
+        b[i] = run_brazilian(c.braz[i], m, c.o.lab, c.o.seeds[i]);
+    } catch (const std::exception& e) {
+      err[i] = e.what();
+    }
+  }
+  std::vector<Macro> out;
+  for (int i = 0; i < n; ++i) {
+    if (!err[i].empty()) throw std::runtime_error("calibrate: " + err[i]);
+    c.r.lab_runs += 2;
+    char buf[300];
+    const Strengths sg = strengths_of(m);
+    std::snprintf(buf, sizeof buf,
+                  "seed %llu: kn %.4g kn/ks %.3f mu %.2f tn %.4g %s ts/tn %.3f cov %.3f -> UCS %.2f MPa "
+                  "sigma_t %.3f MPa E %.3f GPa nu %.4f (cracks %d+%d, %d+%d; %.1f + %.1f s)",
+                  (unsigned long long)c.o.seeds[i], m.kn, m.kn / m.ks, m.mu, sg.tn, sg.unit,
+                  sg.ts / sg.tn, sg.tn_std / sg.tn, u[i].ucs * 1e-6, b[i].sigma_t * 1e-6, u[i].E * 1e-9,
+                  u[i].nu, u[i].tensile, u[i].shear, b[i].tensile, b[i].shear, u[i].seconds,
+                  b[i].seconds);
+    note(c, buf);
+    out.push_back({u[i].ucs, b[i].sigma_t, u[i].E, u[i].nu});
+  }
+  return out;
 }
 
 Stat stat_of(const std::vector<double>& v) {
@@ -143,6 +195,87 @@ Stat stat_of(const std::vector<double>& v) {
   for (double x : v) s.mean += x / double(v.size()), lo = std::min(lo, x), hi = std::max(hi, x);
   s.spread = hi - lo;
   return s;
+}
+
+struct Iteration {
+  Material m;
+  Stat ucs, tensile, E, nu;
+  double score = 1e300;
+  int index = 0;
+};
+
+// Rank of an iteration, lower is better: errors relative to their done-when
+// tolerances, so below 1 means met. Met iterations first (by their worst error), then
+// those that meet UCS, E and nu (by the tensile error: the strength ratio may be out of
+// the model's reach, and the stiffness and compressive strength matter most to a cut),
+// then the rest by their worst error.
+double score_of(const CalibrationTarget& t, const Iteration& x) {
+  const double primary = std::max({std::fabs(x.ucs.mean / t.ucs - 1) / 0.05,
+                                   std::fabs(x.E.mean / t.E - 1) / 0.05, std::fabs(x.nu.mean - t.nu) / 0.03});
+  const double st = std::fabs(x.tensile.mean / t.tensile - 1) / 0.10;
+  if (primary <= 1.0 && st <= 1.0) return std::max(primary, st);
+  if (primary <= 1.0) return 1e3 + st;
+  return 1e6 + std::max(primary, st);
+}
+
+// Next log(ts/tn): false position between the closest iterations on either side of
+// the target strength ratio once it is bracketed, else the secant on the last two.
+// The ratio is a noisy, not quite monotonic function of ts/tn (+-10 % per 3-seed
+// mean), so a plain secant wandered off (rock 5: 0.5 -> 0.87 -> 3.1).
+double next_log_beta(const std::vector<double>& lb, const std::vector<double>& lr, double want) {
+  int lo = -1, hi = -1;
+  for (int i = 0; i < int(lr.size()); ++i) {
+    if (lr[i] <= want && (lo < 0 || lr[i] > lr[lo])) lo = i;
+    if (lr[i] >= want && (hi < 0 || lr[i] < lr[hi])) hi = i;
+  }
+  if (lo >= 0 && hi >= 0 && std::fabs(lr[hi] - lr[lo]) > 1e-9)
+    return lb[lo] + (want - lr[lo]) * (lb[hi] - lb[lo]) / (lr[hi] - lr[lo]);
+  return secant(lb, lr, want, 0.5);
+}
+
+// Stage 2 on every seed each iteration (one small specimen scatters by ~10 %, and the
+// mean is what the done-when criteria judge). Returns the best iteration, not the last.
+Iteration strength_stage(Ctx& c, double kn, double ratio, double dnu) {
+  const CalibrationTarget& t = c.t;
+  const CalibrationOptions& o = c.o;
+  double tn = t.tensile * 5e-3 * (0.5 * (o.ucs_spec.rmin + o.ucs_spec.rmax) / 0.5e-3);  // sigma_t ~ 0.2 tn / (1 mm)
+  double beta = 2.0;
+  const double cov = o.std_over_mean;
+  std::vector<double> lb, lr;
+  const double want = std::log(t.ucs / t.tensile);
+  Iteration best;
+  for (int it = 0; it < o.max_strength_iterations; ++it) {
+    ++c.r.iterations;
+    Iteration x;
+    x.index = it + 1;
+    x.m = make_material(o, kn, ratio, tn, beta, cov);
+    std::vector<double> u, s, e, n;
+    for (const Macro& mm : run_seeds(c, x.m))
+      u.push_back(mm.ucs), s.push_back(mm.tensile), e.push_back(mm.E), n.push_back(mm.nu);
+    x.ucs = stat_of(u), x.tensile = stat_of(s), x.E = stat_of(e), x.nu = stat_of(n);
+    x.score = score_of(t, x);
+    if (x.score < best.score) best = x;
+    const Macro mm{x.ucs.mean, x.tensile.mean, x.E.mean, x.nu.mean};
+    const bool done = std::fabs(mm.ucs / t.ucs - 1) < o.tol_ucs &&
+                      std::fabs(mm.tensile / t.tensile - 1) < o.tol_tensile &&
+                      std::fabs(mm.E / t.E - 1) < o.tol_E && std::fabs(mm.nu - t.nu) < o.tol_nu;
+    if (done || it + 1 == o.max_strength_iterations) break;
+    // Stiffness corrections from the full test (strengths barely depend on kn);
+    // nu by the elastic stage's slope, damped (the full-test nu is noisier).
+    kn *= t.E / mm.E;
+    if (mm.nu > 0.0 && mm.nu < 0.5)
+      ratio = std::clamp(ratio + 0.7 * (t.nu - mm.nu) / dnu, o.kn_over_ks_min, o.kn_over_ks_max);
+    // ts/tn from the strength ratio; tn from sigma_t (mostly set by tn), or from UCS
+    // once ts/tn is at its bound and the ratio out of reach.
+    lb.push_back(std::log(beta));
+    lr.push_back(std::log(mm.ucs / mm.tensile));
+    const double nb = std::exp(next_log_beta(lb, lr, want));
+    const double beta_new = std::clamp(nb, o.ratio_min, o.ratio_max);
+    const bool capped = beta_new != nb && std::fabs(beta_new - beta) < 1e-12;
+    tn *= capped ? t.ucs / mm.ucs : t.tensile / mm.tensile;
+    beta = beta_new;
+  }
+  return best;
 }
 
 }  // namespace
@@ -154,55 +287,36 @@ CalibrationResult calibrate(const CalibrationTarget& t, const CalibrationOptions
   const double t0 = omp_get_wtime();
   CalibrationResult r;
   Ctx c{t, o, r, {}, {}};
-  for (uint64_t s : o.seeds) {
-    c.ucs.push_back(get_specimen(o.ucs_spec, s, o.specimen_dir, "ucs"));
-    c.braz.push_back(get_specimen(o.brazilian_spec, s, o.specimen_dir, "brazilian"));
-    r.specimens.push_back("UCS seed " + std::to_string(s) + ": " + specimen_report(c.ucs.back()));
-    r.specimens.push_back("Brazilian seed " + std::to_string(s) + ": " +
-                          specimen_report(c.braz.back()));
+  const int ns = int(o.seeds.size());
+  c.ucs.resize(ns), c.braz.resize(ns);
+  std::vector<std::string> err(ns);
+  // Specimens are independent and seeded: generated side by side, the same bits.
+#pragma omp parallel for schedule(dynamic, 1) num_threads(std::max(1, std::min(o.threads, 2 * ns)))
+  for (int k = 0; k < 2 * ns; ++k) {
+    try {
+      if (k % 2 == 0)
+        c.ucs[k / 2] = get_specimen(o.ucs_spec, o.seeds[k / 2], o.specimen_dir, "ucs");
+      else
+        c.braz[k / 2] = get_specimen(o.brazilian_spec, o.seeds[k / 2], o.specimen_dir, "brazilian");
+    } catch (const std::exception& e) {
+      err[k / 2] = e.what();
+    }
   }
-  // Starting point: E ~ 0.3 kn / t and sigma_t ~ 0.2 tn / (1 mm) on these packings.
+  for (int i = 0; i < ns; ++i) {
+    if (!err[i].empty()) throw std::runtime_error("calibrate: " + err[i]);
+    const std::string sd = std::to_string(o.seeds[i]);
+    r.specimens.push_back("UCS seed " + sd + ": " + specimen_report(c.ucs[i]));
+    r.specimens.push_back("Brazilian seed " + sd + ": " + specimen_report(c.braz[i]));
+  }
+  // Starting point: E ~ 0.3 kn / t on these packings.
   double kn = t.E / 0.3, ratio = 1.5, dnu = 0.08;  // dnu: d nu / d(kn/ks)
   elastic_stage(c, kn, ratio, dnu);
-  double tn = t.tensile * 5e-3 * (0.5 * (o.ucs_spec.rmin + o.ucs_spec.rmax) / 0.5e-3);
-  double beta = 2.0;
-  std::vector<double> lb, lr;
-  const double want = std::log(t.ucs / t.tensile);
-  std::vector<double> u, s, e, n;
-  bool capped = false;
-  for (int it = 0; it < o.max_strength_iterations; ++it) {
-    ++r.iterations;
-    // Every seed each iteration: one small specimen scatters by ~10 %, and the mean
-    // is what the done-when criteria judge.
-    r.material = make_material(o, kn, ratio, tn, beta);
-    u.clear(), s.clear(), e.clear(), n.clear();
-    for (size_t k = 0; k < o.seeds.size(); ++k) {
-      const Macro mm = run_pair(c, r.material, k);
-      u.push_back(mm.ucs), s.push_back(mm.tensile), e.push_back(mm.E), n.push_back(mm.nu);
-    }
-    const Macro mm{stat_of(u).mean, stat_of(s).mean, stat_of(e).mean, stat_of(n).mean};
-    const bool done = std::fabs(mm.ucs / t.ucs - 1) < o.tol_ucs &&
-                      std::fabs(mm.tensile / t.tensile - 1) < o.tol_tensile &&
-                      std::fabs(mm.E / t.E - 1) < o.tol_E && std::fabs(mm.nu - t.nu) < o.tol_nu;
-    if (done || it + 1 == o.max_strength_iterations) break;
-    // Stiffness corrections from the full test (strengths barely depend on kn);
-    // nu by the elastic stage's slope, damped (the full-test nu is noisier).
-    kn *= t.E / mm.E;
-    if (mm.nu > 0.0 && mm.nu < 0.5)
-      ratio = std::clamp(ratio + 0.7 * (t.nu - mm.nu) / dnu, o.kn_over_ks_min, o.kn_over_ks_max);
-    // ts/tn by a secant on the strength ratio; tn from sigma_t (mostly set by tn),
-    // or from UCS once ts/tn is at its bound and the ratio out of reach.
-    lb.push_back(std::log(beta));
-    lr.push_back(std::log(mm.ucs / mm.tensile));
-    const double nb = std::exp(secant(lb, lr, want, 0.5));
-    const double beta_new = std::clamp(nb, o.ratio_min, o.ratio_max);
-    capped = beta_new != nb && std::fabs(beta_new - beta) < 1e-12;
-    tn *= capped ? t.ucs / mm.ucs : t.tensile / mm.tensile;
-    beta = beta_new;
-  }
+  const Iteration best = strength_stage(c, kn, ratio, dnu);
+  r.material = best.m;
+  r.best_iteration = best.index;
+  r.ucs = best.ucs, r.tensile = best.tensile, r.E = best.E, r.nu = best.nu;
   r.spec = o.ucs_spec;
   r.spec.diameter = o.brazilian_spec.diameter;
-  r.ucs = stat_of(u), r.tensile = stat_of(s), r.E = stat_of(e), r.nu = stat_of(n);
   r.met = std::fabs(r.E.mean / t.E - 1) <= 0.05 && std::fabs(r.ucs.mean / t.ucs - 1) <= 0.05 &&
           std::fabs(r.nu.mean - t.nu) <= 0.03 && std::fabs(r.tensile.mean / t.tensile - 1) <= 0.10;
   r.seconds = omp_get_wtime() - t0;
@@ -252,16 +366,24 @@ void write_calibration_report(const CalibrationResult& r, const CalibrationTarge
   f << (r.met ? "\nAll done-when tolerances met (E, UCS within 5 %, nu within 0.03, sigma_t within 10 %).\n"
               : "\n**Not all done-when tolerances met** (E, UCS within 5 %, nu within 0.03, sigma_t within 10 %); see the log.\n");
   const Material& m = r.material;
+  const Strengths sg = strengths_of(m);
+  const bool pb = m.bond == BondModel::kParallel;
   std::snprintf(b, sizeof b,
-                "\n## Micro parameters\n\nkn = %.4g N/m, kn/ks = %.4g, friction = %.2f, contact bond "
-                "tn = %.4g ± %.3g N, ts = %.4g ± %.3g N (ts/tn = %.3f), density %.0f kg/m³.\n",
-                m.kn, m.kn / m.ks, m.mu, m.tn_mean, m.tn_std, m.ts_mean, m.ts_std,
-                m.ts_mean / m.tn_mean, m.density);
+                "\n## Micro parameters\n\nkn = %.4g N/m, kn/ks = %.4g, friction = %.2f, %s bond "
+                "tn = %.4g ± %.3g %s, ts = %.4g %s (ts/tn = %.3f, deviation / mean = %.3f), "
+                "density %.0f kg/m³.\n",
+                m.kn, m.kn / m.ks, m.mu, pb ? "parallel" : "contact", sg.tn, sg.tn_std, sg.unit, sg.ts,
+                sg.unit, sg.ts / sg.tn, sg.tn_std / sg.tn, m.density);
   f << b;
+  if (pb) {
+    std::snprintf(b, sizeof b, "Parallel bond: lambda = %.3g, kn = %.4g Pa/m, ks = %.4g Pa/m.\n",
+                  m.pb_lambda, m.pb_kn, m.pb_ks);
+    f << b;
+  }
   std::snprintf(b, sizeof b,
-                "\n## Cost\n\n%d lab runs (%d strength iterations), %.1f s wall on 1 thread "
-                "(platen speed %.3g m/s each).\n\n## Specimens\n\n",
-                r.lab_runs, r.iterations, r.seconds, o.lab.platen_speed);
+                "\n## Cost\n\n%d lab runs (%d strength iterations; iteration %d kept), %.1f s wall on %d thread(s), "
+                "the seeds side by side (platen speed %.3g m/s each).\n\n## Specimens\n\n",
+                r.lab_runs, r.iterations, r.best_iteration, r.seconds, o.threads, o.lab.platen_speed);
   f << b;
   for (const auto& s : r.specimens) f << "- " << s << "\n";
   f << "\n## Run log\n\n```\n";

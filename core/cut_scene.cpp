@@ -57,7 +57,6 @@ CutSetup cut_setup(const Config& cfg) {
   s.spec.width = W;
   s.spec.height = H;
   s.spec.density = s.mat.density;
-  s.spec.kn = s.mat.kn;
   PickParams& p = s.pick;
   p.cone_angle = cfg.num("pick.cone_angle_deg") * M_PI / 180.0;
   p.attack_angle = cfg.num("pick.attack_angle_deg") * M_PI / 180.0;

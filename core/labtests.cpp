@@ -68,14 +68,23 @@ void count_cracks(const Model& m, int& tensile, int& shear) {
   for (const CrackEvent& c : m.cracks) (c.type == CrackType::kTensile ? tensile : shear)++;
 }
 
-// Median x of a set of discs: robust to a side disc that spalls off (a mean was
-// thrown far by one flying disc at high ts/tn).
-double side_x(const ParticleState& p, const std::vector<uint32_t>& set) {
+// Median x displacement of a set of discs from their positions x0: robust to a side
+// disc that spalls off (a mean was thrown far by one flying disc at high ts/tn). The
+// median of the displacements, not of the positions: positions differ by a radius from
+// disc to disc, so their median jumps by far more than the micrometres measured.
+double side_dx(const ParticleState& p, const std::vector<uint32_t>& set,
+               const std::vector<double>& x0) {
   if (set.empty()) return 0.0;
-  std::vector<double> xs(set.size());
-  for (size_t k = 0; k < set.size(); ++k) xs[k] = p.x[set[k]];
-  std::nth_element(xs.begin(), xs.begin() + xs.size() / 2, xs.end());
-  return xs[xs.size() / 2];
+  std::vector<double> dx(set.size());
+  for (size_t k = 0; k < set.size(); ++k) dx[k] = p.x[set[k]] - x0[k];
+  std::nth_element(dx.begin(), dx.begin() + dx.size() / 2, dx.end());
+  return dx[dx.size() / 2];
+}
+
+std::vector<double> x_of(const ParticleState& p, const std::vector<uint32_t>& set) {
+  std::vector<double> x(set.size());
+  for (size_t k = 0; k < set.size(); ++k) x[k] = p.x[set[k]];
+  return x;
 }
 
 // E, nu (tangent fits over the window before the peak) and the crack initiation stress.
@@ -84,16 +93,20 @@ void ucs_moduli(UcsResult& r, const LabOptions& o) {
   for (size_t k = 0; k < r.curve.size(); ++k)
     if (r.curve[k].stress > r.curve[ipk].stress) ipk = k;
   const double peak = r.curve.empty() ? 0.0 : r.curve[ipk].stress;
-  std::vector<double> ea, el, sg;
+  std::vector<double> ea, sg, na, nl;
   for (size_t k = 0; k <= ipk && k < r.curve.size(); ++k) {
     const UcsRow& row = r.curve[k];
-    if (row.stress < o.fit_lo * peak || row.stress > o.fit_hi * peak) continue;
-    ea.push_back(row.strain_axial);
-    el.push_back(row.strain_lateral);
-    sg.push_back(row.stress);
+    if (row.stress >= o.fit_lo * peak && row.stress <= o.fit_hi * peak) {
+      ea.push_back(row.strain_axial);
+      sg.push_back(row.stress);
+    }
+    if (row.stress >= o.nu_fit_lo * peak && row.stress <= o.nu_fit_hi * peak) {
+      na.push_back(row.strain_axial);
+      nl.push_back(row.strain_lateral);
+    }
   }
   r.E = fit_slope(ea, sg);
-  r.nu = fit_slope(ea, el);
+  r.nu = fit_slope(na, nl);
   const int at_peak = r.curve.empty() ? 0 : r.curve[ipk].tensile + r.curve[ipk].shear;
   const int ci = std::max(1, int(std::ceil(0.01 * at_peak)));
   for (const UcsRow& row : r.curve)
@@ -128,10 +141,12 @@ UcsResult run_ucs(const Specimen& s, const Material& mat, const LabOptions& o, u
   const double W = sp.width, H = sp.height, thick = m.params.sim.thickness;
   const int top = add_platen(m, "top", sp.x0 - W, sp.x0 + 2 * W, sp.y0 + H, -o.platen_speed, mat, o);
   const int bot = add_platen(m, "bottom", sp.x0 - W, sp.x0 + 2 * W, sp.y0, o.platen_speed, mat, o);
-  // Side discs: those within half a mean radius of the removed side walls.
+  // Side discs: those within half a mean radius of the removed side walls, away from
+  // the platens (the middle 80 % of the height, as PFC's gauge discs).
   std::vector<uint32_t> left, right;
   const double band = 0.5 * s.report.rmean;
   for (uint32_t k = 0; k < m.p.size(); ++k) {
+    if (std::fabs(m.p.y[k] - (sp.y0 + 0.5 * H)) > 0.4 * H) continue;
     if (m.p.x[k] - m.p.r[k] < sp.x0 + band) left.push_back(k);
     if (m.p.x[k] + m.p.r[k] > sp.x0 + W - band) right.push_back(k);
   }
@@ -141,7 +156,7 @@ UcsResult run_ucs(const Specimen& s, const Material& mat, const LabOptions& o, u
   r.bonds = m.bonds.size();
   r.settle_cracks = settle(e, m, o, o.platen_speed);
   const int64_t step0 = m.step;
-  const double w0 = side_x(m.p, right) - side_x(m.p, left);
+  const std::vector<double> xl0 = x_of(m.p, left), xr0 = x_of(m.p, right);
   const Wall& wt = m.walls.walls[0];
   const Wall& wb = m.walls.walls[1];
   double peak = 0.0, first = -1.0;
@@ -158,7 +173,7 @@ UcsResult run_ucs(const Specimen& s, const Material& mat, const LabOptions& o, u
     UcsRow row;
     row.step = m.step;
     row.strain_axial = eax;
-    row.strain_lateral = (side_x(m.p, right) - side_x(m.p, left) - w0) / w0;
+    row.strain_lateral = (side_dx(m.p, right, xr0) - side_dx(m.p, left, xl0)) / W;
     row.stress = stress;
     count_cracks(m, row.tensile, row.shear);
     r.curve.push_back(row);

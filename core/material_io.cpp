@@ -126,6 +126,7 @@ Material load_material(const std::string& path, SpecimenSpec* spec_out, Calibrat
         {"width_mm", num("specimen.width_mm", w_mm, 0.1, 1e5)},
         {"height_mm", num("specimen.height_mm", h_mm, 0.1, 1e5)},
         {"brazilian_diameter_mm", num("specimen.brazilian_diameter_mm", d_mm, 0.1, 1e5)},
+        {"generation_kn_N_per_m", num("specimen.generation_kn_N_per_m", spec.kn, 1.0, 1e16)},
     };
     apply(f, "specimen.", *t, ss, {});
   } else if (root.contains("specimen")) {
@@ -216,6 +217,7 @@ void save_material(const std::string& path, const Material& m, const SpecimenSpe
   kv("width_mm", spec.width * 1e3, "UCS specimen");
   kv("height_mm", spec.height * 1e3, "");
   kv("brazilian_diameter_mm", spec.diameter * 1e3, "");
+  kv("generation_kn_N_per_m", spec.kn, "particle stiffness of the generation cycles");
   if (rec && rec->present) {
     o << "\n[calibration] # achieved (mean and spread over seeds), for the record\n";
     kv("target_ucs_MPa", rec->target_ucs_MPa, "");

@@ -9,7 +9,8 @@
 //   tn_mean_N, tn_std_N, ts_mean_N, ts_std_N     # contact bond strengths [N]
 //   pb_lambda, pb_kn_Pa_per_m, pb_ks_Pa_per_m, pb_tn_mean_Pa, pb_tn_std_Pa,
 //   pb_ts_mean_Pa, pb_ts_std_Pa                  # parallel bond (optional)
-//   [specimen]    rmin_mm, rmax_mm, porosity, width_mm, height_mm, brazilian_diameter_mm
+//   [specimen]    rmin_mm, rmax_mm, porosity, width_mm, height_mm, brazilian_diameter_mm,
+//                 generation_kn_N_per_m (default kGenerationKn)
 //   [calibration] achieved values, for the record (CalibrationRecord)
 #pragma once
 #include <string>

@@ -51,7 +51,6 @@ LabSetup lab_setup(const Config& cfg, bool ucs) {
   if (cfg.num("specimen.porosity") > 0) ls.spec.porosity = cfg.num("specimen.porosity");
   if (ls.spec.rmin > ls.spec.rmax) cfg.fail("specimen.rmin_mm", "larger than the largest radius");
   ls.spec.density = ls.mat.density;
-  ls.spec.kn = ls.mat.kn;
   if (ucs) {
     ls.spec.shape = SpecimenShape::kRectangle;
     ls.spec.x0 = ls.spec.y0 = 0.0;
@@ -91,10 +90,14 @@ nlohmann::json lab_base(const Config& cfg, const LabSetup& ls, const Specimen& s
   return j;
 }
 
+// The bond-strength seed calibrate() uses for the same specimen seed, so that a lab
+// scene of a material reproduces its calibration run for run.
+uint64_t lab_bond_seed(const Config& cfg) { return static_cast<uint64_t>(cfg.integer("seed")); }
+
 int run_ucs_scene(const Config& cfg, const RunOptions& opt) {
   const LabSetup ls = lab_setup(cfg, true);
   const Specimen sp = scene_specimen(cfg, "specimen.file", ls.spec, opt.out_dir);
-  const UcsResult r = run_ucs(sp, ls.mat, ls.lab, static_cast<uint64_t>(cfg.integer("seed")) ^ 0x5bd1e995ull);
+  const UcsResult r = run_ucs(sp, ls.mat, ls.lab, lab_bond_seed(cfg));
   write_ucs_csv(r, opt.out_dir + "/stress_strain.csv");
   nlohmann::json j = lab_base(cfg, ls, sp, r.seconds, r.steps, r.discs, r.bonds, r.tensile, r.shear);
   j["ucs_MPa"] = r.ucs * 1e-6;
@@ -130,7 +133,7 @@ int run_brazilian_scene(const Config& cfg, const RunOptions& opt) {
   const LabSetup ls = lab_setup(cfg, false);
   const Specimen sp = scene_specimen(cfg, "specimen.file", ls.spec, opt.out_dir);
   const BrazilianResult r =
-      run_brazilian(sp, ls.mat, ls.lab, static_cast<uint64_t>(cfg.integer("seed")) ^ 0x5bd1e995ull);
+      run_brazilian(sp, ls.mat, ls.lab, lab_bond_seed(cfg));
   write_brazilian_csv(r, opt.out_dir + "/force_displacement.csv");
   nlohmann::json j = lab_base(cfg, ls, sp, r.seconds, r.steps, r.discs, r.bonds, r.tensile, r.shear);
   j["tensile_MPa"] = r.sigma_t * 1e-6;

@@ -17,8 +17,8 @@ Specimen scene_specimen(const Config& cfg, const std::string& cache_key, const S
     if (sp.seed != seed || sp.spec.shape != spec.shape || !same(sp.spec.width, spec.width) ||
         !same(sp.spec.height, spec.height) || !same(sp.spec.diameter, spec.diameter) ||
         !same(sp.spec.rmin, spec.rmin) || !same(sp.spec.rmax, spec.rmax) ||
-        !same(sp.spec.porosity, spec.porosity))
-      cfg.fail(cache_key, "the cached specimen was made with another seed, size, radii or porosity");
+        !same(sp.spec.porosity, spec.porosity) || !same(sp.spec.kn, spec.kn))
+      cfg.fail(cache_key, "the cached specimen was made with another seed, size, radii, porosity or generation stiffness");
     return sp;
   }
   Specimen sp = make_specimen(spec, seed);

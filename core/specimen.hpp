@@ -15,6 +15,11 @@ struct Model;
 enum class SpecimenShape : uint8_t { kRectangle = 0, kCircle = 1 };
 
 // What to build. Lengths in metres, stresses in pascals.
+// Particle stiffness of the generation cycles. A property of the packing, not of the
+// rock: the packing a material was calibrated on must be the one its scenes build, so
+// the generation does not follow the material's kn (which calibration changes).
+inline constexpr double kGenerationKn = 4e10;  // [N/m]
+
 struct SpecimenSpec {
   SpecimenShape shape = SpecimenShape::kRectangle;
   double x0 = 0.0, y0 = 0.0;          // lower-left corner (rectangle) or centre (circle) [m]
@@ -23,7 +28,7 @@ struct SpecimenSpec {
   double rmin = 0.4e-3, rmax = 0.6e-3;  // radii uniform in [rmin, rmax] [m]
   double porosity = 0.16;             // target 2D porosity (void area / box area)
   double density = 2700.0;            // [kg/m^3]
-  double kn = 2e10;                   // particle normal stiffness during generation [N/m]
+  double kn = kGenerationKn;          // particle normal stiffness during generation [N/m]
   double stress_level = 2.0e6;        // locked-in isotropic stress to relax below [Pa]
   double ubf_ratio = 1e-3;            // mean unbalanced force / mean contact force to reach
   double gap_tol = 1e-4;              // near-contact gap, fraction of the mean radius

@@ -130,17 +130,22 @@ TEST(MaterialIO, ShippedMaterialsLoad) {
 // land E close to the target (E is linear in kn at fixed kn/ks).
 TEST(Calibrate, SmallRunHitsElasticTarget) {
   CalibrationOptions o = calibration_defaults();
-  o.ucs_spec.width = 0.012;
-  o.ucs_spec.height = 0.024;
+  // 16 x 32 mm: on 12 x 24 mm (12 discs across) the lateral strain is too rough for
+  // the nu secant to settle in a few runs, and kn/ks ran to its bound.
+  o.ucs_spec.width = 0.016;
+  o.ucs_spec.height = 0.032;
   o.brazilian_spec.diameter = 0.016;
   o.seeds = {1};
   o.max_strength_iterations = 1;
-  o.max_elastic_runs = 3;
+  o.max_elastic_runs = 4;
   o.verbose = false;
   o.name = "tiny";
   const CalibrationTarget t{100e6, 12e6, 40e9, 0.2};
   const CalibrationResult r = calibrate(t, o);
-  EXPECT_NEAR(r.E.mean / t.E, 1.0, 0.12);
+  EXPECT_NEAR(r.elastic_E / t.E, 1.0, 0.05);
+  // One strength iteration with the first-guess tn (UCS far below target here):
+  // cracks before the peak soften the tangent E of the full test.
+  EXPECT_NEAR(r.E.mean / t.E, 1.0, 0.25);
   EXPECT_GT(r.nu.mean, 0.0);  // the full-test nu of so small a specimen is rough
   EXPECT_LT(r.nu.mean, 0.5);
   EXPECT_GT(r.ucs.mean, 0.0);
@@ -152,4 +157,34 @@ TEST(Calibrate, SmallRunHitsElasticTarget) {
   std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("| UCS |"), std::string::npos);
   std::remove(path.c_str());
+}
+
+// The seeds' lab runs go side by side on 2 threads; the result must not depend on it.
+TEST(Calibrate, SameResultOnOneAndTwoThreads) {
+  CalibrationOptions o = calibration_defaults();
+  o.ucs_spec.width = 0.012;
+  o.ucs_spec.height = 0.024;
+  o.brazilian_spec.diameter = 0.012;
+  o.seeds = {1, 2};
+  o.max_strength_iterations = 2;
+  o.max_elastic_runs = 2;
+  o.verbose = false;
+  const CalibrationTarget t{100e6, 12e6, 40e9, 0.2};
+  o.threads = 1;
+  const CalibrationResult a = calibrate(t, o);
+  o.threads = 2;
+  const CalibrationResult b = calibrate(t, o);
+  EXPECT_EQ(a.material.kn, b.material.kn);
+  EXPECT_EQ(a.material.ks, b.material.ks);
+  EXPECT_EQ(a.material.tn_mean, b.material.tn_mean);
+  EXPECT_EQ(a.material.ts_mean, b.material.ts_mean);
+  EXPECT_EQ(a.ucs.mean, b.ucs.mean);
+  EXPECT_EQ(a.tensile.mean, b.tensile.mean);
+  EXPECT_EQ(a.E.mean, b.E.mean);
+  EXPECT_EQ(a.nu.mean, b.nu.mean);
+  ASSERT_EQ(a.log.size(), b.log.size());
+  for (size_t k = 0; k < a.log.size(); ++k) {
+    // the run times in parentheses differ; everything before them must not
+    EXPECT_EQ(a.log[k].substr(0, a.log[k].find(" (")), b.log[k].substr(0, b.log[k].find(" (")));
+  }
 }

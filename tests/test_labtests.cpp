@@ -3,7 +3,10 @@
 
 #include <cmath>
 
+#include "core/config.hpp"
 #include "core/labtests.hpp"
+#include "core/scene.hpp"
+#include "core/specimen.hpp"
 
 using namespace rockcut;
 
@@ -113,4 +116,17 @@ TEST(LabTests, UcsAndBrazilianOnRandomSpecimen) {
   EXPECT_GT(br.sigma_t, 0.02 * u.ucs);
   EXPECT_LT(br.sigma_t, u.ucs);
   EXPECT_GT(br.tensile, 0);
+}
+
+// A material is calibrated with LabOptions' defaults and then used by the lab scenes:
+// the two must load at the same rate and build the same packing, or a scene of a
+// calibrated rock does not reproduce its calibration (they once differed by 2x).
+TEST(LabTests, ScenesLoadAsCalibrationDoes) {
+  register_builtin_scenes();
+  const Schema& sc = schema_for("ucs", "test");
+  double speed = -1.0;
+  for (const KeySpec& k : sc)
+    if (k.key == "lab.platen_speed_m_s") speed = std::stod(k.def);
+  EXPECT_DOUBLE_EQ(speed, LabOptions{}.platen_speed);
+  EXPECT_DOUBLE_EQ(SpecimenSpec{}.kn, kGenerationKn);
 }

@@ -1,5 +1,6 @@
 // rockcut calibrate (--rock rockN | --ucs-MPa U --tensile-MPa T --E-GPa E --poisson NU)
-//                   [--name NAME] [--out-dir DIR] [--seeds 1,2,3]
+//                   [--name NAME] [--out-dir DIR] [--seeds 1,2,3] [--friction MU]
+//                   [--ts-tn-max B] [--bond contact|parallel] [--pb-lambda L] [--threads N]
 // Finds the micro parameters that reproduce a target with a bounded number of lab
 // runs; writes DIR/NAME.toml (loadable by scenes as material = "NAME") and
 // DIR/NAME-calibration.md.
@@ -21,6 +22,9 @@ struct CalArgs {
   double ucs = 0, tensile = 0, E = 0, nu = -1;
   std::vector<uint64_t> seeds = {1, 2, 3};
   bool quiet = false;
+  double friction = 0.5, ratio_max = 4.0, pb_lambda = 1.0;
+  std::string bond = "contact";
+  int threads = 0;
 };
 
 int calibrate_cmd(CalArgs a) {
@@ -42,6 +46,11 @@ int calibrate_cmd(CalArgs a) {
   opt.name = a.name;
   opt.seeds = a.seeds;
   opt.verbose = !a.quiet;
+  opt.friction = a.friction;
+  opt.ratio_max = a.ratio_max;
+  opt.bond = a.bond == "parallel" ? BondModel::kParallel : BondModel::kContact;
+  opt.pb_lambda = a.pb_lambda;
+  if (a.threads > 0) opt.threads = a.threads;
   const CalibrationResult r = calibrate(t, opt);
   std::filesystem::create_directories(a.out_dir);
   const CalibrationRecord rec = calibration_record(r, t, opt);
@@ -66,6 +75,16 @@ const RegisterCommand reg("calibrate", [](CLI::App& app) -> std::function<int()>
   app.add_option("--name", a->name, "material name (default: the rock's)");
   app.add_option("--out-dir", a->out_dir, "where to write NAME.toml and NAME-calibration.md");
   app.add_option("--seeds", a->seeds, "verification seeds")->delimiter(',');
+  app.add_option("--friction", a->friction, "particle friction coefficient (default 0.5, Table 1)")
+      ->check(CLI::Range(0.0, 10.0));
+  app.add_option("--ts-tn-max", a->ratio_max, "upper bound on the bond shear/normal strength ratio (default 4)")
+      ->check(CLI::Range(0.5, 100.0));
+  app.add_option("--bond", a->bond, "bond model: contact (default) or parallel")
+      ->check(CLI::IsMember({"contact", "parallel"}));
+  app.add_option("--pb-lambda", a->pb_lambda, "parallel bond radius multiplier (default 1)")
+      ->check(CLI::Range(0.05, 1.0));
+  app.add_option("--threads", a->threads, "lab runs side by side (default: all cores)")
+      ->check(CLI::Range(1, 1024));
   app.add_flag("--quiet", a->quiet, "no progress lines");
   return [a] { return calibrate_cmd(*a); };
 });
