@@ -1,6 +1,8 @@
 // rockcut: analysis of a finished cut. Definitions (and why) in docs/cut-results.md.
 #include "core/cut_analysis.hpp"
 
+#include "core/outlined_chip.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -174,6 +176,18 @@ void find_radial(const ParticleState& p, const std::vector<CrackEvent>& cracks, 
   }
 }
 
+// The outlined chip (outlined_chip.hpp). S and n/S stay MODEL.md's: the paper's S
+// (21-58 mm^2, Table 3) is far smaller than a 33 mm chip, so it is not the chip's area.
+void outline(const ParticleState& p, const BondState& bonds, const std::vector<CrackEvent>& cracks,
+             const std::vector<uint32_t>& initial_bonds, const std::vector<uint8_t>& boundary,
+             const CutAnalysisParams& cp, CutAnalysis& a) {
+  const FragmentResult o = outlined_fragments(p, bonds, cracks, boundary, initial_bonds,
+                                              0.5 * a.link_distance, cp.max_penetration);
+  a.outlined_done = true;
+  a.outlined_fragments = static_cast<int>(o.fragments.size());
+  if (!o.fragments.empty()) a.outlined_chip = o.fragments.front();
+}
+
 }  // namespace
 
 double cutting_work(const ForceHistory& force, double max_penetration, double* travel) {
@@ -202,7 +216,8 @@ double cutting_work(const ForceHistory& force, double max_penetration, double* t
 
 CutAnalysis analyse_cut(const ParticleState& p, const BondState& bonds, const std::vector<CrackEvent>& cracks,
                         const FragmentResult& frags, const std::vector<uint32_t>& initial_bonds, PickPoint tip,
-                        const ForceHistory& force, const CutAnalysisParams& cp) {
+                        const ForceHistory& force, const CutAnalysisParams& cp,
+                        const std::vector<uint8_t>* boundary) {
   check(p, bonds, cracks, frags, initial_bonds, cp);
   CutAnalysis a;
   const double dbar = mean_diameter(p);
@@ -234,6 +249,7 @@ CutAnalysis analyse_cut(const ParticleState& p, const BondState& bonds, const st
   a.se_crack_proxy = s > 0 ? (a.tensile + a.shear) / (s * 1e6) : nan;
   a.se_work = s > 0 && a.travel > 0 ? a.work / (s * cp.thickness) : nan;
   a.se_force = a.mean_force / (cp.cut_depth * cp.thickness);
+  if (boundary) outline(p, bonds, cracks, initial_bonds, *boundary, cp, a);
   return a;
 }
 
@@ -263,6 +279,13 @@ nlohmann::json to_json(const CutAnalysis& a) {
                           {"work_MJ_per_m3", num(a.se_work * 1e-6)},
                           {"force_over_section_MJ_per_m3", num(a.se_force * 1e-6)},
                           {"area_basis", a.bulk_area_for_energy ? "bulk" : "solid"}};
+  if (a.outlined_done) {
+    const Fragment& f = a.outlined_chip;
+    j["outlined_chip"] = {{"length_mm", f.feret * mm}, {"area_mm2", f.area * mm2}, {"discs", f.discs},
+                          {"centroid_mm", {f.cx * mm, f.cy * mm}}, {"fragments", a.outlined_fragments},
+                          {"seal_radius_mm", 0.5 * a.link_distance * mm}};
+    j["outlined_chip_length_mm"] = f.feret * mm;
+  }
   j["definitions_used_mm"] = {{"seed_distance", a.seed_distance * mm}, {"touch_tolerance", a.touch_tolerance * mm},
                               {"link_distance", a.link_distance * mm}, {"radial_min_length", a.radial_min_length * mm}};
   return j;

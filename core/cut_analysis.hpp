@@ -49,6 +49,11 @@ struct CutAnalysis {
   int crack_chains = 0;                       // chains of cracks outside the zone
   int radial_cracks = 0;                      // chains that leave the zone (definition in the docs)
   double cut_area = 0;                        // S: fragments + crushed, solid area [m^2]
+  // The chip outlined by the crack network (core/outlined_chip.hpp), detached or not:
+  // its largest fragment and how many there are.
+  bool outlined_done = false;                 // computed (the boundary was given)
+  Fragment outlined_chip;                     // discs = 0 if the cracks outline none
+  int outlined_fragments = 0;
   double cut_area_bulk = 0;                   // S / (1 - porosity) [m^2]
   double work = 0;                            // integral of F_c over penetration [J]
   double travel = 0;                          // penetration range of the force history [m]
@@ -64,10 +69,13 @@ struct CutAnalysis {
 // pick's tip reference point (pick_tip_point) at the end of the cut. Crack
 // disc indices must refer to the final state's discs. Throws
 // std::runtime_error on mismatched sizes, bad indices or bad parameters.
+// With boundary (as for find_fragments), also the outlined chip, sealed at half the
+// link distance.
 CutAnalysis analyse_cut(const ParticleState& p, const BondState& bonds,
                         const std::vector<CrackEvent>& cracks, const FragmentResult& frags,
                         const std::vector<uint32_t>& initial_bonds, PickPoint tip,
-                        const ForceHistory& force, const CutAnalysisParams& cp = {});
+                        const ForceHistory& force, const CutAnalysisParams& cp = {},
+                        const std::vector<uint8_t>* boundary = nullptr);
 
 // Integral of fc over penetration by the trapezoid rule, over the samples with
 // 0 <= penetration <= max_penetration [J]; also returns the range covered.

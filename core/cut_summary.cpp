@@ -60,7 +60,7 @@ nlohmann::json cut_summary(const Config& cfg, const CutSetup& s, Model& m,
   cp.thickness = m.params.sim.thickness;
   const double travel = s.speed * m.time;
   const CutAnalysis a = analyse_cut(m.p, m.bonds, m.cracks, fr, initial,
-                                    pick_tip_point(s.pick, travel), fh, cp);
+                                    pick_tip_point(s.pick, travel), fh, cp, &boundary);
   nlohmann::json aj = to_json(a);
   for (auto it = aj.begin(); it != aj.end(); ++it)
     if (it.key() != "cracks") j[it.key()] = it.value();
@@ -80,6 +80,10 @@ nlohmann::json cut_summary(const Config& cfg, const CutSetup& s, Model& m,
                {"cut_depth_mm", s.pick.cut_depth * 1e3}, {"speed_m_s", s.speed}};
   j["analytical"] = analytical_estimates(s);
   j["paper"] = {{"main_chip_length_mm_simulation", 33}, {"main_chip_length_mm_experiment", 38}};
+  j["main_chip_definitions"] = {
+      {"main_chip_length_mm", "detached: clusters of intact bonds (MODEL.md)"},
+      {"outlined_chip_length_mm", "outlined by the crack network, gaps under the link distance closed "
+                                  "(docs/cut-results.md); the paper read its chip off the crack map"}};
   j["quasi_static_speed_limit_m_s"] = kQuasiStaticSpeed;
   j["state_hash"] = model_hash(m);  // bit identity of a resumed run (io engineer)
   j["specimen"] = {{"discs", m.p.size()}, {"rmin_mm", s.spec.rmin * 1e3},

@@ -110,6 +110,8 @@ std::vector<TrendCheck> corner_radius_trends(const StudyStats& s) {
           monotone(s, "radial_cracks", paper::kTrendRadialGrowsWithR, +1),
           monotone(s, "fragments.count", paper::kTrendFragmentsGrowWithR, +1),
           monotone(s, "main_chip_length_mm", paper::kTrendChipShrinksWithR, -1),
+          monotone(s, "outlined_chip_length_mm", std::string(paper::kTrendChipShrinksWithR) +
+                                                     " (chip outlined by the cracks)", -1),
           monotone(s, "specific_energy.crack_proxy_per_mm2", paper::kTrendEnergyGrowsWithR, +1)};
 }
 
