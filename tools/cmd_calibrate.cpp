@@ -1,6 +1,7 @@
 // rockcut calibrate (--rock rockN | --ucs-MPa U --tensile-MPa T --E-GPa E --poisson NU)
 //                   [--name NAME] [--out-dir DIR] [--seeds 1,2,3] [--friction MU]
-//                   [--ts-tn-max B] [--bond contact|parallel] [--pb-lambda L] [--threads N]
+//                   [--ts-tn-max B] [--bond contact|parallel] [--pb-lambda L]
+//                   [--rmin-mm R --rmax-mm R] [--threads N]
 // Finds the micro parameters that reproduce a target with a bounded number of lab
 // runs; writes DIR/NAME.toml (loadable by scenes as material = "NAME") and
 // DIR/NAME-calibration.md.
@@ -22,7 +23,7 @@ struct CalArgs {
   double ucs = 0, tensile = 0, E = 0, nu = -1;
   std::vector<uint64_t> seeds = {1, 2, 3};
   bool quiet = false;
-  double friction = 0.5, ratio_max = 4.0, pb_lambda = 1.0;
+  double friction = 0.5, ratio_max = 4.0, pb_lambda = 1.0, rmin_mm = 0, rmax_mm = 0;
   std::string bond = "contact";
   int threads = 0;
 };
@@ -50,6 +51,10 @@ int calibrate_cmd(CalArgs a) {
   opt.ratio_max = a.ratio_max;
   opt.bond = a.bond == "parallel" ? BondModel::kParallel : BondModel::kContact;
   opt.pb_lambda = a.pb_lambda;
+  if (a.rmin_mm > 0) opt.ucs_spec.rmin = opt.brazilian_spec.rmin = a.rmin_mm * 1e-3;
+  if (a.rmax_mm > 0) opt.ucs_spec.rmax = opt.brazilian_spec.rmax = a.rmax_mm * 1e-3;
+  if (opt.ucs_spec.rmin > opt.ucs_spec.rmax)
+    throw ConfigError("calibrate: --rmin-mm " + std::to_string(a.rmin_mm) + " is larger than the largest radius");
   if (a.threads > 0) opt.threads = a.threads;
   const CalibrationResult r = calibrate(t, opt);
   std::filesystem::create_directories(a.out_dir);
@@ -83,6 +88,10 @@ const RegisterCommand reg("calibrate", [](CLI::App& app) -> std::function<int()>
       ->check(CLI::IsMember({"contact", "parallel"}));
   app.add_option("--pb-lambda", a->pb_lambda, "parallel bond radius multiplier (default 1)")
       ->check(CLI::Range(0.05, 1.0));
+  app.add_option("--rmin-mm", a->rmin_mm, "smallest disc radius of the packing (default 0.4)")
+      ->check(CLI::Range(0.01, 100.0));
+  app.add_option("--rmax-mm", a->rmax_mm, "largest disc radius of the packing (default 0.6)")
+      ->check(CLI::Range(0.01, 100.0));
   app.add_option("--threads", a->threads, "lab runs side by side (default: all cores)")
       ->check(CLI::Range(1, 1024));
   app.add_flag("--quiet", a->quiet, "no progress lines");

@@ -79,7 +79,10 @@ std::string cut_markdown(const nlohmann::json& s) {
   auto num = [&](const char* k) { return s.contains(k) && s[k].is_number() ? fmt(s[k].get<double>()) : "n/a"; };
   o << "| quantity | simulated | paper |\n|---|---|---|\n"
     << "| tensile / shear microcracks | " << s["cracks"]["tensile"] << " / " << s["cracks"]["shear"] << " | |\n"
-    << "| main chip length [mm] | " << num("main_chip_length_mm") << " | 33 (simulation), 38 (test) |\n"
+    << "| main chip length, detached (intact-bond clusters) [mm] | " << num("main_chip_length_mm")
+    << " | 33 (simulation), 38 (test) |\n"
+    << "| main chip length, outlined by the cracks [mm] | " << num("outlined_chip_length_mm")
+    << " | 33 (simulation), 38 (test) |\n"
     << "| peak cutting force [kN/m] | " << fmt(s.value("peak_cutting_force_N", 0.0) * 1e-3) << " at "
     << num("peak_penetration_mm") << " mm | rises to a peak, drops when the chip forms |\n"
     << "| crushing zone [mm^2] | " << num("crushing_zone_area_mm2") << " | |\n"

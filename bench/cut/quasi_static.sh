@@ -25,9 +25,10 @@ for name in sorted(os.listdir(out)):
     s = json.load(open(f))
     rows.append((name, s["pick"]["speed_m_s"], s["discs"], s["peak_cutting_force_N"] / 1e3,
                  s["cracks"]["tensile"] + s["cracks"]["shear"], s.get("main_chip_length_mm") or 0.0,
+                 s.get("outlined_chip_length_mm") or 0.0,
                  s["steps"], s["wall_time_s"]))
-hdr = "| run | speed m/s | discs | peak F_c kN/m | cracks | main chip mm | steps | wall s |"
-print(hdr); print("|" + "---|" * 8)
+hdr = "| run | speed m/s | discs | peak F_c kN/m | cracks | main chip mm | outlined chip mm | steps | wall s |"
+print(hdr); print("|" + "---|" * 9)
 for r in rows:
-    print("| %s | %.3g | %d | %.1f | %d | %.1f | %d | %.1f |" % r)
+    print("| %s | %.3g | %d | %.1f | %d | %.1f | %.1f | %d | %.1f |" % r)
 PY
