@@ -218,17 +218,18 @@ double score_of(const CalibrationTarget& t, const Iteration& x) {
   return 1e6 + std::max(primary, st);
 }
 
-// Next log(ts/tn): false position between the closest iterations on either side of
-// the target strength ratio once it is bracketed, else the secant on the last two.
-// The ratio is a noisy, not quite monotonic function of ts/tn (+-10 % per 3-seed
-// mean), so a plain secant wandered off (rock 5: 0.5 -> 0.87 -> 3.1).
+// Next log(ts/tn): false position across the tightest bracket once the target ratio
+// is bracketed (the largest ts/tn still below the target ratio, the smallest above it:
+// the ratio grows with ts/tn), else the secant on the last two. The ratio is a noisy
+// function of ts/tn (+-10 % per 3-seed mean), so a plain secant wandered off (rock 5:
+// 0.5 -> 0.87 -> 3.1), and a bracket of the closest ratios stuck at one end.
 double next_log_beta(const std::vector<double>& lb, const std::vector<double>& lr, double want) {
   int lo = -1, hi = -1;
-  for (int i = 0; i < int(lr.size()); ++i) {
-    if (lr[i] <= want && (lo < 0 || lr[i] > lr[lo])) lo = i;
-    if (lr[i] >= want && (hi < 0 || lr[i] < lr[hi])) hi = i;
-  }
-  if (lo >= 0 && hi >= 0 && std::fabs(lr[hi] - lr[lo]) > 1e-9)
+  for (int i = 0; i < int(lr.size()); ++i)
+    if (lr[i] <= want && (lo < 0 || lb[i] > lb[lo])) lo = i;
+  for (int i = 0; i < int(lr.size()); ++i)
+    if (lr[i] > want && (lo < 0 || lb[i] > lb[lo]) && (hi < 0 || lb[i] < lb[hi])) hi = i;
+  if (lo >= 0 && hi >= 0 && lr[hi] > lr[lo])
     return lb[lo] + (want - lr[lo]) * (lb[hi] - lb[lo]) / (lr[hi] - lr[lo]);
   return secant(lb, lr, want, 0.5);
 }
