@@ -51,7 +51,8 @@ Specimen get_specimen(const SpecimenSpec& spec, uint64_t seed, const std::string
 }
 
 Material make_material(const CalibrationOptions& o, double kn, double ratio, double tn,
-                       double beta, double cov) {
+                       double beta) {
+  const double cov = o.std_over_mean;
   Material m;
   m.name = o.name;
   m.density = o.density;
@@ -123,7 +124,7 @@ void elastic_stage(Ctx& c, double& kn, double& ratio, double& dnu_dratio) {
   lo.stop_stress = 0.5 * c.t.ucs;
   std::vector<double> xs, ys;
   for (int k = 0; k < c.o.max_elastic_runs; ++k) {
-    const Material m = make_material(c.o, kn, ratio, 1.0, 1.0, c.o.std_over_mean);
+    const Material m = make_material(c.o, kn, ratio, 1.0, 1.0);
     const UcsResult u = run_ucs(c.ucs[0], m, lo, c.o.seeds[0]);
     ++c.r.lab_runs;
     char buf[200];
@@ -157,7 +158,7 @@ std::vector<Macro> run_seeds(Ctx& c, const Material& m) {
   const int n = int(c.o.seeds.size());
   std::vector<UcsResult> u(n);
   std::vector<BrazilianResult> b(n);
-  std::vector<std::string> err(n);
+  std::vector<std::string> err(2 * n);  // one slot per task: no two threads write one
 #pragma omp parallel for schedule(dynamic, 1) num_threads(std::max(1, std::min(c.o.threads, 2 * n)))
   for (int k = 0; k < 2 * n; ++k) {
     const int i = k / 2;
@@ -167,12 +168,13 @@ std::vector<Macro> run_seeds(Ctx& c, const Material& m) {
       else
         b[i] = run_brazilian(c.braz[i], m, c.o.lab, c.o.seeds[i]);
     } catch (const std::exception& e) {
-      err[i] = e.what();
+      err[k] = e.what();
     }
   }
   std::vector<Macro> out;
   for (int i = 0; i < n; ++i) {
-    if (!err[i].empty()) throw std::runtime_error("calibrate: " + err[i]);
+    for (int k = 2 * i; k < 2 * i + 2; ++k)
+      if (!err[k].empty()) throw std::runtime_error("calibrate: " + err[k]);
     c.r.lab_runs += 2;
     char buf[300];
     const Strengths sg = strengths_of(m);
@@ -241,7 +243,6 @@ Iteration strength_stage(Ctx& c, double kn, double ratio, double dnu) {
   const CalibrationOptions& o = c.o;
   double tn = t.tensile * 5e-3 * (0.5 * (o.ucs_spec.rmin + o.ucs_spec.rmax) / 0.5e-3);  // sigma_t ~ 0.2 tn / (1 mm)
   double beta = 2.0;
-  const double cov = o.std_over_mean;
   std::vector<double> lb, lr;
   const double want = std::log(t.ucs / t.tensile);
   Iteration best;
@@ -249,7 +250,7 @@ Iteration strength_stage(Ctx& c, double kn, double ratio, double dnu) {
     ++c.r.iterations;
     Iteration x;
     x.index = it + 1;
-    x.m = make_material(o, kn, ratio, tn, beta, cov);
+    x.m = make_material(o, kn, ratio, tn, beta);
     std::vector<double> u, s, e, n;
     for (const Macro& mm : run_seeds(c, x.m))
       u.push_back(mm.ucs), s.push_back(mm.tensile), e.push_back(mm.E), n.push_back(mm.nu);
@@ -290,7 +291,7 @@ CalibrationResult calibrate(const CalibrationTarget& t, const CalibrationOptions
   Ctx c{t, o, r, {}, {}};
   const int ns = int(o.seeds.size());
   c.ucs.resize(ns), c.braz.resize(ns);
-  std::vector<std::string> err(ns);
+  std::vector<std::string> err(2 * ns);
   // Specimens are independent and seeded: generated side by side, the same bits.
 #pragma omp parallel for schedule(dynamic, 1) num_threads(std::max(1, std::min(o.threads, 2 * ns)))
   for (int k = 0; k < 2 * ns; ++k) {
@@ -300,11 +301,12 @@ CalibrationResult calibrate(const CalibrationTarget& t, const CalibrationOptions
       else
         c.braz[k / 2] = get_specimen(o.brazilian_spec, o.seeds[k / 2], o.specimen_dir, "brazilian");
     } catch (const std::exception& e) {
-      err[k / 2] = e.what();
+      err[k] = e.what();
     }
   }
+  for (const std::string& e : err)
+    if (!e.empty()) throw std::runtime_error("calibrate: " + e);
   for (int i = 0; i < ns; ++i) {
-    if (!err[i].empty()) throw std::runtime_error("calibrate: " + err[i]);
     const std::string sd = std::to_string(o.seeds[i]);
     r.specimens.push_back("UCS seed " + sd + ": " + specimen_report(c.ucs[i]));
     r.specimens.push_back("Brazilian seed " + sd + ": " + specimen_report(c.braz[i]));
