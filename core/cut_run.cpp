@@ -35,19 +35,22 @@ struct CutState {
   double x_entry = 0, tip_x = 0;    // the block's entry face, the pick's start
   double wall_s = 0;                // run time before a resume [s]
   int64_t steps = 0;
+  int settle_cracks = 0;            // of the block's settling before the cut
+  double settle_kinetic = 0;        // [J]
   std::vector<std::vector<double>> hist;
 
   nlohmann::json to_json() const {
     return {{"work", work}, {"next_map", next_map}, {"next_movie", next_movie},
             {"next_hist", next_hist}, {"acc_fc", acc_fc}, {"acc_fn", acc_fn}, {"acc_n", acc_n},
             {"x_entry", x_entry}, {"tip_x", tip_x}, {"wall_s", wall_s}, {"steps", steps},
-            {"hist", hist}};
+            {"settle_cracks", settle_cracks}, {"settle_kinetic", settle_kinetic}, {"hist", hist}};
   }
   void from_json(const nlohmann::json& j) {
     work = j.at("work"); next_map = j.at("next_map"); next_movie = j.at("next_movie");
     next_hist = j.at("next_hist"); acc_fc = j.at("acc_fc"); acc_fn = j.at("acc_fn");
     acc_n = j.at("acc_n"); x_entry = j.at("x_entry"); tip_x = j.at("tip_x");
     wall_s = j.at("wall_s"); steps = j.at("steps");
+    settle_cracks = j.at("settle_cracks"); settle_kinetic = j.at("settle_kinetic");
     hist = j.at("hist").get<std::vector<std::vector<double>>>();
   }
 };
@@ -86,6 +89,8 @@ struct CutRunner {
       m = build_cut_model(cfg, s, opt.out_dir);
       st.x_entry = s.x_entry;
       st.tip_x = s.pick.tip_x;
+      st.settle_cracks = s.settle_cracks;
+      st.settle_kinetic = s.settle_kinetic;
     }
     pick = m.walls.group("pick");
     fixed = m.walls.group("fixed");

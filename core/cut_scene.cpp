@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "core/bonds.hpp"
+#include "core/engine.hpp"
 #include "core/fragments.hpp"
 
 namespace rockcut {
@@ -19,6 +20,8 @@ Schema cut_schema() {
       {"block.rmax_mm", KeyType::kFloat, "0", "mm", "largest disc radius; 0 takes the material's", 0, 100},
       {"block.porosity", KeyType::kFloat, "0", "", "target 2D porosity; 0 takes the material's", 0, 0.5},
       {"block.specimen_file", KeyType::kString, "", "", "specimen cache: loaded if it exists, else generated and saved there"},
+      {"block.carve_from_width_mm", KeyType::kFloat, "0", "mm", "pack a wider block and carve this one out of it at the entry face; 0 for off", 0, 4000},
+      {"block.carve_from_height_mm", KeyType::kFloat, "0", "mm", "pack a deeper block and carve this one out of it at the top; 0 for off", 0, 4000},
       {"pick.cone_angle_deg", KeyType::kFloat, "75", "deg", "included angle of the conical tip, theta", 10, 170},
       {"pick.attack_angle_deg", KeyType::kFloat, "40", "deg", "pick axis against the cutting direction, phi", 5, 85},
       {"pick.corner_radius_mm", KeyType::kFloat, "2", "mm", "tip corner radius; 0 for a sharp apex", 0, 10},
@@ -30,6 +33,7 @@ Schema cut_schema() {
       {"pick.start_gap_mm", KeyType::kFloat, "0.05", "mm", "gap between the pick and the block at the start", 0, 100},
       {"cut.stop_penetration_mm", KeyType::kFloat, "2", "mm", "stop at this penetration", 0.01, 1000},
       {"cut.stop_travel_mm", KeyType::kFloat, "0", "mm", "stop after this pick travel instead; 0 for off", 0, 10000},
+      {"cut.settle_steps", KeyType::kInt, "2000", "", "cycles of the bonded block free of walls before the supports are placed; 0 keeps the generation walls' positions", 0, 10000000},
       {"output.maps_at_mm", KeyType::kFloatList, "[0.5, 1.0, 1.5, 2.0]", "mm", "penetrations of the crack-map images (and HDF5 frames)", 0, 1e4},
       {"output.movie_every_mm", KeyType::kFloat, "0.02", "mm", "penetration between movie frames; 0 for no movie", 0, 100},
       {"output.history_every_mm", KeyType::kFloat, "0.01", "mm", "penetration between force-history rows", 1e-4, 100},
@@ -51,11 +55,19 @@ CutSetup cut_setup(const Config& cfg) {
   if (cfg.num("block.rmax_mm") > 0) s.spec.rmax = cfg.num("block.rmax_mm") * 1e-3;
   if (cfg.num("block.porosity") > 0) s.spec.porosity = cfg.num("block.porosity");
   if (s.spec.rmin > s.spec.rmax) cfg.fail("block.rmin_mm", "larger than the largest radius");
+  // A carved block shares its discs and bond strengths near the pick with the block it
+  // is carved from: the block-size check then compares boundaries, not packings.
+  const double Wc = cfg.num("block.carve_from_width_mm") * 1e-3;
+  const double Hc = cfg.num("block.carve_from_height_mm") * 1e-3;
+  if (Wc > 0 && Wc < W) cfg.fail("block.carve_from_width_mm", "less than block.width_mm");
+  if (Hc > 0 && Hc < H) cfg.fail("block.carve_from_height_mm", "less than block.height_mm");
+  s.block_width = W;
+  s.block_height = H;
   s.spec.shape = SpecimenShape::kRectangle;
+  s.spec.width = Wc > 0 ? Wc : W;
+  s.spec.height = Hc > 0 ? Hc : H;
   s.spec.x0 = 0.0;
-  s.spec.y0 = -H;
-  s.spec.width = W;
-  s.spec.height = H;
+  s.spec.y0 = -s.spec.height;
   s.spec.density = s.mat.density;
   PickParams& p = s.pick;
   p.cone_angle = cfg.num("pick.cone_angle_deg") * M_PI / 180.0;
@@ -78,6 +90,7 @@ CutSetup cut_setup(const Config& cfg) {
   s.speed = cfg.num("pick.speed_m_s");
   s.stop_penetration = cfg.num("cut.stop_penetration_mm") * 1e-3;
   s.stop_travel = cfg.num("cut.stop_travel_mm") * 1e-3;
+  s.settle_steps = cfg.integer("cut.settle_steps");
   for (double v : cfg.list("output.maps_at_mm")) s.maps_at.push_back(v * 1e-3);
   s.movie_every = cfg.num("output.movie_every_mm") * 1e-3;
   s.history_every = cfg.num("output.history_every_mm") * 1e-3;
@@ -105,6 +118,78 @@ Wall fixed_segment(double ax, double ay, double bx, double by, const Material& m
   return w;
 }
 
+// Keeps the discs lying wholly inside x <= xmax, y >= ymin, with their bonds (same
+// strengths) and bonded contacts; the pair list is rebuilt before the first step.
+void carve(Model& m, double xmax, double ymin) {
+  const size_t n = m.p.size();
+  std::vector<char> keep(n);
+  std::vector<uint32_t> to(n, UINT32_MAX);
+  uint32_t next = 0;
+  for (size_t k = 0; k < n; ++k) {
+    keep[k] = m.p.x[k] + m.p.r[k] <= xmax && m.p.y[k] - m.p.r[k] >= ymin;
+    if (keep[k]) to[k] = next++;
+  }
+  if (next == n) return;
+  m.p.compact(keep);
+  BondState kept;
+  kept.model = m.bonds.model;
+  std::vector<int32_t> bond_to(m.bonds.size(), -1);
+  for (size_t b = 0; b < m.bonds.size(); ++b) {
+    if (!keep[m.bonds.i[b]] || !keep[m.bonds.j[b]]) continue;
+    bond_to[b] = int32_t(kept.size());
+    kept.i.push_back(to[m.bonds.i[b]]);
+    kept.j.push_back(to[m.bonds.j[b]]);
+    kept.tn.push_back(m.bonds.tn[b]);
+    kept.ts.push_back(m.bonds.ts[b]);
+    kept.intact.push_back(m.bonds.intact[b]);
+    kept.break_step.push_back(m.bonds.break_step[b]);
+    kept.pb_fn.push_back(m.bonds.pb_fn[b]);
+    kept.pb_fs.push_back(m.bonds.pb_fs[b]);
+    kept.pb_m.push_back(m.bonds.pb_m[b]);
+  }
+  // Renumbering keeps the order, so the bonded pairs stay sorted by key.
+  ContactList c;
+  for (size_t k = 0; k < m.contacts.size(); ++k) {
+    const int32_t b = m.contacts.bond[k];
+    if (b < 0 || bond_to[b] < 0) continue;
+    c.resize(c.size() + 1);
+    c.i.back() = kept.i[bond_to[b]];
+    c.j.back() = kept.j[bond_to[b]];
+    c.bond.back() = bond_to[b];
+  }
+  m.bonds = std::move(kept);
+  m.contacts = std::move(c);
+}
+
+// Lets the bonded block relax free of every wall, so that the supports hold none of
+// the stress the generation locked in (it would confine the rock near them and make
+// the cut depend on the block size). Its cracks are counted, not logged as the cut's.
+void settle_block(Model& m, CutSetup& s) {
+  if (s.settle_steps <= 0) return;
+  {
+    Engine e(m);
+    e.run(s.settle_steps);
+  }
+  s.settle_cracks = int(m.cracks.size());
+  // Local damping does not damp a rigid drift; the vibration left is what matters.
+  double mass = 0, px = 0, py = 0;
+  for (size_t k = 0; k < m.p.size(); ++k) {
+    mass += m.p.m[k];
+    px += m.p.m[k] * m.p.vx[k];
+    py += m.p.m[k] * m.p.vy[k];
+  }
+  const double ux = px / mass, uy = py / mass;
+  s.settle_kinetic = 0.0;
+  for (size_t k = 0; k < m.p.size(); ++k) {
+    const double vx = m.p.vx[k] - ux, vy = m.p.vy[k] - uy;
+    s.settle_kinetic += 0.5 * m.p.m[k] * (vx * vx + vy * vy) + 0.5 * m.p.inertia[k] * m.p.w[k] * m.p.w[k];
+    m.p.vx[k] = m.p.vy[k] = m.p.w[k] = 0.0;
+    m.p.x0[k] = m.p.x[k];
+    m.p.y0[k] = m.p.y[k];
+  }
+  m.cracks.clear();
+}
+
 }  // namespace
 
 Model build_cut_model(const Config& cfg, CutSetup& s, const std::string& out_dir) {
@@ -113,18 +198,27 @@ Model build_cut_model(const Config& cfg, CutSetup& s, const std::string& out_dir
   m.params.materials = {s.mat};
   const Specimen sp = scene_specimen(cfg, "block.specimen_file", s.spec, out_dir);
   add_specimen_discs(m, sp, 0);
-  // The entry face is where the discs start.
-  double xmin = 1e300;
-  for (size_t k = 0; k < m.p.size(); ++k) xmin = std::min(xmin, m.p.x[k] - m.p.r[k]);
-  const double shift = xmin - s.x_entry;
+  double W = s.block_width, H = s.block_height;
+  const uint64_t seed = static_cast<uint64_t>(cfg.integer("seed"));
+  install_bonds(m, s.mat, s.spec.gap_tol * 0.5 * (s.spec.rmin + s.spec.rmax), seed ^ 0x9e3779b97f4a7c15ull);
+  if (s.spec.width > W || s.spec.height > H) carve(m, W, -H);
+  settle_block(m, s);
+  // The entry face is where the discs start; settled supports touch the block.
+  double xmin = 1e300, xmax = -1e300, ymin = 1e300;
+  for (size_t k = 0; k < m.p.size(); ++k) {
+    xmin = std::min(xmin, m.p.x[k] - m.p.r[k]);
+    xmax = std::max(xmax, m.p.x[k] + m.p.r[k]);
+    ymin = std::min(ymin, m.p.y[k] - m.p.r[k]);
+  }
+  s.pick.tip_x += xmin - s.x_entry;
   s.x_entry = xmin;
-  s.pick.tip_x += shift;
-  const double W = s.spec.width, H = s.spec.height;
+  if (s.settle_steps > 0) {
+    W = xmax;
+    H = -ymin;
+  }
   const int body = m.walls.group("fixed");
   m.walls.walls.push_back(fixed_segment(-0.5 * W, -H, W, -H, s.mat, body));  // bottom
   m.walls.walls.push_back(fixed_segment(W, -H, W, 0.5 * H, s.mat, body));   // far side
-  const uint64_t seed = static_cast<uint64_t>(cfg.integer("seed"));
-  install_bonds(m, s.mat, s.spec.gap_tol * 0.5 * (s.spec.rmin + s.spec.rmax), seed ^ 0x9e3779b97f4a7c15ull);
   const int pick = m.walls.group("pick");
   for (Wall w : make_pick(s.pick, pick)) {
     w.vx = s.speed;

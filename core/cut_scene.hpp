@@ -15,13 +15,18 @@ namespace rockcut {
 // Everything a cut needs that follows from its scene keys (no state).
 struct CutSetup {
   Material mat;
-  SpecimenSpec spec;
+  SpecimenSpec spec;             // the packing (larger than the block when carved)
+  double block_width = 0;       // the block the pick cuts [m]
+  double block_height = 0;      // [m]
   CalibrationRecord record;     // the material's calibrated macro properties
   std::string material_path;
   PickParams pick;              // at the start of the cut
   double speed = 0;             // pick speed along +x [m/s]
   double stop_penetration = 0;  // [m]
   double stop_travel = 0;       // [m]; > 0 overrides stop_penetration
+  int64_t settle_steps = 0;     // free cycles of the bonded block before the cut
+  int settle_cracks = 0;        // bonds the settling broke (not in the crack log)
+  double settle_kinetic = 0;    // kinetic energy left at the end of the settling [J]
   double x_entry = 0;           // the block's free left face [m]
   std::vector<double> maps_at;  // penetrations of the crack maps [m]
   double movie_every = 0;       // [m]; 0 for no movie
@@ -39,8 +44,8 @@ double cut_penetration(const CutSetup& s, double travel);
 Schema cut_schema();
 int run_cut(const Config& cfg, const RunOptions& opt);
 
-// Above this pick speed the default cut's peak force rises by more than ~15% over
-// the slowest pick measured (0.25 m/s: +13% at 0.5, +53% at 1 m/s; docs/cutting.md).
+// Up to this pick speed the default cut's peak force is quasi-static: halving it to
+// 0.25 m/s changes the peak by 0.6%; at 2 m/s it is 44% higher (docs/cutting.md).
 constexpr double kQuasiStaticSpeed = 0.5;  // [m/s]
 
 }  // namespace rockcut

@@ -43,7 +43,7 @@ TEST(CutScene, SummaryKeysPresentAndConsistent) {
   for (const char* k : {"peak_cutting_force_N", "mean_cutting_force_N", "fragments", "main_chip_length_mm",
                         "crushed_area_mm2", "radial_cracks", "cut_area_mm2", "thickness_m", "analytical",
                         "specific_energy", "provenance", "seed", "scene", "outlined_chip_length_mm",
-                        "outlined_chip"})
+                        "outlined_chip", "settle"})
     EXPECT_TRUE(s.contains(k)) << k;
   EXPECT_EQ(s["outlined_chip_length_mm"].get<double>(), s["outlined_chip"]["length_mm"].get<double>());
   for (const char* k : {"crack_proxy_per_mm2", "work_MJ_per_m3", "force_over_section_MJ_per_m3"})

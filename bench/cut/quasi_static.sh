@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Quasi-static check of the cut (issue 4): peak force, crack count and chip length
-# against pick speed, and against a block enlarged by half, with the run time of each.
+# against pick speed, with the run time of each (block size: bench/cut/block_size.sh).
 # Usage: bench/cut/quasi_static.sh OUTDIR [threads]   (after tools/build.sh)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -13,8 +13,6 @@ run() {  # name, extra --set arguments...
   [ -f "$out/$name/summary.json" ] || ./build/rockcut run scenes/cut.toml --out "$out/$name" "${common[@]}" "$@"
 }
 for v in 2.0 1.0 0.5 0.25; do run "speed-$v" --set pick.speed_m_s=$v; done
-run "block-1.5x" --set block.width_mm=90 --set block.height_mm=52.5 \
-    --set block.specimen_file="$out/specimen-big-seed1.txt"
 /usr/bin/python3 - "$out" <<'PY'
 import json, os, sys
 out = sys.argv[1]
