@@ -54,12 +54,14 @@ StudySpec rock_strength_study(const std::string& scene, const std::vector<std::s
   return s;
 }
 
-std::vector<std::string> rock_materials(const std::string& out_dir, std::string* note) {
+std::vector<std::string> rock_materials(const std::string& out_dir, std::string* note,
+                                        const std::string& suffix) {
   std::vector<std::string> found;
   for (int k = 1; k <= 5; ++k) {
     try {
-      found.push_back(find_material("rock" + std::to_string(k)));
+      found.push_back(find_material("rock" + std::to_string(k) + suffix));
     } catch (const std::exception&) {
+      if (!suffix.empty()) throw;  // asked for by name: no provisional stand-in
       break;
     }
   }
@@ -212,10 +214,11 @@ std::string default_cut_scene() {
 }
 
 StudyRun run_named_study(const std::string& kind, const std::string& out_dir, const std::string& scene,
-                         int seeds, bool quick, const std::vector<std::string>& sets, SweepOptions o) {
+                         int seeds, bool quick, const std::vector<std::string>& sets, SweepOptions o,
+                         const std::string& material_suffix) {
   const auto t0 = std::chrono::steady_clock::now();
   StudyRun run;
-  const std::vector<std::string> mats = rock_materials(out_dir, &run.note);
+  const std::vector<std::string> mats = rock_materials(out_dir, &run.note, material_suffix);
   StudySpec spec;
   if (kind == "corner-radius") spec = corner_radius_study(scene, mats[4], seeds, quick);
   else if (kind == "rock-strength") spec = rock_strength_study(scene, mats, seeds, quick);

@@ -38,7 +38,8 @@ StudySpec rock_strength_study(const std::string& scene, const std::vector<std::s
 // The five rocks' material files: materials/rockN.toml where they exist; otherwise a
 // provisional, uncalibrated set scaled 1 : 1.5 : 2 : 3 : 4 like Table 1 is written to
 // DIR/materials/provN.toml and *note says so.
-std::vector<std::string> rock_materials(const std::string& out_dir, std::string* note);
+std::vector<std::string> rock_materials(const std::string& out_dir, std::string* note,
+                                        const std::string& suffix = "");
 
 // Rows case x seed, named "<label>-s<seed>"; every row shares DIR/specimens/seed-N.txt.
 SweepTable study_table(const StudySpec& s, const std::string& out_dir);
@@ -93,8 +94,10 @@ struct StudyRun {
   std::string note;      // e.g. provisional materials
   double seconds = 0;    // wall time of the whole study
 };
+// material_suffix picks rockN<suffix> (e.g. "-fine"); those must all exist.
 StudyRun run_named_study(const std::string& kind, const std::string& out_dir, const std::string& scene,
-                         int seeds, bool quick, const std::vector<std::string>& sets, SweepOptions o);
+                         int seeds, bool quick, const std::vector<std::string>& sets, SweepOptions o,
+                         const std::string& material_suffix = "");
 
 // scenes/cut.toml of the working folder, else of the source tree.
 std::string default_cut_scene();

@@ -79,27 +79,43 @@ TrendCheck monotone(const StudyStats& s, const std::string& key, const std::stri
   return t;
 }
 
-// Mean over cases of a key, for rocks in [lo, hi].
-MeanSd group(const StudyStats& s, const std::string& key, int lo, int hi) {
-  std::vector<double> v;
-  for (const CaseStats& c : s.cases)
-    if (c.c.rock >= lo && c.c.rock <= hi && stat(c, key).n > 0) v.push_back(stat(c, key).mean);
-  MeanSd r;
-  r.n = static_cast<int>(v.size());
-  for (double x : v) r.mean += x / v.size();
-  return r;
+// Mean over cases of a key, for rocks in [lo, hi], and its standard error from the
+// cases' own standard errors.
+struct GroupMean {
+  double mean = 0, se = 0;
+  int n = 0;
+};
+GroupMean group(const StudyStats& s, const std::string& key, int lo, int hi) {
+  GroupMean g;
+  double var = 0;
+  for (const CaseStats& c : s.cases) {
+    const MeanSd& v = stat(c, key);
+    if (c.c.rock < lo || c.c.rock > hi || v.n == 0) continue;
+    ++g.n;
+    g.mean += v.mean;
+    var += se(v) * se(v);
+  }
+  if (g.n > 0) {
+    g.mean /= g.n;
+    g.se = std::sqrt(var) / g.n;
+  }
+  return g;
 }
 
+// Reproduced when the soft rocks' mean differs from the harder rocks' in the paper's
+// direction by more than the two standard errors together (as the corner-radius ends).
 TrendCheck soft_vs_hard(const StudyStats& s, const std::string& key, const std::string& statement,
                         bool soft_larger) {
   TrendCheck t;
   t.statement = statement;
-  const MeanSd soft = group(s, key, 1, 2), hard = group(s, key, 3, 5);
-  t.reproduced = soft.n > 0 && hard.n > 0 && (soft_larger ? soft.mean > hard.mean : soft.mean < hard.mean);
+  const GroupMean soft = group(s, key, 1, 2), hard = group(s, key, 3, 5);
+  const double diff = soft_larger ? soft.mean - hard.mean : hard.mean - soft.mean;
+  t.reproduced = soft.n > 0 && hard.n > 0 && diff > soft.se + hard.se;
   std::string per;
   for (const CaseStats& c : s.cases) per += (per.empty() ? "" : ", ") + ("rock " + std::to_string(c.c.rock) + ": " + pm(stat(c, key)));
-  t.evidence = key + ": soft (rocks 1-2) mean " + num(soft.mean) + " vs medium-hard/hard (3-5) mean " +
-               num(hard.mean) + " (" + per + ")";
+  t.evidence = key + ": soft (rocks 1-2) mean " + num(soft.mean) + " ± " + num(soft.se, 2) +
+               " vs medium-hard/hard (3-5) mean " + num(hard.mean) + " ± " + num(hard.se, 2) +
+               " (standard errors; needs a difference above their sum) (" + per + ")";
   return t;
 }
 

@@ -37,7 +37,7 @@ std::vector<std::string> study_figures(const StudyRun& run, const std::string& o
 namespace {
 
 struct StudyArgs {
-  std::string kind, out, scene;
+  std::string kind, out, scene, suffix;
   int seeds = 5, jobs = 0;
   bool quick = false;
   std::vector<std::string> sets;
@@ -48,7 +48,7 @@ int study(const StudyArgs& a) {
   o.jobs = a.jobs > 0 ? a.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   o.threads_per_job = 1;
   const StudyRun run = run_named_study(a.kind, a.out, a.scene.empty() ? default_cut_scene() : a.scene,
-                                       a.seeds, a.quick, a.sets, o);
+                                       a.seeds, a.quick, a.sets, o, a.suffix);
   if (!run.note.empty()) std::printf("note: %s\n", run.note.c_str());
   for (const std::string& f : study_figures(run, a.out)) std::printf("wrote %s\n", f.c_str());
   std::printf("%s study: %d runs, %d skipped, %d failed in %.1f s; wrote %s/table.csv, table.json, table.md\n",
@@ -68,6 +68,8 @@ const RegisterCommand reg("study", [](CLI::App& app) -> std::function<int()> {
   app.add_option("--seeds", a->seeds, "seeds per case (default 5)")->check(CLI::Range(1, 1000));
   app.add_option("--jobs,-j", a->jobs, "runs at once (default: cores)")->check(CLI::Range(0, 4096));
   app.add_flag("--quick", a->quick, "small block, 6 mm cut depth, 1 mm penetration (tests, previews)");
+  app.add_option("--material-suffix", a->suffix,
+                 "use rock1SUFFIX ... rock5SUFFIX, e.g. -fine for the half-size-disc rocks");
   app.add_option("--scene", a->scene, "cut scene file (default scenes/cut.toml)");
   app.add_option("--set", a->sets, "key=value for every run (e.g. block.width_mm=40)");
   return [a] { return study(*a); };

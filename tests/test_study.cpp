@@ -1,0 +1,75 @@
+// The studies' rock list: the shipped rocks by name, a named variant set
+// (--material-suffix), and a clear error when a variant is missing.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "core/report_study.hpp"
+
+namespace fs = std::filesystem;
+using namespace rockcut;
+
+TEST(StudyMaterials, SuffixPicksTheVariantOfEveryRock) {
+  const std::string dir = fs::temp_directory_path() / "rockcut_study_materials";
+  std::string note = "unset";
+  const auto plain = rock_materials(dir, &note);
+  ASSERT_EQ(plain.size(), 5u);
+  EXPECT_TRUE(note.empty()) << note;  // the shipped rocks, not provisional ones
+  const auto fine = rock_materials(dir, &note, "-fine");
+  ASSERT_EQ(fine.size(), 5u);
+  for (int k = 0; k < 5; ++k) {
+    EXPECT_EQ(fs::path(plain[k]).filename(), "rock" + std::to_string(k + 1) + ".toml");
+    EXPECT_EQ(fs::path(fine[k]).filename(), "rock" + std::to_string(k + 1) + "-fine.toml");
+  }
+}
+
+TEST(StudyMaterials, MissingVariantIsAnErrorNamingIt) {
+  try {
+    (void)rock_materials(fs::temp_directory_path() / "rockcut_study_materials", nullptr, "-nosuch");
+    ADD_FAILURE() << "a missing variant was accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("rock1-nosuch"), std::string::npos) << e.what();
+  }
+}
+
+namespace {
+
+// Five rock cases (or four radii) whose every metric has the given means, one sd, n seeds.
+StudyStats cases_with(const std::vector<double>& means, double sd, int n, bool radii) {
+  StudyStats s;
+  for (size_t k = 0; k < means.size(); ++k) {
+    CaseStats c;
+    c.c.rock = radii ? 5 : int(k) + 1;
+    c.c.corner_radius_mm = radii ? double(k) : 2.0;
+    for (size_t q = 0; q < study_metrics().size(); ++q) c.m.push_back(MeanSd{means[k], sd, n});
+    s.cases.push_back(c);
+  }
+  return s;
+}
+
+}  // namespace
+
+TEST(StudyTrends, SoftAgainstHardNeedsMoreThanTheStandardErrors) {
+  // Soft rocks (1, 2) with fewer cracks and a larger crushing zone... by a hair:
+  // cracks 172 against 174 with per-case sd 80 over 5 seeds is noise.
+  const auto noisy = rock_strength_trends(cases_with({171, 173, 174, 174, 174}, 80, 5, false));
+  ASSERT_EQ(noisy.size(), 2u);
+  EXPECT_FALSE(noisy[0].reproduced) << noisy[0].evidence;
+  // The same means with a tiny scatter: the damage trend holds (soft less), and the
+  // crushing-zone trend (soft larger) does not, as the means say.
+  const auto clear = rock_strength_trends(cases_with({171, 173, 174, 174, 174}, 0.1, 5, false));
+  EXPECT_TRUE(clear[0].reproduced) << clear[0].evidence;
+  EXPECT_FALSE(clear[1].reproduced) << clear[1].evidence;
+}
+
+TEST(StudyTrends, GrowthWithRadiusNeedsRankOrderAndEnds) {
+  const auto grows = corner_radius_trends(cases_with({10, 12, 14, 16}, 1, 5, true));
+  ASSERT_EQ(grows.size(), 6u);
+  EXPECT_TRUE(grows[0].reproduced) << grows[0].evidence;   // crushing zone grows
+  EXPECT_FALSE(grows[3].reproduced) << grows[3].evidence;  // so the chip does not shrink
+  const auto noisy = corner_radius_trends(cases_with({10, 12, 14, 16}, 20, 5, true));
+  EXPECT_FALSE(noisy[0].reproduced) << noisy[0].evidence;
+  const auto unordered = corner_radius_trends(cases_with({10, 16, 12, 14}, 0.1, 5, true));
+  EXPECT_FALSE(unordered[0].reproduced) << unordered[0].evidence;  // rho = 0.4
+}
