@@ -36,6 +36,7 @@ struct CutState {
   double wall_s = 0;                // run time before a resume [s]
   int64_t steps = 0;
   int settle_cracks = 0;            // of the block's settling before the cut
+  int settle_loose = 0;
   double settle_kinetic = 0;        // [J]
   std::vector<std::vector<double>> hist;
 
@@ -43,14 +44,15 @@ struct CutState {
     return {{"work", work}, {"next_map", next_map}, {"next_movie", next_movie},
             {"next_hist", next_hist}, {"acc_fc", acc_fc}, {"acc_fn", acc_fn}, {"acc_n", acc_n},
             {"x_entry", x_entry}, {"tip_x", tip_x}, {"wall_s", wall_s}, {"steps", steps},
-            {"settle_cracks", settle_cracks}, {"settle_kinetic", settle_kinetic}, {"hist", hist}};
+            {"settle_cracks", settle_cracks}, {"settle_loose", settle_loose}, {"settle_kinetic", settle_kinetic}, {"hist", hist}};
   }
   void from_json(const nlohmann::json& j) {
     work = j.at("work"); next_map = j.at("next_map"); next_movie = j.at("next_movie");
     next_hist = j.at("next_hist"); acc_fc = j.at("acc_fc"); acc_fn = j.at("acc_fn");
     acc_n = j.at("acc_n"); x_entry = j.at("x_entry"); tip_x = j.at("tip_x");
     wall_s = j.at("wall_s"); steps = j.at("steps");
-    settle_cracks = j.at("settle_cracks"); settle_kinetic = j.at("settle_kinetic");
+    settle_cracks = j.at("settle_cracks"); settle_loose = j.at("settle_loose");
+    settle_kinetic = j.at("settle_kinetic");
     hist = j.at("hist").get<std::vector<std::vector<double>>>();
   }
 };
@@ -90,6 +92,7 @@ struct CutRunner {
       st.x_entry = s.x_entry;
       st.tip_x = s.pick.tip_x;
       st.settle_cracks = s.settle_cracks;
+      st.settle_loose = s.settle_loose;
       st.settle_kinetic = s.settle_kinetic;
     }
     pick = m.walls.group("pick");

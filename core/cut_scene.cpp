@@ -118,6 +118,29 @@ Wall fixed_segment(double ax, double ay, double bx, double by, const Material& m
   return w;
 }
 
+// The bonds flagged in keep, their discs renumbered by to[]; bond_to[b] is the new
+// index of bond b, or -1.
+BondState kept_bonds(const BondState& in, const std::vector<char>& keep, const std::vector<uint32_t>& to,
+                     std::vector<int32_t>& bond_to) {
+  BondState out;
+  out.model = in.model;
+  bond_to.assign(in.size(), -1);
+  for (size_t b = 0; b < in.size(); ++b) {
+    if (!keep[b]) continue;
+    bond_to[b] = int32_t(out.size());
+    out.i.push_back(to[in.i[b]]);
+    out.j.push_back(to[in.j[b]]);
+    out.tn.push_back(in.tn[b]);
+    out.ts.push_back(in.ts[b]);
+    out.intact.push_back(in.intact[b]);
+    out.break_step.push_back(in.break_step[b]);
+    out.pb_fn.push_back(in.pb_fn[b]);
+    out.pb_fs.push_back(in.pb_fs[b]);
+    out.pb_m.push_back(in.pb_m[b]);
+  }
+  return out;
+}
+
 // Keeps the discs lying wholly inside x <= xmax, y >= ymin, with their bonds (same
 // strengths) and bonded contacts; the pair list is rebuilt before the first step.
 void carve(Model& m, double xmax, double ymin) {
@@ -131,22 +154,10 @@ void carve(Model& m, double xmax, double ymin) {
   }
   if (next == n) return;
   m.p.compact(keep);
-  BondState kept;
-  kept.model = m.bonds.model;
-  std::vector<int32_t> bond_to(m.bonds.size(), -1);
-  for (size_t b = 0; b < m.bonds.size(); ++b) {
-    if (!keep[m.bonds.i[b]] || !keep[m.bonds.j[b]]) continue;
-    bond_to[b] = int32_t(kept.size());
-    kept.i.push_back(to[m.bonds.i[b]]);
-    kept.j.push_back(to[m.bonds.j[b]]);
-    kept.tn.push_back(m.bonds.tn[b]);
-    kept.ts.push_back(m.bonds.ts[b]);
-    kept.intact.push_back(m.bonds.intact[b]);
-    kept.break_step.push_back(m.bonds.break_step[b]);
-    kept.pb_fn.push_back(m.bonds.pb_fn[b]);
-    kept.pb_fs.push_back(m.bonds.pb_fs[b]);
-    kept.pb_m.push_back(m.bonds.pb_m[b]);
-  }
+  std::vector<char> keep_bond(m.bonds.size());
+  for (size_t b = 0; b < m.bonds.size(); ++b) keep_bond[b] = keep[m.bonds.i[b]] && keep[m.bonds.j[b]];
+  std::vector<int32_t> bond_to;
+  BondState kept = kept_bonds(m.bonds, keep_bond, to, bond_to);
   // Renumbering keeps the order, so the bonded pairs stay sorted by key.
   ContactList c;
   for (size_t k = 0; k < m.contacts.size(); ++k) {
@@ -161,6 +172,19 @@ void carve(Model& m, double xmax, double ymin) {
   m.contacts = std::move(c);
 }
 
+// Bonds the settling broke are flaws the rock had before the cut, not the pick's
+// cracks: dropped, so that the chip and crushed-disc counts start from the settled
+// block. Their contacts stay (same forces: a broken bond acts as no bond).
+void drop_broken_bonds(Model& m) {
+  std::vector<char> keep(m.bonds.intact.begin(), m.bonds.intact.end());
+  std::vector<uint32_t> to(m.p.size());
+  for (size_t k = 0; k < to.size(); ++k) to[k] = uint32_t(k);
+  std::vector<int32_t> bond_to;
+  m.bonds = kept_bonds(m.bonds, keep, to, bond_to);
+  for (int32_t& b : m.contacts.bond)
+    if (b >= 0) b = bond_to[b];
+}
+
 // Lets the bonded block relax free of every wall, so that the supports hold none of
 // the stress the generation locked in (it would confine the rock near them and make
 // the cut depend on the block size). Its cracks are counted, not logged as the cut's.
@@ -171,7 +195,11 @@ void settle_block(Model& m, CutSetup& s) {
     e.run(s.settle_steps);
   }
   s.settle_cracks = int(m.cracks.size());
-  // Local damping does not damp a rigid drift; the vibration left is what matters.
+  drop_broken_bonds(m);
+  s.settle_loose = 0;
+  for (uint32_t b : bonds_per_disc(m.bonds, m.p.size(), true)) s.settle_loose += b == 0;
+  // Local damping does not damp a rigid drift (nor a loose disc's flight); the
+  // block's own motion is what is left without the drift.
   double mass = 0, px = 0, py = 0;
   for (size_t k = 0; k < m.p.size(); ++k) {
     mass += m.p.m[k];

@@ -25,8 +25,9 @@ struct CutSetup {
   double stop_penetration = 0;  // [m]
   double stop_travel = 0;       // [m]; > 0 overrides stop_penetration
   int64_t settle_steps = 0;     // free cycles of the bonded block before the cut
-  int settle_cracks = 0;        // bonds the settling broke (not in the crack log)
-  double settle_kinetic = 0;    // kinetic energy left at the end of the settling [J]
+  int settle_cracks = 0;        // bonds the settling broke (dropped; not in the crack log)
+  int settle_loose = 0;         // discs it left with no bond
+  double settle_kinetic = 0;    // kinetic energy left at its end, rigid drift removed [J]
   double x_entry = 0;           // the block's free left face [m]
   std::vector<double> maps_at;  // penetrations of the crack maps [m]
   double movie_every = 0;       // [m]; 0 for no movie
