@@ -44,7 +44,8 @@ struct CutState {
     return {{"work", work}, {"next_map", next_map}, {"next_movie", next_movie},
             {"next_hist", next_hist}, {"acc_fc", acc_fc}, {"acc_fn", acc_fn}, {"acc_n", acc_n},
             {"x_entry", x_entry}, {"tip_x", tip_x}, {"wall_s", wall_s}, {"steps", steps},
-            {"settle_cracks", settle_cracks}, {"settle_loose", settle_loose}, {"settle_kinetic", settle_kinetic}, {"hist", hist}};
+            {"settle_cracks", settle_cracks}, {"settle_loose", settle_loose},
+            {"settle_kinetic", settle_kinetic}, {"hist", hist}};
   }
   void from_json(const nlohmann::json& j) {
     work = j.at("work"); next_map = j.at("next_map"); next_movie = j.at("next_movie");
