@@ -198,19 +198,12 @@ void settle_block(Model& m, CutSetup& s) {
   drop_broken_bonds(m);
   s.settle_loose = 0;
   for (uint32_t b : bonds_per_disc(m.bonds, m.p.size(), true)) s.settle_loose += b == 0;
-  // Local damping does not damp a rigid drift (nor a loose disc's flight); the
-  // block's own motion is what is left without the drift.
-  double mass = 0, px = 0, py = 0;
-  for (size_t k = 0; k < m.p.size(); ++k) {
-    mass += m.p.m[k];
-    px += m.p.m[k] * m.p.vx[k];
-    py += m.p.m[k] * m.p.vy[k];
-  }
-  const double ux = px / mass, uy = py / mass;
+  // What local damping leaves moving (it does not slow a disc with no contact: the
+  // loose discs carry nearly all of it), reported and then zeroed.
   s.settle_kinetic = 0.0;
   for (size_t k = 0; k < m.p.size(); ++k) {
-    const double vx = m.p.vx[k] - ux, vy = m.p.vy[k] - uy;
-    s.settle_kinetic += 0.5 * m.p.m[k] * (vx * vx + vy * vy) + 0.5 * m.p.inertia[k] * m.p.w[k] * m.p.w[k];
+    s.settle_kinetic += 0.5 * m.p.m[k] * (m.p.vx[k] * m.p.vx[k] + m.p.vy[k] * m.p.vy[k]) +
+                        0.5 * m.p.inertia[k] * m.p.w[k] * m.p.w[k];
     m.p.vx[k] = m.p.vy[k] = m.p.w[k] = 0.0;
     m.p.x0[k] = m.p.x[k];
     m.p.y0[k] = m.p.y[k];

@@ -90,8 +90,8 @@ nlohmann::json cut_summary(const Config& cfg, const CutSetup& s, Model& m,
                  {"loose_discs", st.at("settle_loose")}, {"kinetic_J_at_end", st.at("settle_kinetic")},
                  {"note", "free cycles of the bonded block before the supports were placed, then "
                           "velocities zeroed; the bonds it broke are dropped and not in the crack "
-                          "log; loose discs are those it left with no bond; the kinetic energy "
-                          "excludes the block's rigid drift"}};
+                          "log; loose discs are those it left with no bond and carry most of the "
+                          "kinetic energy left at its end"}};
   j["specimen"] = {{"discs", m.p.size()}, {"rmin_mm", s.spec.rmin * 1e3},
                    {"rmax_mm", s.spec.rmax * 1e3}, {"porosity", s.spec.porosity}};
   return j;

@@ -115,7 +115,19 @@ TEST(SettledBlock, SupportsHoldNoLockedInStress) {
   Model settled = build(small_cut("width_mm = 20\nheight_mm = 12\n", 1500), s1);
   EXPECT_EQ(settled.p.size(), raw.p.size());
   EXPECT_TRUE(settled.cracks.empty());  // the settling's cracks are counted apart
-  EXPECT_GE(s1.settle_cracks, 0);
+  // The bonds the settling broke are dropped; every bond left is intact and still
+  // carried by the contact of its pair.
+  EXPECT_EQ(settled.bonds.size() + size_t(s1.settle_cracks), raw.bonds.size());
+  EXPECT_EQ(settled.bonds.intact_count(), settled.bonds.size());
+  std::vector<int> carried(settled.bonds.size(), 0);
+  for (size_t k = 0; k < settled.contacts.size(); ++k) {
+    const int32_t b = settled.contacts.bond[k];
+    if (b < 0) continue;
+    EXPECT_EQ(settled.contacts.i[k], settled.bonds.i[b]);
+    EXPECT_EQ(settled.contacts.j[k], settled.bonds.j[b]);
+    ++carried[b];
+  }
+  for (int c : carried) EXPECT_EQ(c, 1);
   const double f_raw = support_force(raw), f_settled = support_force(settled);
   // The generation walls hold the packing's residual stress (~2 MPa over the faces).
   EXPECT_GT(f_raw, 1e4);
