@@ -73,12 +73,22 @@ nlohmann::json cut_summary(const Config& cfg, const CutSetup& s, Model& m,
   j["force_unit"] = "N per thickness_m of disc thickness (2D)";
   j["material"] = {{"name", s.mat.name}, {"file", s.material_path},
                    {"ucs_MPa", s.record.ucs_MPa}, {"tensile_MPa", s.record.tensile_MPa},
-                   {"E_GPa", s.record.E_GPa}, {"poisson", s.record.poisson}};
+                   {"E_GPa", s.record.E_GPa}, {"poisson", s.record.poisson},
+                   {"kn_N_per_m", s.mat.kn}};
+  if (s.mat.bond == BondModel::kContact && s.mat.kn > 0 && s.mat.tn_mean > 0) {
+    // The dimensionless groups of a contact-bonded rock: rocks equal in them cut alike
+    // (forces scaled by kn) at quasi-static speed (tests/test_cut_similarity.cpp).
+    j["material"]["tn_over_kn_um"] = s.mat.tn_mean / s.mat.kn * 1e6;
+    j["material"]["ts_over_tn"] = s.mat.ts_mean / s.mat.tn_mean;
+    j["material"]["kn_over_ks"] = s.mat.kn / s.mat.ks;
+  }
   j["pick"] = {{"corner_radius_mm", s.pick.corner_radius * 1e3},
                {"cone_angle_deg", s.pick.cone_angle * 180 / M_PI},
                {"attack_angle_deg", s.pick.attack_angle * 180 / M_PI},
                {"cut_depth_mm", s.pick.cut_depth * 1e3}, {"speed_m_s", s.speed}};
   j["analytical"] = analytical_estimates(s);
+  if (j["analytical"].contains("evans_N_per_m"))
+    j["analytical"]["peak_over_evans_per_m"] = peak / j["analytical"]["evans_N_per_m"].get<double>();
   j["paper"] = {{"main_chip_length_mm_simulation", 33}, {"main_chip_length_mm_experiment", 38}};
   j["main_chip_definitions"] = {
       {"main_chip_length_mm", "detached: clusters of intact bonds (MODEL.md)"},
