@@ -73,3 +73,24 @@ TEST(StudyTrends, GrowthWithRadiusNeedsRankOrderAndEnds) {
   const auto unordered = corner_radius_trends(cases_with({10, 16, 12, 14}, 0.1, 5, true));
   EXPECT_FALSE(unordered[0].reproduced) << unordered[0].evidence;  // rho = 0.4
 }
+
+TEST(StudyTrends, SimilarRocksAreNamed) {
+  // The shipped rocks' groups: 1, 2 and 4 agree within 1 %, 3 is 7 % off in tn/kn, 5 far.
+  const std::vector<double> tn_kn = {0.745, 0.742, 0.796, 0.741, 1.120}, ts_tn = {4, 4, 4, 4, 1.02};
+  StudyStats s = cases_with({1, 1, 1, 1, 1}, 0, 5, false);
+  const auto& metrics = study_metrics();
+  for (size_t k = 0; k < 5; ++k) {
+    s.cases[k].c.label = "rock" + std::to_string(k + 1);
+    for (size_t q = 0; q < metrics.size(); ++q) {
+      if (std::string(metrics[q].key) == "material.tn_over_kn_um") s.cases[k].m[q].mean = tn_kn[k];
+      if (std::string(metrics[q].key) == "material.ts_over_tn") s.cases[k].m[q].mean = ts_tn[k];
+    }
+  }
+  const std::string note = similar_rocks_note(s);
+  EXPECT_NE(note.find("rock1, rock2, rock4."), std::string::npos) << note;
+  EXPECT_EQ(note.find("rock3"), std::string::npos) << note;
+  EXPECT_EQ(note.find("rock5"), std::string::npos) << note;
+  for (size_t q = 0; q < metrics.size(); ++q)
+    if (std::string(metrics[q].key) == "material.ts_over_tn") s.cases[1].m[q].mean = 2.0, s.cases[3].m[q].mean = 3.0;
+  EXPECT_EQ(similar_rocks_note(s), "") << "rocks 1, 2, 4 differ in ts/tn now";
+}
