@@ -29,7 +29,7 @@ namespace {
 struct CutState {
   double work = 0;                  // integral of F_c along the travel [J]
   size_t next_map = 0;
-  double next_movie = 0, next_hist = 0;
+  double next_movie = 0, next_hist = 0, next_frag = 0;
   double acc_fc = 0, acc_fn = 0;    // sums since the last history row
   int64_t acc_n = 0;
   double x_entry = 0, tip_x = 0;    // the block's entry face, the pick's start
@@ -39,13 +39,18 @@ struct CutState {
   int settle_loose = 0;
   double settle_kinetic = 0;        // [J]
   std::vector<std::vector<double>> hist;
+  // Per disc, the penetration [mm] of the first fragment check that found it off the rock
+  // body (-1: still on it); since bonds never heal, a chip's discs all share one value.
+  std::vector<double> left_body_at;
+  std::vector<std::vector<double>> chip_hist;  // one row per fragment check
 
   nlohmann::json to_json() const {
     return {{"work", work}, {"next_map", next_map}, {"next_movie", next_movie},
             {"next_hist", next_hist}, {"acc_fc", acc_fc}, {"acc_fn", acc_fn}, {"acc_n", acc_n},
             {"x_entry", x_entry}, {"tip_x", tip_x}, {"wall_s", wall_s}, {"steps", steps},
             {"settle_cracks", settle_cracks}, {"settle_loose", settle_loose},
-            {"settle_kinetic", settle_kinetic}, {"hist", hist}};
+            {"settle_kinetic", settle_kinetic}, {"hist", hist}, {"next_frag", next_frag},
+            {"left_body_at", left_body_at}, {"chip_hist", chip_hist}};
   }
   void from_json(const nlohmann::json& j) {
     work = j.at("work"); next_map = j.at("next_map"); next_movie = j.at("next_movie");
@@ -55,6 +60,9 @@ struct CutState {
     settle_cracks = j.at("settle_cracks"); settle_loose = j.at("settle_loose");
     settle_kinetic = j.at("settle_kinetic");
     hist = j.at("hist").get<std::vector<std::vector<double>>>();
+    next_frag = j.at("next_frag");
+    left_body_at = j.at("left_body_at").get<std::vector<double>>();
+    chip_hist = j.at("chip_hist").get<std::vector<std::vector<double>>>();
   }
 };
 
@@ -113,10 +121,27 @@ struct CutRunner {
     }
   }
 
-  std::vector<int32_t> fragment_ids() const {
+  // The same boundary and labels as the summary's (core/cut_summary.cpp).
+  FragmentResult fragments_now() const {
     const auto boundary = discs_touching_walls(m.p, m.walls, {fixed}, 0.05 * s.spec.rmin);
-    const FragmentResult fr = find_fragments(m.p, m.bonds, boundary, initial_bonds);
+    return find_fragments(m.p, m.bonds, boundary, initial_bonds);
+  }
+
+  std::vector<int32_t> fragment_ids() const {
+    const FragmentResult fr = fragments_now();
     return std::vector<int32_t>(fr.id.begin(), fr.id.end());
+  }
+
+  // Stamps the discs that have newly left the rock body (chip, crushed or loose) and logs
+  // the fragments, so that the summary can say when each chip came off.
+  void fragment_check(double pen) {
+    const FragmentResult fr = fragments_now();
+    if (st.left_body_at.empty()) st.left_body_at.assign(m.p.size(), -1.0);
+    for (size_t i = 0; i < fr.id.size(); ++i)
+      if (fr.id[i] != kRockBody && st.left_body_at[i] < 0) st.left_body_at[i] = pen * 1e3;
+    const Fragment big = fr.fragments.empty() ? Fragment{} : fr.fragments.front();
+    st.chip_hist.push_back({pen * 1e3, double(m.step), double(fr.fragments.size()), double(big.discs), big.area * 1e6,
+                            big.feret * 1e3, double(fr.crushed_discs)});
   }
 
   std::string caption(double pen) const {
@@ -182,6 +207,10 @@ struct CutRunner {
       while (st.next_movie <= pen) st.next_movie += s.movie_every;
     }
     if (map || movie) frame(pen, map, movie);
+    if (s.fragments_every > 0 && pen >= st.next_frag) {
+      fragment_check(pen);
+      st.next_frag = s.fragments_every * (std::floor(pen / s.fragments_every) + 1);
+    }
   }
 
   int loop() {
@@ -229,6 +258,9 @@ struct CutRunner {
 
   int finish(double wall, bool interrupted) {
     const double total = st.wall_s + wall;
+    // A last check on the final state, so that every chip in the summary has its time.
+    if (s.fragments_every > 0 && (st.chip_hist.empty() || st.chip_hist.back()[0] < penetration() * 1e3))
+      fragment_check(penetration());
     nlohmann::json j = cut_summary(cfg, s, m, st.to_json(), total);
     j["steps"] = st.steps;
     j["particle_steps_per_s"] = total > 0 ? double(m.p.size()) * double(st.steps) / total : 0.0;
@@ -236,6 +268,11 @@ struct CutRunner {
     j["resumed"] = opt.resume;
     const std::vector<std::string> names = cut_history_names();
     write_csv(opt.out_dir, "history.csv", names, st.hist);
+    if (s.fragments_every > 0)
+      write_csv(opt.out_dir, "chip_history.csv",
+                {"penetration_mm", "step", "fragments", "largest_fragment_discs", "largest_fragment_area_mm2",
+                 "largest_fragment_feret_mm", "crushed_discs"},
+                st.chip_hist);
     std::vector<std::vector<double>> cols(names.size());
     for (const auto& row : st.hist)
       for (size_t c = 0; c < names.size(); ++c) cols[c].push_back(row[c]);

@@ -37,6 +37,7 @@ Schema cut_schema() {
       {"output.maps_at_mm", KeyType::kFloatList, "[0.5, 1.0, 1.5, 2.0]", "mm", "penetrations of the crack-map images (and HDF5 frames)", 0, 1e4},
       {"output.movie_every_mm", KeyType::kFloat, "0.02", "mm", "penetration between movie frames; 0 for no movie", 0, 100},
       {"output.history_every_mm", KeyType::kFloat, "0.01", "mm", "penetration between force-history rows", 1e-4, 100},
+      {"output.fragments_every_mm", KeyType::kFloat, "0.05", "mm", "penetration between fragment checks (when each chip came off, chip_history.csv); 0 for none", 0, 100},
       {"output.window_mm", KeyType::kFloat, "45", "mm", "side of the image window around the tip; 0 for the whole block", 0, 1e4},
       {"output.image_width_px", KeyType::kInt, "1600", "px", "crack-map width", 64, 8192},
       {"output.image_height_px", KeyType::kInt, "1000", "px", "crack-map height", 64, 8192},
@@ -94,6 +95,7 @@ CutSetup cut_setup(const Config& cfg) {
   for (double v : cfg.list("output.maps_at_mm")) s.maps_at.push_back(v * 1e-3);
   s.movie_every = cfg.num("output.movie_every_mm") * 1e-3;
   s.history_every = cfg.num("output.history_every_mm") * 1e-3;
+  s.fragments_every = cfg.num("output.fragments_every_mm") * 1e-3;
   s.window_size = cfg.num("output.window_mm") * 1e-3;
   if (s.speed > kQuasiStaticSpeed)
     std::fprintf(stderr,

@@ -32,6 +32,7 @@ struct CutSetup {
   std::vector<double> maps_at;  // penetrations of the crack maps [m]
   double movie_every = 0;       // [m]; 0 for no movie
   double history_every = 0;     // [m]
+  double fragments_every = 0;   // [m]; 0 for no fragment checks during the cut
   double window_size = 0;       // side of the tip window [m]; 0 for the whole block
 };
 CutSetup cut_setup(const Config& cfg);

@@ -64,6 +64,13 @@ nlohmann::json cut_summary(const Config& cfg, const CutSetup& s, Model& m,
   nlohmann::json aj = to_json(a);
   for (auto it = aj.begin(); it != aj.end(); ++it)
     if (it.key() != "cracks") j[it.key()] = it.value();
+  const auto left = st.value("left_body_at", std::vector<double>{});
+  if (left.size() == m.p.size()) {  // fragment checks were on
+    for (size_t k = 0; k < a.fragments.size(); ++k)
+      j["fragments"][k]["detached_at_mm"] = left[a.fragments[k].first_disc];
+    j["main_chip_detached_at_mm"] =
+        a.fragments.empty() ? nlohmann::json() : nlohmann::json(left[a.fragments[0].first_disc]);
+  }
   j["peak_cutting_force_N"] = peak;
   j["peak_penetration_mm"] = peak_pen;
   j["mean_cutting_force_N"] = a.mean_force;

@@ -8,6 +8,10 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <vector>
+
+#include "core/fragments.hpp"
+#include "core/results_h5.hpp"
 
 namespace fs = std::filesystem;
 
@@ -70,4 +74,67 @@ TEST(CutScene, SameSeedSameResultOnOneAndTwoThreads) {
   EXPECT_EQ(sa["state_hash"], sb["state_hash"]);
   EXPECT_EQ(sa["cracks"], sb["cracks"]);
   EXPECT_EQ(sa["peak_cutting_force_N"], sb["peak_cutting_force_N"]);
+}
+
+namespace {
+
+std::vector<std::vector<double>> read_csv_rows(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::vector<double>> rows;
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::vector<double> r;
+    std::stringstream ss(line);
+    std::string c;
+    while (std::getline(ss, c, ',')) r.push_back(std::stod(c));
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+}  // namespace
+
+TEST(CutScene, EachChipIsStampedWithTheCheckThatFoundItOff) {
+  // Results frames at every fragment check: the main chip's discs must sit on the rock
+  // body in the frame before its detached_at_mm and all off it from that frame on.
+  std::string maps = "[";
+  for (int k = 1; k <= 30; ++k) maps += (k > 1 ? "," : "") + std::to_string(0.05 * k);
+  const std::string out = run_small_cut(fs::temp_directory_path() / "rockcut_cut_chips",
+                                        "--set cut.stop_penetration_mm=1.5 --set output.image_width_px=128"
+                                        " --set output.image_height_px=80 --set output.maps_at_mm=" + maps + "]");
+  const nlohmann::json s = nlohmann::json::parse(std::ifstream(out + "/summary.json"));
+  ASSERT_FALSE(s["fragments"].empty()) << "the small cut must cut off a chip by 1.5 mm";
+  const double pen = s["penetration_mm"].get<double>();
+  for (const auto& f : s["fragments"]) {
+    EXPECT_GE(f["detached_at_mm"].get<double>(), 0.0);
+    EXPECT_LE(f["detached_at_mm"].get<double>(), pen);
+  }
+  const double when = s["main_chip_detached_at_mm"].get<double>();
+  EXPECT_EQ(when, s["fragments"][0]["detached_at_mm"].get<double>());
+  const auto rows = read_csv_rows(out + "/chip_history.csv");
+  ASSERT_GE(rows.size(), 30u);
+  EXPECT_EQ(rows.back()[2], double(s["fragments"].size()));  // the last check is the final state
+
+  rockcut::ResultsReader r(out + "/results.h5");
+  ASSERT_GE(r.frames(), 30u);
+  const rockcut::ResultsFrame last = r.frame(r.frames() - 1);
+  std::vector<size_t> chip;
+  for (size_t i = 0; i < last.fragment_id.size(); ++i)
+    if (last.fragment_id[i] == 1) chip.push_back(i);
+  ASSERT_EQ(chip.size(), s["fragments"][0]["discs"].get<size_t>());
+  int first_off = -1;
+  for (size_t k = 0; k < r.frames() && first_off < 0; ++k) {
+    const rockcut::ResultsFrame f = r.frame(k);
+    bool off = true;
+    for (size_t i : chip) off = off && f.fragment_id[i] != rockcut::kRockBody;
+    if (off) first_off = int(k);
+  }
+  ASSERT_GE(first_off, 1) << "the chip is on the body in the first frame";
+  const rockcut::ResultsFrame before = r.frame(first_off - 1), at = r.frame(first_off);
+  for (size_t i : chip) EXPECT_EQ(before.fragment_id[i], rockcut::kRockBody);
+  double at_pen = -1;
+  for (const auto& row : rows)
+    if (row[1] == double(at.step)) at_pen = row[0];
+  EXPECT_NEAR(at_pen, when, 1e-6) << "frame step " << at.step;  // the CSV keeps 10 digits
 }

@@ -147,6 +147,8 @@ TEST_F(Cli, KillAndResumeIsBitIdentical) {
   EXPECT_EQ(a.at("steps"), b.at("steps"));
   EXPECT_EQ(slurp(*ref_ + "/history.csv"), slurp(dir + "/history.csv"));
   EXPECT_EQ(slurp(*ref_ + "/cracks.csv"), slurp(dir + "/cracks.csv"));
+  EXPECT_EQ(slurp(*ref_ + "/chip_history.csv"), slurp(dir + "/chip_history.csv"));
+  EXPECT_EQ(a.at("fragments"), b.at("fragments"));
   // The final checkpoints hold the same Model, bit for bit.
   rockcut::Model ma, mb;
   nlohmann::json ja, jb;
@@ -155,6 +157,8 @@ TEST_F(Cli, KillAndResumeIsBitIdentical) {
   ASSERT_TRUE(rockcut::load_checkpoint(dir, mb, jb, tb));
   EXPECT_EQ(rockcut::model_hash(ma), rockcut::model_hash(mb));
   EXPECT_EQ(ja.at("hist"), jb.at("hist"));
+  EXPECT_EQ(ja.at("left_body_at"), jb.at("left_body_at"));
+  EXPECT_EQ(ja.at("chip_hist"), jb.at("chip_hist"));
 }
 
 // Needs cut_run.cpp to open the results with ResultsWriter::resume on --resume.
