@@ -88,6 +88,7 @@ nlohmann::json cut_summary(const Config& cfg, const CutSetup& s, Model& m,
     j["material"]["tn_over_kn_um"] = s.mat.tn_mean / s.mat.kn * 1e6;
     j["material"]["ts_over_tn"] = s.mat.ts_mean / s.mat.tn_mean;
     j["material"]["kn_over_ks"] = s.mat.kn / s.mat.ks;
+    j["material"]["friction"] = s.mat.mu;
   }
   j["pick"] = {{"corner_radius_mm", s.pick.corner_radius * 1e3},
                {"cone_angle_deg", s.pick.cone_angle * 180 / M_PI},

@@ -150,6 +150,8 @@ const std::vector<StudyMetric>& study_metrics() {
       {"analytical.peak_over_evans_per_m", "peak Fc / Evans"},
       {"material.tn_over_kn_um", "tn/kn [um]"},
       {"material.ts_over_tn", "ts/tn"},
+      {"material.kn_over_ks", "kn/ks"},
+      {"material.friction", "friction"},
       {"specific_energy.work_MJ_per_m3", "work/volume [MJ/m3]"},
       {"specific_energy.force_over_section_MJ_per_m3", "mean Fc/(h t) [MJ/m3]"},
       {"wall_time_s", "run time [s]"},

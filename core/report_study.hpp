@@ -83,8 +83,8 @@ std::vector<TrendCheck> rock_strength_trends(const StudyStats& s);
 
 // DIR/table.csv and DIR/table.json; the Markdown table (beside Table 3 for corner-radius).
 void write_study_tables(const StudyStats& s, const std::vector<TrendCheck>& trends, const std::string& dir);
-// "Similar rocks (...): rock1, rock2, rock4. ..." for the cases whose tn/kn and ts/tn
-// agree within 5 %; empty when none do.
+// "Similar rocks (...): rock1, rock2, rock4. ..." for the cases whose tn/kn, ts/tn, kn/ks
+// and friction agree within 5 %; empty when none do (or the runs do not record them).
 std::string similar_rocks_note(const StudyStats& s);
 std::string study_markdown(const StudyStats& s, const std::vector<TrendCheck>& trends);
 std::string trends_markdown(const std::vector<TrendCheck>& trends);

@@ -145,12 +145,17 @@ std::string trends_markdown(const std::vector<TrendCheck>& trends) {
   return o.str();
 }
 
-// Rocks equal in their dimensionless micro groups are scaled copies: at quasi-static speed
+// Rocks equal in their dimensionless micro groups (on one packing) are scaled copies: at quasi-static speed
 // they cut alike, forces in proportion to kn (tests/test_cut_similarity.cpp). Naming them
 // tells the reader which differences between rocks the strength cannot explain.
 std::string similar_rocks_note(const StudyStats& s) {
   const double tol = 0.05;
-  auto close = [tol](double a, double b) { return a > 0 && b > 0 && std::abs(a - b) <= tol * std::max(a, b); };
+  auto close = [tol](double a, double b) { return a == b || std::abs(a - b) <= tol * std::max(std::abs(a), std::abs(b)); };
+  auto alike = [&](const CaseStats& ca, const CaseStats& cb) {
+    for (const char* k : {"material.tn_over_kn_um", "material.ts_over_tn", "material.kn_over_ks", "material.friction"})
+      if (stat(ca, k).n == 0 || stat(cb, k).n == 0 || !close(stat(ca, k).mean, stat(cb, k).mean)) return false;
+    return true;
+  };
   std::vector<int> group(s.cases.size(), -1);
   std::ostringstream o;
   for (size_t a = 0; a < s.cases.size(); ++a) {
@@ -158,15 +163,12 @@ std::string similar_rocks_note(const StudyStats& s) {
     std::string members = s.cases[a].c.label;
     int n = 1;
     for (size_t b = a + 1; b < s.cases.size(); ++b) {
-      const CaseStats &ca = s.cases[a], &cb = s.cases[b];
-      if (group[b] < 0 && close(stat(ca, "material.tn_over_kn_um").mean, stat(cb, "material.tn_over_kn_um").mean) &&
-          close(stat(ca, "material.ts_over_tn").mean, stat(cb, "material.ts_over_tn").mean))
-        group[b] = int(a), members += ", " + cb.c.label, ++n;
+      if (group[b] < 0 && alike(s.cases[a], s.cases[b])) group[b] = int(a), members += ", " + s.cases[b].c.label, ++n;
     }
     if (n > 1) o << (o.tellp() > 0 ? "; " : "") << members;
   }
   if (o.tellp() == 0) return "";
-  return "Similar rocks (tn/kn and ts/tn within 5 %): " + o.str() +
+  return "Similar rocks (tn/kn, ts/tn, kn/ks and friction within 5 %): " + o.str() +
          ". At quasi-static speed such rocks are scaled copies of one another (same cracks, forces in "
          "proportion to kn), so differences between them are scatter or rate effects, not strength.\n\n";
 }

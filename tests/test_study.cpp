@@ -91,6 +91,9 @@ TEST(StudyTrends, SimilarRocksAreNamed) {
   EXPECT_EQ(note.find("rock3"), std::string::npos) << note;
   EXPECT_EQ(note.find("rock5"), std::string::npos) << note;
   for (size_t q = 0; q < metrics.size(); ++q)
+    if (std::string(metrics[q].key) == "material.friction") s.cases[1].m[q].mean = 0.8;
+  EXPECT_NE(similar_rocks_note(s).find("rock1, rock4."), std::string::npos) << "rock 2's friction differs now";
+  for (size_t q = 0; q < metrics.size(); ++q)
     if (std::string(metrics[q].key) == "material.ts_over_tn") s.cases[1].m[q].mean = 2.0, s.cases[3].m[q].mean = 3.0;
   EXPECT_EQ(similar_rocks_note(s), "") << "rocks 1, 2, 4 differ in ts/tn now";
 }
