@@ -144,6 +144,7 @@ const std::vector<StudyMetric>& study_metrics() {
       {"radial_cracks", "radial cracks"},
       {"fragments.count", "fragments"},
       {"main_chip_length_mm", "main chip [mm]"},
+      {"main_chip_detached_at_mm", "main chip off at [mm]"},
       {"outlined_chip_length_mm", "outlined chip [mm]"},
       {"peak_cutting_force_N", "peak Fc [N/m]"},
       {"mean_cutting_force_N", "mean Fc [N/m]"},
