@@ -304,10 +304,12 @@ struct CutRunner {
     write_cracks_csv();
     write_json(opt.out_dir, "summary.json", j);
     if (!opt.quiet)
-      std::printf("cut: %zu discs, %lld steps, %.1f s; peak F_c %.3g kN/m; %d tensile, %d shear cracks; main chip %.1f mm\n",
+      std::printf("cut: %zu discs, %lld steps, %.1f s; peak F_c %.3g kN/m; %d tensile, %d shear cracks; "
+                  "main chip %.1f mm detached, %.1f mm outlined by the cracks (paper: 33 mm)\n",
                   m.p.size(), static_cast<long long>(st.steps), total,
                   j.value("peak_cutting_force_N", 0.0) * 1e-3, j["cracks"]["tensile"].get<int>(),
-                  j["cracks"]["shear"].get<int>(), j.value("main_chip_length_mm", 0.0));
+                  j["cracks"]["shear"].get<int>(), j.value("main_chip_length_mm", 0.0),
+                  j.value("outlined_chip_length_mm", 0.0));
     if (interrupted) {
       std::fprintf(stderr, "rockcut: stopped by signal %d; checkpoint written, resume with --resume\n", stop_signal());
       return 128 + stop_signal();
