@@ -256,6 +256,28 @@ struct CutRunner {
     save_checkpoint(opt.out_dir, m, keep.to_json(), cfg.to_toml());
   }
 
+  // The force and crack-count plots; returns the sink's list of written images.
+  nlohmann::json plots(const std::vector<std::vector<double>>& cols) const {
+    PlotRequest pr;
+    pr.file = opt.out_dir + "/force.png";
+    pr.title = "Cutting force against penetration (" + s.mat.name + ")";
+    pr.xlabel = "penetration [mm]";
+    pr.ylabel = "force [kN per m of thickness]";
+    pr.x = cols[0];
+    std::vector<double> fc, fnn;
+    for (double v : cols[3]) fc.push_back(v * 1e-3);
+    for (double v : cols[4]) fnn.push_back(v * 1e-3);
+    pr.series = {{"F_c (cutting)", fc}, {"F_n (normal)", fnn}};
+    opt.sink->plot(pr);
+    PlotRequest cr = pr;
+    cr.file = opt.out_dir + "/cracks.png";
+    cr.title = "Microcracks against penetration";
+    cr.ylabel = "cracks";
+    cr.series = {{"tensile", cols[5]}, {"shear", cols[6]}};
+    opt.sink->plot(cr);
+    return opt.sink->finish();
+  }
+
   int finish(double wall, bool interrupted) {
     const double total = st.wall_s + wall;
     // A last check on the final state, so that every chip in the summary has its time.
@@ -276,26 +298,7 @@ struct CutRunner {
     std::vector<std::vector<double>> cols(names.size());
     for (const auto& row : st.hist)
       for (size_t c = 0; c < names.size(); ++c) cols[c].push_back(row[c]);
-    if (opt.sink) {
-      PlotRequest pr;
-      pr.file = opt.out_dir + "/force.png";
-      pr.title = "Cutting force against penetration (" + s.mat.name + ")";
-      pr.xlabel = "penetration [mm]";
-      pr.ylabel = "force [kN per m of thickness]";
-      pr.x = cols[0];
-      std::vector<double> fc, fnn;
-      for (double v : cols[3]) fc.push_back(v * 1e-3);
-      for (double v : cols[4]) fnn.push_back(v * 1e-3);
-      pr.series = {{"F_c (cutting)", fc}, {"F_n (normal)", fnn}};
-      opt.sink->plot(pr);
-      PlotRequest cr = pr;
-      cr.file = opt.out_dir + "/cracks.png";
-      cr.title = "Microcracks against penetration";
-      cr.ylabel = "cracks";
-      cr.series = {{"tensile", cols[5]}, {"shear", cols[6]}};
-      opt.sink->plot(cr);
-      j["images"] = opt.sink->finish();
-    }
+    if (opt.sink) j["images"] = plots(cols);
     if (h5) {
       h5->write_cracks(m.cracks);
       h5->write_history(names, cols);
