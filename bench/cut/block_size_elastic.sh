@@ -2,8 +2,10 @@
 # Block-size check of the chip's loading, free of the seed scatter of fracture (issue 4):
 # the default block and the block enlarged by half, carved from one packing (as in
 # block_size.sh), with bonds too strong to break, pushed by the pick to PEN mm (before the
-# real rock's first peak). Elastic, so not chaotic: the displacement of the discs where the
-# chip forms (between the tip and the free top surface) is compared between the two blocks.
+# real rock's first peak). No fracture, so no fracture scatter: the force and the
+# displacement of the discs where the chip forms (between the tip and the free top surface)
+# are compared between the two blocks. Found (docs/cutting.md): they still differ by ~16 %,
+# because the two settled blocks are not quite the same rock.
 # Usage: bench/cut/block_size_elastic.sh OUTDIR [seeds] [PEN_mm] [jobs]   (after tools/build.sh)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -41,7 +43,7 @@ def load(d):
     return pos[0], pos[-1] - pos[0]          # frame at 0 mm, displacement to the last frame
 def region(x0):                             # where the chip forms: tip to free top surface
     return (x0[:, 0] > 0) & (x0[:, 0] < 0.035) & (x0[:, 1] > -0.015)
-print("| seed | discs in the chip region | F_c at PEN default / large kN/m | displacement difference | scale large/default | shape difference after the scale |")
+print("| seed | discs in the chip region | F_c at %s mm default / large kN/m | displacement difference | scale large/default | shape difference after the scale |" % sys.argv[3])
 print("|---|---|---|---|---|---|")
 rel, fr, sc, shp = [], [], [], []
 for s in range(1, n + 1):
