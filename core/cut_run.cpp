@@ -127,15 +127,9 @@ struct CutRunner {
     return find_fragments(m.p, m.bonds, boundary, initial_bonds);
   }
 
-  std::vector<int32_t> fragment_ids() const {
-    const FragmentResult fr = fragments_now();
-    return std::vector<int32_t>(fr.id.begin(), fr.id.end());
-  }
-
   // Stamps the discs that have newly left the rock body (chip, crushed or loose) and logs
   // the fragments, so that the summary can say when each chip came off.
-  void fragment_check(double pen) {
-    const FragmentResult fr = fragments_now();
+  void fragment_check(double pen, const FragmentResult& fr) {
     if (st.left_body_at.empty()) st.left_body_at.assign(m.p.size(), -1.0);
     for (size_t i = 0; i < fr.id.size(); ++i)
       if (fr.id[i] != kRockBody && st.left_body_at[i] < 0) st.left_body_at[i] = pen * 1e3;
@@ -154,11 +148,11 @@ struct CutRunner {
     return buf;
   }
 
-  void frame(double pen, bool map, bool movie) {
+  void frame(double pen, bool map, bool movie, const FragmentResult& fr) {
     FrameRequest req;
     req.movie = movie;
     req.caption = caption(pen);
-    const std::vector<int32_t> ids = fragment_ids();
+    const std::vector<int32_t> ids(fr.id.begin(), fr.id.end());
     req.fragment = ids;
     if (s.window_size > 0) {
       const PickPoint tip = pick_tip_point(s.pick, travel());
@@ -206,9 +200,12 @@ struct CutRunner {
       movie = true;
       while (st.next_movie <= pen) st.next_movie += s.movie_every;
     }
-    if (map || movie) frame(pen, map, movie);
-    if (s.fragments_every > 0 && pen >= st.next_frag) {
-      fragment_check(pen);
+    const bool check = s.fragments_every > 0 && pen >= st.next_frag;
+    if (!map && !movie && !check) return;
+    const FragmentResult fr = fragments_now();  // one labelling for the frame and the check
+    if (map || movie) frame(pen, map, movie, fr);
+    if (check) {
+      fragment_check(pen, fr);
       st.next_frag = s.fragments_every * (std::floor(pen / s.fragments_every) + 1);
     }
   }
@@ -282,7 +279,7 @@ struct CutRunner {
     const double total = st.wall_s + wall;
     // A last check on the final state, so that every chip in the summary has its time.
     if (s.fragments_every > 0 && (st.chip_hist.empty() || st.chip_hist.back()[0] < penetration() * 1e3))
-      fragment_check(penetration());
+      fragment_check(penetration(), fragments_now());
     nlohmann::json j = cut_summary(cfg, s, m, st.to_json(), total);
     j["steps"] = st.steps;
     j["particle_steps_per_s"] = total > 0 ? double(m.p.size()) * double(st.steps) / total : 0.0;
