@@ -37,6 +37,7 @@ struct CutState {
   int64_t steps = 0;
   int settle_cracks = 0;            // of the block's settling before the cut
   int settle_loose = 0;
+  int settle_thrown = 0;
   double settle_kinetic = 0;        // [J]
   std::vector<std::vector<double>> hist;
   // Per disc, the penetration [mm] of the first fragment check that found it off the rock
@@ -49,6 +50,7 @@ struct CutState {
             {"next_hist", next_hist}, {"acc_fc", acc_fc}, {"acc_fn", acc_fn}, {"acc_n", acc_n},
             {"x_entry", x_entry}, {"tip_x", tip_x}, {"wall_s", wall_s}, {"steps", steps},
             {"settle_cracks", settle_cracks}, {"settle_loose", settle_loose},
+            {"settle_thrown", settle_thrown},
             {"settle_kinetic", settle_kinetic}, {"hist", hist}, {"next_frag", next_frag},
             {"left_body_at", left_body_at}, {"chip_hist", chip_hist}};
   }
@@ -58,6 +60,7 @@ struct CutState {
     acc_n = j.at("acc_n"); x_entry = j.at("x_entry"); tip_x = j.at("tip_x");
     wall_s = j.at("wall_s"); steps = j.at("steps");
     settle_cracks = j.at("settle_cracks"); settle_loose = j.at("settle_loose");
+    settle_thrown = j.value("settle_thrown", 0);
     settle_kinetic = j.at("settle_kinetic");
     hist = j.at("hist").get<std::vector<std::vector<double>>>();
     next_frag = j.at("next_frag");
@@ -102,6 +105,7 @@ struct CutRunner {
       st.tip_x = s.pick.tip_x;
       st.settle_cracks = s.settle_cracks;
       st.settle_loose = s.settle_loose;
+      st.settle_thrown = s.settle_thrown;
       st.settle_kinetic = s.settle_kinetic;
     }
     pick = m.walls.group("pick");

@@ -143,35 +143,72 @@ BondState kept_bonds(const BondState& in, const std::vector<char>& keep, const s
   return out;
 }
 
-// Keeps the discs lying wholly inside x <= xmax, y >= ymin, with their bonds (same
-// strengths) and bonded contacts; the pair list is rebuilt before the first step.
-void carve(Model& m, double xmax, double ymin) {
+// Removes the discs not flagged in keep, with their bonds and contacts; the others keep
+// their bonds, strengths and contact forces, renumbered in order (so the pairs stay
+// sorted by key). The pair list is rebuilt before the next step.
+void remove_discs(Model& m, const std::vector<char>& keep) {
   const size_t n = m.p.size();
-  std::vector<char> keep(n);
   std::vector<uint32_t> to(n, UINT32_MAX);
   uint32_t next = 0;
-  for (size_t k = 0; k < n; ++k) {
-    keep[k] = m.p.x[k] + m.p.r[k] <= xmax && m.p.y[k] - m.p.r[k] >= ymin;
+  for (size_t k = 0; k < n; ++k)
     if (keep[k]) to[k] = next++;
-  }
   if (next == n) return;
   m.p.compact(keep);
   std::vector<char> keep_bond(m.bonds.size());
   for (size_t b = 0; b < m.bonds.size(); ++b) keep_bond[b] = keep[m.bonds.i[b]] && keep[m.bonds.j[b]];
   std::vector<int32_t> bond_to;
   BondState kept = kept_bonds(m.bonds, keep_bond, to, bond_to);
-  // Renumbering keeps the order, so the bonded pairs stay sorted by key.
   ContactList c;
   for (size_t k = 0; k < m.contacts.size(); ++k) {
+    if (!keep[m.contacts.i[k]] || !keep[m.contacts.j[k]]) continue;
     const int32_t b = m.contacts.bond[k];
-    if (b < 0 || bond_to[b] < 0) continue;
     c.resize(c.size() + 1);
-    c.i.back() = kept.i[bond_to[b]];
-    c.j.back() = kept.j[bond_to[b]];
-    c.bond.back() = bond_to[b];
+    c.i.back() = to[m.contacts.i[k]];
+    c.j.back() = to[m.contacts.j[k]];
+    c.fn.back() = m.contacts.fn[k];
+    c.fs.back() = m.contacts.fs[k];
+    c.bond.back() = b < 0 ? -1 : bond_to[b];
   }
   m.bonds = std::move(kept);
   m.contacts = std::move(c);
+  m.need_rebuild = true;
+}
+
+// Keeps the discs lying wholly inside x <= xmax, y >= ymin.
+void carve(Model& m, double xmax, double ymin) {
+  std::vector<char> keep(m.p.size());
+  for (size_t k = 0; k < keep.size(); ++k)
+    keep[k] = m.p.x[k] + m.p.r[k] <= xmax && m.p.y[k] - m.p.r[k] >= ymin;
+  remove_discs(m, keep);
+}
+
+// A disc (or small cluster) the settling frees can leave the block at metres per second
+// (the locked-in stress it held); the supports placed at the block's extents would then
+// stand off the rock by that flight (1.8 mm behind the default block at seed 3, which the
+// pick then pushed as a whole). Removes what lies outside the extents of the largest
+// bonded cluster, the rock; returns how many discs.
+int drop_thrown_discs(Model& m) {
+  const size_t n = m.p.size();
+  const FragmentResult fr = find_fragments(m.p, m.bonds, std::vector<uint8_t>(n, 0),
+                                           bonds_per_disc(m.bonds, n, false));
+  if (fr.fragments.empty()) return 0;
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+  for (size_t k = 0; k < n; ++k) {
+    if (fr.id[k] != 1) continue;
+    x0 = std::min(x0, m.p.x[k] - m.p.r[k]);
+    x1 = std::max(x1, m.p.x[k] + m.p.r[k]);
+    y0 = std::min(y0, m.p.y[k] - m.p.r[k]);
+    y1 = std::max(y1, m.p.y[k] + m.p.r[k]);
+  }
+  std::vector<char> keep(n);
+  int thrown = 0;
+  for (size_t k = 0; k < n; ++k) {
+    const double x = m.p.x[k], y = m.p.y[k], r = m.p.r[k];
+    keep[k] = fr.id[k] == 1 || (x - r >= x0 && x + r <= x1 && y - r >= y0 && y + r <= y1);
+    thrown += !keep[k];
+  }
+  remove_discs(m, keep);
+  return thrown;
 }
 
 // Bonds the settling broke are flaws the rock had before the cut, not the pick's
@@ -211,6 +248,7 @@ void settle_block(Model& m, CutSetup& s) {
     m.p.y0[k] = m.p.y[k];
   }
   m.cracks.clear();
+  s.settle_thrown = drop_thrown_discs(m);
 }
 
 }  // namespace

@@ -27,6 +27,7 @@ struct CutSetup {
   int64_t settle_steps = 0;     // free cycles of the bonded block before the cut
   int settle_cracks = 0;        // bonds the settling broke (dropped; not in the crack log)
   int settle_loose = 0;         // discs it left with no bond
+  int settle_thrown = 0;        // discs it threw off the block (removed before the cut)
   double settle_kinetic = 0;    // kinetic energy left at its end [J]
   double x_entry = 0;           // the block's free left face [m]
   std::vector<double> maps_at;  // penetrations of the crack maps [m]

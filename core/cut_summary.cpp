@@ -105,11 +105,13 @@ nlohmann::json cut_summary(const Config& cfg, const CutSetup& s, Model& m,
   j["quasi_static_speed_limit_m_s"] = kQuasiStaticSpeed;
   j["state_hash"] = model_hash(m);  // bit identity of a resumed run (io engineer)
   j["settle"] = {{"steps", s.settle_steps}, {"cracks", st.at("settle_cracks")},
-                 {"loose_discs", st.at("settle_loose")}, {"kinetic_J_at_end", st.at("settle_kinetic")},
+                 {"loose_discs", st.at("settle_loose")}, {"thrown_discs", st.at("settle_thrown")},
+                 {"kinetic_J_at_end", st.at("settle_kinetic")},
                  {"note", "free cycles of the bonded block before the supports were placed, then "
                           "velocities zeroed; the bonds it broke are dropped and not in the crack "
                           "log; loose discs are those it left with no bond and carry most of the "
-                          "kinetic energy left at its end"}};
+                          "kinetic energy left at its end; thrown discs are those it threw outside "
+                          "the bonded block's extents, removed before the supports were placed"}};
   j["specimen"] = {{"discs", m.p.size()}, {"rmin_mm", s.spec.rmin * 1e3},
                    {"rmax_mm", s.spec.rmax * 1e3}, {"porosity", s.spec.porosity}};
   return j;

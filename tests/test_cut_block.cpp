@@ -13,6 +13,7 @@
 
 #include "core/cut_scene.hpp"
 #include "core/engine.hpp"
+#include "core/fragments.hpp"
 
 namespace fs = std::filesystem;
 using namespace rockcut;
@@ -75,7 +76,7 @@ TEST(Carve, KeepsTheDiscsAndBondStrengthsOfThePacking) {
   std::vector<int> carried(cut.bonds.size(), 0);
   for (size_t k = 0; k < cut.contacts.size(); ++k) {
     const int32_t b = cut.contacts.bond[k];
-    ASSERT_GE(b, 0);
+    if (b < 0) continue;  // a candidate pair of the packing, no force yet
     EXPECT_EQ(cut.contacts.i[k], cut.bonds.i[b]);
     EXPECT_EQ(cut.contacts.j[k], cut.bonds.j[b]);
     ++carried[b];
@@ -148,4 +149,48 @@ TEST(SettledBlock, SupportsHoldNoLockedInStress) {
     bottom = bottom || (w.ay == ymin && w.by == ymin);
   }
   EXPECT_TRUE(far && bottom);
+}
+
+// At seed 3 the default block's settling frees a disc with ~0.6 J and throws it ~1.7 mm
+// off the back face; the far support, placed at the extents, stood off the rock by that
+// much and the pick pushed the whole block for 1.6 mm with no crack. Thrown discs are
+// removed, so every support touches the bonded rock.
+TEST(SettledBlock, DiscsThrownOffTheBlockAreRemoved) {
+  register_builtin_scenes();
+  const std::string scene = std::string(ROCKCUT_TEST_DATA) + "/../../scenes/cut.toml";
+  CutSetup s;
+  Model m = build(load_config(scene, {"seed=3"}), s);
+  EXPECT_GE(s.settle_thrown, 1);
+  EXPECT_GE(s.settle_loose, s.settle_thrown);
+  // Extents of the discs that kept a bond, against every disc's and the supports'.
+  const std::vector<uint32_t> nb = bonds_per_disc(m.bonds, m.p.size(), true);
+  double bx0 = 1, bx1 = -1, by0 = 1, ax0 = 1, ax1 = -1, ay0 = 1, ay1 = -1;
+  for (size_t k = 0; k < m.p.size(); ++k) {
+    const double x = m.p.x[k], y = m.p.y[k], r = m.p.r[k];
+    ax0 = std::min(ax0, x - r); ax1 = std::max(ax1, x + r);
+    ay0 = std::min(ay0, y - r); ay1 = std::max(ay1, y + r);
+    if (nb[k] == 0) continue;
+    bx0 = std::min(bx0, x - r); bx1 = std::max(bx1, x + r); by0 = std::min(by0, y - r);
+  }
+  EXPECT_LT(ax1 - bx1, 1e-9);
+  EXPECT_LT(bx0 - ax0, 1e-9);
+  EXPECT_LT(by0 - ay0, 1e-9);
+  EXPECT_LT(ay1, 0.1e-3);  // nothing lies above the free top surface
+  const int fixed = m.walls.group("fixed");
+  for (const Wall& w : m.walls.walls) {
+    if (w.group != fixed) continue;
+    if (w.ax == w.bx) {
+      EXPECT_NEAR(w.ax, bx1, 1e-9);
+    } else {
+      EXPECT_NEAR(w.ay, by0, 1e-9);
+    }
+  }
+  // Every bond and contact still names live discs; bonded contacts carry their bonds.
+  for (size_t b = 0; b < m.bonds.size(); ++b) ASSERT_LT(std::max(m.bonds.i[b], m.bonds.j[b]), m.p.size());
+  for (size_t k = 0; k < m.contacts.size(); ++k) {
+    ASSERT_LT(std::max(m.contacts.i[k], m.contacts.j[k]), m.p.size());
+    const int32_t b = m.contacts.bond[k];
+    if (b < 0) continue;
+    EXPECT_EQ(std::make_pair(m.bonds.i[b], m.bonds.j[b]), std::make_pair(m.contacts.i[k], m.contacts.j[k]));
+  }
 }
