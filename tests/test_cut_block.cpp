@@ -76,7 +76,11 @@ TEST(Carve, KeepsTheDiscsAndBondStrengthsOfThePacking) {
   std::vector<int> carried(cut.bonds.size(), 0);
   for (size_t k = 0; k < cut.contacts.size(); ++k) {
     const int32_t b = cut.contacts.bond[k];
-    if (b < 0) continue;  // a candidate pair of the packing, no force yet
+    if (b < 0) {  // a candidate pair of the packing: kept, but with no force history
+      EXPECT_EQ(cut.contacts.fn[k], 0.0);
+      EXPECT_EQ(cut.contacts.fs[k], 0.0);
+      continue;
+    }
     EXPECT_EQ(cut.contacts.i[k], cut.bonds.i[b]);
     EXPECT_EQ(cut.contacts.j[k], cut.bonds.j[b]);
     ++carried[b];

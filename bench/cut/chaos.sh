@@ -29,7 +29,8 @@ import json, statistics as st, sys
 out, n, m = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
 keys = [("peak F_c kN/m", lambda s: s["peak_cutting_force_N"] / 1e3),
         ("cracks", lambda s: s["cracks"]["tensile"] + s["cracks"]["shear"]),
-        ("crushing zone mm2", lambda s: s["crushed_area_mm2"]),
+        ("crushing zone mm2", lambda s: s["crushing_zone_area_mm2"]),
+        ("crushed area mm2", lambda s: s["crushed_area_mm2"]),
         ("radial cracks", lambda s: s["radial_cracks"]),
         ("outlined chip mm", lambda s: s.get("outlined_chip_length_mm") or 0.0),
         ("detached chip mm", lambda s: s.get("main_chip_length_mm") or 0.0)]
