@@ -55,13 +55,6 @@ void for_near_pairs(const std::vector<double>& x, const std::vector<double>& y, 
       }
 }
 
-double mean_diameter(const ParticleState& p) {
-  if (p.size() == 0) return 0.0;
-  double s = 0;
-  for (double r : p.r) s += 2.0 * r;
-  return s / static_cast<double>(p.size());
-}
-
 void check(const ParticleState& p, const BondState& bonds, const std::vector<CrackEvent>& cracks,
            const FragmentResult& frags, const std::vector<uint32_t>& initial_bonds,
            const CutAnalysisParams& cp) {
@@ -189,6 +182,13 @@ void outline(const ParticleState& p, const BondState& bonds, const std::vector<C
 }
 
 }  // namespace
+
+double mean_diameter(const ParticleState& p) {
+  if (p.size() == 0) return 0.0;
+  double s = 0;
+  for (double r : p.r) s += 2.0 * r;
+  return s / static_cast<double>(p.size());
+}
 
 double cutting_work(const ForceHistory& force, double max_penetration, double* travel) {
   if (force.penetration.size() != force.fc.size())

@@ -77,6 +77,9 @@ CutAnalysis analyse_cut(const ParticleState& p, const BondState& bonds,
                         const ForceHistory& force, const CutAnalysisParams& cp = {},
                         const std::vector<uint8_t>* boundary = nullptr);
 
+// Mean disc diameter [m] (0 for no discs): the unit of the analysis' default lengths.
+double mean_diameter(const ParticleState& p);
+
 // Integral of fc over penetration by the trapezoid rule, over the samples with
 // 0 <= penetration <= max_penetration [J]; also returns the range covered.
 double cutting_work(const ForceHistory& force, double max_penetration, double* travel = nullptr);

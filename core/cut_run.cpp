@@ -6,10 +6,12 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <memory>
 
 #include "core/checkpoint.hpp"
 #include "core/cut_scene.hpp"
+#include "core/cut_stages.hpp"
 #include "core/engine.hpp"
 #include "core/fragments.hpp"
 #include "core/progress.hpp"
@@ -24,6 +26,8 @@ nlohmann::json cut_summary(const Config& cfg, const CutSetup& s, Model& m,
 std::vector<std::string> cut_history_names();
 
 namespace {
+
+constexpr size_t kChipColumns = 7;  // penetration ... crushed discs in chip_history.csv
 
 // The driver's own state, checkpointed beside the Model as JSON.
 struct CutState {
@@ -43,7 +47,10 @@ struct CutState {
   // Per disc, the penetration [mm] of the first fragment check that found it off the rock
   // body (-1: still on it); since bonds never heal, a chip's discs all share one value.
   std::vector<double> left_body_at;
-  std::vector<std::vector<double>> chip_hist;  // one row per fragment check
+  // One row per fragment check: the fragments (kChipColumns), then the stage sample
+  // (stage_row without its penetration).
+  std::vector<std::vector<double>> chip_hist;
+  std::vector<uint8_t> zone_so_far;  // per disc: in the crushing zone at some check
 
   nlohmann::json to_json() const {
     return {{"work", work}, {"next_map", next_map}, {"next_movie", next_movie},
@@ -52,7 +59,8 @@ struct CutState {
             {"settle_cracks", settle_cracks}, {"settle_loose", settle_loose},
             {"settle_thrown", settle_thrown},
             {"settle_kinetic", settle_kinetic}, {"hist", hist}, {"next_frag", next_frag},
-            {"left_body_at", left_body_at}, {"chip_hist", chip_hist}};
+            {"left_body_at", left_body_at}, {"chip_hist", chip_hist},
+            {"zone_so_far", zone_so_far}};
   }
   void from_json(const nlohmann::json& j) {
     work = j.at("work"); next_map = j.at("next_map"); next_movie = j.at("next_movie");
@@ -66,6 +74,10 @@ struct CutState {
     next_frag = j.at("next_frag");
     left_body_at = j.at("left_body_at").get<std::vector<double>>();
     chip_hist = j.at("chip_hist").get<std::vector<std::vector<double>>>();
+    zone_so_far = j.value("zone_so_far", std::vector<uint8_t>{});
+    // A checkpoint from before the stage samples: those checks have none (NaN).
+    const size_t width = kChipColumns + stage_row_names().size() - 1;
+    for (auto& row : chip_hist) row.resize(width, std::numeric_limits<double>::quiet_NaN());
   }
 };
 
@@ -126,10 +138,10 @@ struct CutRunner {
   }
 
   // The same boundary and labels as the summary's (core/cut_summary.cpp).
-  FragmentResult fragments_now() const {
-    const auto boundary = discs_touching_walls(m.p, m.walls, {fixed}, 0.05 * s.spec.rmin);
-    return find_fragments(m.p, m.bonds, boundary, initial_bonds);
+  std::vector<uint8_t> boundary_now() const {
+    return discs_touching_walls(m.p, m.walls, {fixed}, 0.05 * s.spec.rmin);
   }
+  FragmentResult fragments_now() const { return find_fragments(m.p, m.bonds, boundary_now(), initial_bonds); }
 
   // Stamps the discs that have newly left the rock body (chip, crushed or loose) and logs
   // the fragments, so that the summary can say when each chip came off.
@@ -138,8 +150,13 @@ struct CutRunner {
     for (size_t i = 0; i < fr.id.size(); ++i)
       if (fr.id[i] != kRockBody && st.left_body_at[i] < 0) st.left_body_at[i] = pen * 1e3;
     const Fragment big = fr.fragments.empty() ? Fragment{} : fr.fragments.front();
-    st.chip_hist.push_back({pen * 1e3, double(m.step), double(fr.fragments.size()), double(big.discs), big.area * 1e6,
-                            big.feret * 1e3, double(fr.crushed_discs)});
+    std::vector<double> row = {pen * 1e3, double(m.step), double(fr.fragments.size()), double(big.discs),
+                               big.area * 1e6, big.feret * 1e3, double(fr.crushed_discs)};
+    const StageSample ss = sample_stages(m.p, m.bonds, m.cracks, fr, initial_bonds, boundary_now(),
+                                         pick_tip_point(s.pick, travel()), pen, st.zone_so_far);
+    const std::vector<double> sr = stage_row(ss);
+    row.insert(row.end(), sr.begin() + 1, sr.end());
+    st.chip_hist.push_back(row);
   }
 
   std::string caption(double pen) const {
@@ -291,11 +308,13 @@ struct CutRunner {
     j["resumed"] = opt.resume;
     const std::vector<std::string> names = cut_history_names();
     write_csv(opt.out_dir, "history.csv", names, st.hist);
-    if (s.fragments_every > 0)
-      write_csv(opt.out_dir, "chip_history.csv",
-                {"penetration_mm", "step", "fragments", "largest_fragment_discs", "largest_fragment_area_mm2",
-                 "largest_fragment_feret_mm", "crushed_discs"},
-                st.chip_hist);
+    if (s.fragments_every > 0) {
+      std::vector<std::string> cn = {"penetration_mm", "step", "fragments", "largest_fragment_discs",
+                                     "largest_fragment_area_mm2", "largest_fragment_feret_mm", "crushed_discs"};
+      const std::vector<std::string> sn = stage_row_names();
+      cn.insert(cn.end(), sn.begin() + 1, sn.end());
+      write_csv(opt.out_dir, "chip_history.csv", cn, st.chip_hist);
+    }
     std::vector<std::vector<double>> cols(names.size());
     for (const auto& row : st.hist)
       for (size_t c = 0; c < names.size(); ++c) cols[c].push_back(row[c]);
@@ -314,6 +333,7 @@ struct CutRunner {
                   j.value("peak_cutting_force_N", 0.0) * 1e-3, j["cracks"]["tensile"].get<int>(),
                   j["cracks"]["shear"].get<int>(), j.value("main_chip_length_mm", 0.0),
                   j.value("outlined_chip_length_mm", 0.0));
+    if (!opt.quiet && j.contains("stages")) std::printf("%s\n", stages_line(j["stages"], penetration()).c_str());
     if (interrupted) {
       std::fprintf(stderr, "rockcut: stopped by signal %d; checkpoint written, resume with --resume\n", stop_signal());
       return 128 + stop_signal();

@@ -7,6 +7,7 @@
 #include "core/checkpoint.hpp"
 #include "core/cut_analysis.hpp"
 #include "core/cut_scene.hpp"
+#include "core/cut_stages.hpp"
 #include "core/fragments.hpp"
 
 namespace rockcut {
@@ -35,6 +36,20 @@ nlohmann::json analytical_estimates(const CutSetup& s) {
           {"nishimatsu_N_per_m", f.nishimatsu_per_m}, {"width_assumed_m", c.width},
           {"note", "3D estimates for a conical pick [N]; the *_per_m values divide by the width "
                    "assumed (the shank diameter), to compare with the 2D force per metre of thickness"}};
+}
+
+// The stage samples of the fragment checks: each chip_hist row ends with stage_row
+// less its penetration, which is the row's first entry.
+std::vector<std::vector<double>> stage_rows(const nlohmann::json& st) {
+  std::vector<std::vector<double>> out;
+  const size_t n = stage_row_names().size() - 1;
+  for (const auto& row : st.value("chip_hist", std::vector<std::vector<double>>{})) {
+    if (row.size() < n + 1 || !std::isfinite(row.back())) continue;  // no sample (old checkpoint)
+    std::vector<double> r = {row[0]};
+    r.insert(r.end(), row.end() - static_cast<std::ptrdiff_t>(n), row.end());
+    out.push_back(r);
+  }
+  return out;
 }
 
 }  // namespace
@@ -71,6 +86,9 @@ nlohmann::json cut_summary(const Config& cfg, const CutSetup& s, Model& m,
     j["main_chip_detached_at_mm"] =
         a.fragments.empty() ? nlohmann::json() : nlohmann::json(left[a.fragments[0].first_disc]);
   }
+  if (s.fragments_every > 0)
+    j["stages"] = stages_summary(stage_rows(st), m.cracks, fh, pick_tip_point(s.pick, travel),
+                                 cut_penetration(s, travel));
   j["peak_cutting_force_N"] = peak;
   j["peak_penetration_mm"] = peak_pen;
   j["mean_cutting_force_N"] = a.mean_force;

@@ -47,7 +47,7 @@ TEST(CutScene, SummaryKeysPresentAndConsistent) {
   for (const char* k : {"peak_cutting_force_N", "mean_cutting_force_N", "fragments", "main_chip_length_mm",
                         "crushed_area_mm2", "radial_cracks", "cut_area_mm2", "thickness_m", "analytical",
                         "specific_energy", "provenance", "seed", "scene", "outlined_chip_length_mm",
-                        "outlined_chip", "settle"})
+                        "outlined_chip", "settle", "stages"})
     EXPECT_TRUE(s.contains(k)) << k;
   EXPECT_EQ(s["outlined_chip_length_mm"].get<double>(), s["outlined_chip"]["length_mm"].get<double>());
   for (const char* k : {"crack_proxy_per_mm2", "work_MJ_per_m3", "force_over_section_MJ_per_m3"})
@@ -115,6 +115,24 @@ TEST(CutScene, EachChipIsStampedWithTheCheckThatFoundItOff) {
   const auto rows = read_csv_rows(out + "/chip_history.csv");
   ASSERT_GE(rows.size(), 30u);
   EXPECT_EQ(rows.back()[2], double(s["fragments"].size()));  // the last check is the final state
+  // The stage samples are the last columns: the summary's stage times are the first rows
+  // at which each held.
+  ASSERT_EQ(rows.back().size(), 12u);
+  const nlohmann::json& st = s["stages"];
+  EXPECT_NEAR(rows.back()[10], st["surface_chip_length_mm_at_end"].get<double>(), 1e-6);  // CSV digits
+  double p2 = -1, p3 = -1;
+  for (const auto& r : rows) {
+    if (p2 < 0 && r[7] > 0 && r[9] >= 1) p2 = r[0];
+    if (p3 < 0 && r[10] > 0) p3 = r[0];
+  }
+  EXPECT_EQ(st["zone_with_radial_crack_mm"].is_null(), p2 < 0);
+  EXPECT_EQ(st["main_crack_to_surface_mm"].is_null(), p3 < 0);
+  if (p2 >= 0) {
+    EXPECT_NEAR(st["zone_with_radial_crack_mm"].get<double>(), p2, 1e-6);
+  }
+  if (p3 >= 0) {
+    EXPECT_NEAR(st["main_crack_to_surface_mm"].get<double>(), p3, 1e-6);
+  }
 
   rockcut::ResultsReader r(out + "/results.h5");
   ASSERT_GE(r.frames(), 30u);
