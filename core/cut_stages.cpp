@@ -96,28 +96,38 @@ std::vector<std::string> stage_row_names() {
           "surface_chip_length_mm", "surface_chip_area_mm2"};
 }
 
-nlohmann::json stages_summary(const std::vector<std::vector<double>>& rows,
-                              const std::vector<CrackEvent>& cracks, const ForceHistory& force,
-                              PickPoint tip_end, double pen_end, const StageParams& sp) {
-  using nlohmann::json;
-  const double near = sp.near_tip > 0 ? sp.near_tip : 0.5 * std::fabs(tip_end.y);
-  json j;
-  // Stage 1: where the first cracks of the cut are, against the tip at their time.
+namespace {
+
+// Stage 1: where the first cracks of the cut lie, against the tip at their time; true if
+// most lie ahead of it. Writes the first_* keys.
+bool first_cracks_ahead(const std::vector<CrackEvent>& cracks, PickPoint tip_end, double pen_end,
+                        double near, int first, nlohmann::json& j) {
   int seen = 0, ahead = 0;
   std::vector<double> dist;
   for (const CrackEvent& c : cracks) {
-    if (seen == sp.first_cracks) break;
+    if (seen == first) break;
     const double tx = tip_end.x - (pen_end - c.penetration);
     ++seen;
     dist.push_back(std::hypot(c.x - tx, c.y - tip_end.y));
     ahead += c.x > tx && dist.back() <= near;
   }
   std::sort(dist.begin(), dist.end());
-  j["first_crack_mm"] = cracks.empty() ? json() : json(cracks.front().penetration * 1e3);
+  j["first_crack_mm"] = cracks.empty() ? nlohmann::json() : nlohmann::json(cracks.front().penetration * 1e3);
   j["first_cracks_looked_at"] = seen;
   j["first_cracks_ahead_of_tip"] = ahead;
-  j["first_cracks_median_distance_mm"] = dist.empty() ? json() : json(dist[dist.size() / 2] * 1e3);
-  const bool s1 = seen > 0 && 2 * ahead > seen;
+  j["first_cracks_median_distance_mm"] = dist.empty() ? nlohmann::json() : nlohmann::json(dist[dist.size() / 2] * 1e3);
+  return seen > 0 && 2 * ahead > seen;
+}
+
+}  // namespace
+
+nlohmann::json stages_summary(const std::vector<std::vector<double>>& rows,
+                              const std::vector<CrackEvent>& cracks, const ForceHistory& force,
+                              PickPoint tip_end, double pen_end, const StageParams& sp) {
+  using nlohmann::json;
+  const double near = sp.near_tip > 0 ? sp.near_tip : 0.5 * std::fabs(tip_end.y);
+  json j;
+  const bool s1 = first_cracks_ahead(cracks, tip_end, pen_end, near, sp.first_cracks, j);
   // Stages 2 and 3: the first fragment check at which each held.
   double p2 = -1, p3 = -1, chip = 0;
   for (const auto& r : rows) {

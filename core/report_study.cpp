@@ -146,6 +146,8 @@ const std::vector<StudyMetric>& study_metrics() {
       {"main_chip_length_mm", "main chip [mm]"},
       {"main_chip_detached_at_mm", "main chip off at [mm]"},
       {"outlined_chip_length_mm", "outlined chip [mm]"},
+      {"stages.stage3_main_crack_to_surface", "main crack to surface (share)"},
+      {"stages.all_stages", "all stages (share)"},
       {"peak_cutting_force_N", "peak Fc [N/m]"},
       {"mean_cutting_force_N", "mean Fc [N/m]"},
       {"analytical.peak_over_evans_per_m", "peak Fc / Evans"},
