@@ -149,6 +149,7 @@ TEST_F(Cli, KillAndResumeIsBitIdentical) {
   EXPECT_EQ(slurp(*ref_ + "/cracks.csv"), slurp(dir + "/cracks.csv"));
   EXPECT_EQ(slurp(*ref_ + "/chip_history.csv"), slurp(dir + "/chip_history.csv"));
   EXPECT_EQ(a.at("fragments"), b.at("fragments"));
+  EXPECT_EQ(a.at("stages"), b.at("stages"));  // the zone gathered before the kill is in the checkpoint
   // The final checkpoints hold the same Model, bit for bit.
   rockcut::Model ma, mb;
   nlohmann::json ja, jb;
