@@ -5,16 +5,22 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 #include "core/outlined_chip.hpp"
 
 namespace rockcut {
+
 // The tie is read along bonds, broken or not (the bond list keeps them), so it holds
 // after the chip has lifted off the zone and through the broken pieces that often lie
 // between the chip and the zone along the rake face; the body does not conduct it.
 std::vector<char> fragments_tied_to_zone(const BondState& bonds, const FragmentResult& o,
                                          const std::vector<uint8_t>& in_zone) {
   const size_t n = o.id.size();
+  if (in_zone.size() != n)
+    throw std::runtime_error("fragments_tied_to_zone: " + std::to_string(in_zone.size()) + " zone flags for " +
+                             std::to_string(n) + " discs");
   std::vector<uint32_t> parent(n);
   for (uint32_t i = 0; i < n; ++i) parent[i] = i;
   auto find = [&](uint32_t a) {

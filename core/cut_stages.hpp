@@ -45,7 +45,8 @@ StageSample sample_stages(const ParticleState& p, const BondState& bonds,
 
 // Per outlined fragment k >= 1 of o (index 0 unused): is it tied to the zone (in_zone, per
 // disc) through discs off the rock body? Such discs (fragments, crushed) are joined along
-// every bond, broken or not; a fragment is tied when its group holds a zone disc.
+// every bond, broken or not; a fragment is tied when its group holds a zone disc. Throws
+// std::runtime_error when in_zone and o.id differ in size.
 std::vector<char> fragments_tied_to_zone(const BondState& bonds, const FragmentResult& o,
                                          const std::vector<uint8_t>& in_zone);
 

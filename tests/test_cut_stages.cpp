@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
 #include "core/cut_stages.hpp"
 #include "core/outlined_chip.hpp"
@@ -92,6 +93,19 @@ StageSample sample(const Block& L) {
 // The main crack: from below the tip, through the crushed rock, up to (6 mm, top_y).
 void main_crack(Block& L, double top_y) { cut_along(L, -1e-3, -kH - 0.9e-3, 6e-3, top_y); }
 
+// The outlined fragments, sealed at half the analysis' link distance (0.75 D).
+FragmentResult outlined(const Block& L) {
+  return outlined_fragments(L.p, L.b, L.cracks, L.boundary, L.initial, 0.75 * 2 * kR, 1.0);
+}
+
+// The cracks cut a piece off, but it is not the chip.
+void expect_piece_but_no_chip(const Block& L) {
+  ASSERT_FALSE(outlined(L).fragments.empty());  // the piece is cut off
+  const StageSample s = sample(L);
+  EXPECT_GT(s.zone_discs, 0);
+  EXPECT_EQ(s.chip_length, 0.0);
+}
+
 }  // namespace
 
 TEST(CutStages, MainCrackFromTheZoneToTheSurfaceOutlinesTheChip) {
@@ -114,7 +128,7 @@ TEST(CutStages, ChipLiftedOffTheZoneIsStillTheChip) {
   main_crack(L, 0.5e-3);
   const StageSample before = sample(L);
   ASSERT_GT(before.chip_length, 0.0);
-  const FragmentResult o = outlined_fragments(L.p, L.b, L.cracks, L.boundary, L.initial, 0.75 * 2 * kR, 1.0);
+  const FragmentResult o = outlined(L);
   for (size_t i = 0; i < L.p.size(); ++i)
     if (o.id[i] == 1) L.p.y[i] += 3e-3;  // well clear: its damaged discs leave the zone too
   const StageSample after = sample(L);
@@ -157,6 +171,7 @@ TEST(CutStages, ChipTiedToTheZoneThroughBrokenRockNotThroughTheBody) {
   o.fragments.resize(2);
   const std::vector<char> through_body = fragments_tied_to_zone(b, o, zone);
   EXPECT_FALSE(through_body[1] || through_body[2]);
+  EXPECT_THROW(fragments_tied_to_zone(b, o, std::vector<uint8_t>(3, 0)), std::runtime_error);
 }
 
 TEST(CutStages, CrackShortOfTheSurfaceOutlinesNoChip) {
@@ -174,11 +189,7 @@ TEST(CutStages, PieceCutOffAwayFromTheZoneIsNotTheChip) {
   Block L = block(24, 14);
   crush(L, 1.5e-3);
   cut_along(L, -1e-3, -2.5e-3, 10e-3, 0.5e-3);
-  const FragmentResult o = outlined_fragments(L.p, L.b, L.cracks, L.boundary, L.initial, 0.75 * 2 * kR, 1.0);
-  ASSERT_FALSE(o.fragments.empty());  // the corner is cut off
-  const StageSample s = sample(L);
-  EXPECT_GT(s.zone_discs, 0);
-  EXPECT_EQ(s.chip_length, 0.0);
+  expect_piece_but_no_chip(L);
 }
 
 TEST(CutStages, PieceAtTheZoneBelowTheSurfaceIsNotTheChip) {
@@ -189,11 +200,7 @@ TEST(CutStages, PieceAtTheZoneBelowTheSurfaceIsNotTheChip) {
   cut_along(L, 0.5e-3, -4.2e-3, 5e-3, -2.5e-3);
   cut_along(L, 5e-3, -2.5e-3, 5e-3, -7e-3);
   cut_along(L, 5e-3, -7e-3, 0.5e-3, -5.8e-3);
-  const FragmentResult o = outlined_fragments(L.p, L.b, L.cracks, L.boundary, L.initial, 0.75 * 2 * kR, 1.0);
-  ASSERT_FALSE(o.fragments.empty());  // the block is cut off
-  const StageSample s = sample(L);
-  EXPECT_GT(s.zone_discs, 0);
-  EXPECT_EQ(s.chip_length, 0.0);
+  expect_piece_but_no_chip(L);
 }
 
 namespace {
