@@ -141,18 +141,20 @@ struct CutRunner {
   std::vector<uint8_t> boundary_now() const {
     return discs_touching_walls(m.p, m.walls, {fixed}, 0.05 * s.spec.rmin);
   }
-  FragmentResult fragments_now() const { return find_fragments(m.p, m.bonds, boundary_now(), initial_bonds); }
+  FragmentResult fragments_of(const std::vector<uint8_t>& boundary) const {
+    return find_fragments(m.p, m.bonds, boundary, initial_bonds);
+  }
 
   // Stamps the discs that have newly left the rock body (chip, crushed or loose) and logs
   // the fragments, so that the summary can say when each chip came off.
-  void fragment_check(double pen, const FragmentResult& fr) {
+  void fragment_check(double pen, const FragmentResult& fr, const std::vector<uint8_t>& boundary) {
     if (st.left_body_at.empty()) st.left_body_at.assign(m.p.size(), -1.0);
     for (size_t i = 0; i < fr.id.size(); ++i)
       if (fr.id[i] != kRockBody && st.left_body_at[i] < 0) st.left_body_at[i] = pen * 1e3;
     const Fragment big = fr.fragments.empty() ? Fragment{} : fr.fragments.front();
     std::vector<double> row = {pen * 1e3, double(m.step), double(fr.fragments.size()), double(big.discs),
                                big.area * 1e6, big.feret * 1e3, double(fr.crushed_discs)};
-    const StageSample ss = sample_stages(m.p, m.bonds, m.cracks, fr, initial_bonds, boundary_now(),
+    const StageSample ss = sample_stages(m.p, m.bonds, m.cracks, fr, initial_bonds, boundary,
                                          pick_tip_point(s.pick, travel()), pen, st.zone_so_far);
     const std::vector<double> sr = stage_row(ss);
     row.insert(row.end(), sr.begin() + 1, sr.end());
@@ -223,10 +225,11 @@ struct CutRunner {
     }
     const bool check = s.fragments_every > 0 && pen >= st.next_frag;
     if (!map && !movie && !check) return;
-    const FragmentResult fr = fragments_now();  // one labelling for the frame and the check
+    const std::vector<uint8_t> boundary = boundary_now();
+    const FragmentResult fr = fragments_of(boundary);  // one labelling for the frame and the check
     if (map || movie) frame(pen, map, movie, fr);
     if (check) {
-      fragment_check(pen, fr);
+      fragment_check(pen, fr, boundary);
       st.next_frag = s.fragments_every * (std::floor(pen / s.fragments_every) + 1);
     }
   }
@@ -299,8 +302,10 @@ struct CutRunner {
   int finish(double wall, bool interrupted) {
     const double total = st.wall_s + wall;
     // A last check on the final state, so that every chip in the summary has its time.
-    if (s.fragments_every > 0 && (st.chip_hist.empty() || st.chip_hist.back()[0] < penetration() * 1e3))
-      fragment_check(penetration(), fragments_now());
+    if (s.fragments_every > 0 && (st.chip_hist.empty() || st.chip_hist.back()[0] < penetration() * 1e3)) {
+      const std::vector<uint8_t> boundary = boundary_now();
+      fragment_check(penetration(), fragments_of(boundary), boundary);
+    }
     nlohmann::json j = cut_summary(cfg, s, m, st.to_json(), total);
     j["steps"] = st.steps;
     j["particle_steps_per_s"] = total > 0 ? double(m.p.size()) * double(st.steps) / total : 0.0;
