@@ -29,8 +29,24 @@ const char* type_name(KeyType t) {
 
 std::string quote(const std::string& s) { return "'" + s + "'"; }
 
-// A TOML node as it would appear in a file, for error messages.
+// A TOML node as it would appear in a file, for error messages. Arrays and tables are
+// written here: toml++ 3.3's formatter sizes an array's floats by log10 and casts a
+// negative result for |x| < 1 to size_t (UBSan, found by tests/fuzz).
 std::string node_text(const toml::node& node) {
+  if (const toml::array* a = node.as_array()) {
+    std::string s = "[";
+    for (size_t i = 0; i < a->size(); ++i) s += (i ? ", " : "") + node_text(*a->get(i));
+    return s + "]";
+  }
+  if (const toml::table* t = node.as_table()) {
+    std::string s = "{";
+    const char* sep = " ";
+    for (auto&& [k, v] : *t) {
+      s += sep + std::string(k.str()) + " = " + node_text(v);
+      sep = ", ";
+    }
+    return s + (t->empty() ? "}" : " }");
+  }
   std::ostringstream o;
   node.visit([&o](auto&& el) { o << el; });
   return o.str();

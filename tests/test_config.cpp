@@ -69,6 +69,14 @@ TEST(Config, UnknownKeyNamesFileKeyAndValue) {
   expect_names(error_of("scene = \"cut\"\n", {"pick.nope=3"}), {"--set", "pick.nope", "3"});
 }
 
+TEST(Config, UnknownListOrTableKeyIsWrittenOutInTheMessage) {
+  // Written by node_text itself, not toml++'s formatter, which misbehaves on |x| < 1 in arrays
+  // (tests/fuzz/regressions/array-of-tables-small-float.toml).
+  expect_names(error_of("scene = \"cut\"\n[[b]]\nep = -0.5\nmm = -5.0\n"),
+               {"bad.toml", "'b'", "[{ ep = -0.5, mm = -5.0 }]", "unknown key"});
+  expect_names(error_of("scene = \"cut\"\nxs = [0.25, [1, 2], {}]\n"), {"'xs'", "[0.25, [1, 2], {}]"});
+}
+
 TEST(Config, WrongTypeNamesFileKeyAndValue) {
   expect_names(error_of("scene = \"cut\"\n[pick]\ncorner_radius_mm = \"two\"\n"),
                {"bad.toml", "pick.corner_radius_mm", "two"});

@@ -22,7 +22,8 @@ if [ ! -x "$exe" ] || [ -n "$(find "${srcs[@]}" "$root/core/config.hpp" "$0" -ne
     -I"$root" "${srcs[@]}" -o "$exe.new"
   mv "$exe.new" "$exe"
 fi
-cp "$root"/scenes/*.toml "$bdir/corpus/"
+# The scenes, and the inputs of past findings (tests/fuzz/regressions), replayed first.
+cp "$root"/scenes/*.toml "$root"/tests/fuzz/regressions/* "$bdir/corpus/"
 cd "$bdir"
 export ROCKCUT_SCENE_KEYS=$root/docs/scene-keys.md
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1}
