@@ -134,13 +134,14 @@ nlohmann::json stages_summary(const std::vector<std::vector<double>>& rows,
   const double near = sp.near_tip > 0 ? sp.near_tip : 0.5 * std::fabs(tip_end.y);
   json j;
   const bool s1 = first_cracks_ahead(cracks, tip_end, pen_end, near, sp.first_cracks, j);
-  // Stages 2 and 3: the first fragment check at which each held.
+  // Stages 2 and 3: the first fragment check at which each held (columns as stage_row).
+  enum { kPen = 0, kZoneDiscs = 1, kRadial = 3, kChip = 4 };
   double p2 = -1, p3 = -1, chip = 0;
   for (const auto& r : rows) {
-    if (p2 < 0 && r[1] > 0 && r[3] >= 1) p2 = r[0];
-    if (p3 < 0 && r[4] > 0) p3 = r[0];
+    if (p2 < 0 && r[kZoneDiscs] > 0 && r[kRadial] >= 1) p2 = r[kPen];
+    if (p3 < 0 && r[kChip] > 0) p3 = r[kPen];
   }
-  if (!rows.empty()) chip = rows.back()[4];
+  if (!rows.empty()) chip = rows.back()[kChip];
   j["zone_with_radial_crack_mm"] = p2 < 0 ? json() : json(p2);
   j["main_crack_to_surface_mm"] = p3 < 0 ? json() : json(p3);
   j["surface_chip_length_mm_at_end"] = chip;
