@@ -14,8 +14,8 @@ namespace rockcut {
 Schema cut_schema() {
   return {
       {"material", KeyType::kString, "rock5", "", "material name (materials/NAME.toml) or path to a material file"},
-      {"block.width_mm", KeyType::kFloat, "60", "mm", "rock block width along the cut", 5, 2000},
-      {"block.height_mm", KeyType::kFloat, "35", "mm", "rock block height (must exceed the cut depth)", 2, 2000},
+      {"block.width_mm", KeyType::kFloat, "90", "mm", "rock block width along the cut", 5, 2000},
+      {"block.height_mm", KeyType::kFloat, "52.5", "mm", "rock block height (must exceed the cut depth)", 2, 2000},
       {"block.rmin_mm", KeyType::kFloat, "0", "mm", "smallest disc radius; 0 takes the material's", 0, 100},
       {"block.rmax_mm", KeyType::kFloat, "0", "mm", "largest disc radius; 0 takes the material's", 0, 100},
       {"block.porosity", KeyType::kFloat, "0", "", "target 2D porosity; 0 takes the material's", 0, 0.5},

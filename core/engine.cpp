@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/neighbor.hpp"
+#include "core/parallel.hpp"
 #include "kernels/contact_laws.hpp"
 #include "kernels/motion.hpp"
 
@@ -86,7 +87,7 @@ double Engine::estimate_critical_dt() {
   // Translation: sqrt(m / sum k_n); rotation: sqrt(I / (r^2 sum k_s)) (PFC's estimate).
   // A disc with no contact is rated by its own stiffness, so its first contact is safe.
   double v2max = 0.0;
-#pragma omp parallel for schedule(static) reduction(min : dt) reduction(max : v2max) if (n > 8192)
+#pragma omp parallel for schedule(static) reduction(min : dt) reduction(max : v2max) if (n > kParallelMinDiscs)
   for (long q = 0; q < n; ++q) {
     double kn_sum = wall_k[q], ks_sum = wall_k[q];
     for (uint32_t a = c.adj_start[q]; a < c.adj_start[q + 1]; ++a) {
@@ -157,7 +158,7 @@ double gather_kernel(Model& m_, Scratch& s_, double alpha) {
   const double* __restrict xr = m_.x_ref.data();
   const double* __restrict yr = m_.y_ref.data();
   double maxd2 = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : maxd2) if (n > 8192)
+#pragma omp parallel for schedule(static) reduction(max : maxd2) if (n > kParallelMinDiscs)
   for (long q = 0; q < n; ++q) {
     double fx = 0.0, fy = 0.0, t = 0.0;
     if (kGravity) fx = mass[q] * gx, fy = mass[q] * gy;

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/parallel.hpp"
 #include "kernels/contact_laws.hpp"
 #include "kernels/wall_geometry.hpp"
 
@@ -58,7 +59,7 @@ void contact_kernel(Model& m, Scratch& s, const MaterialTable& mt) {
   const double beta = m.params.sim.viscous_beta;
   const long nc = static_cast<long>(c.size());
   s.breaks.resize(omp_get_max_threads());
-#pragma omp parallel if (nc > 16384)
+#pragma omp parallel if (nc > kParallelMinContacts)
   {
     std::vector<BreakEvent>& brk = s.breaks[omp_get_thread_num()];
     brk.clear();

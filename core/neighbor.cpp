@@ -6,14 +6,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/parallel.hpp"
 #include "kernels/wall_geometry.hpp"
 
 namespace rockcut {
 namespace {
-
-// Below this many discs a parallel region costs more than it saves: the default cut
-// (2,192 discs) ran 13.8 s on 2 threads and 10.5 s on 1 (2026-12-14).
-constexpr long kParallelMin = 8192;
 
 // Counting sort of the discs into square cells of side 2 r_max + skin.
 void build_cells(const ParticleState& p, double skin, Scratch& s) {
@@ -61,7 +58,7 @@ void candidate_pairs(const ParticleState& p, double skin, Scratch& s, std::vecto
   const int nthreads = omp_get_max_threads();
   s.pairs.resize(nthreads);
   const long n = static_cast<long>(p.size());
-#pragma omp parallel if (n > kParallelMin)
+#pragma omp parallel if (n > kParallelMinDiscs)
   {
     std::vector<uint64_t>& mine = s.pairs[omp_get_thread_num()];
     mine.clear();

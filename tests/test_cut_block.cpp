@@ -155,7 +155,7 @@ TEST(SettledBlock, SupportsHoldNoLockedInStress) {
   EXPECT_TRUE(far && bottom);
 }
 
-// At seed 3 the default block's settling frees a disc with ~0.6 J and throws it ~1.7 mm
+// At seed 3 the 60 x 35 mm block's settling frees a disc with ~0.6 J and throws it ~1.7 mm
 // off the back face; the far support, placed at the extents, stood off the rock by that
 // much and the pick pushed the whole block for 1.6 mm with no crack. Thrown discs are
 // removed, so every support touches the bonded rock.
@@ -163,7 +163,7 @@ TEST(SettledBlock, DiscsThrownOffTheBlockAreRemoved) {
   register_builtin_scenes();
   const std::string scene = std::string(ROCKCUT_TEST_DATA) + "/../../scenes/cut.toml";
   CutSetup s;
-  Model m = build(load_config(scene, {"seed=3"}), s);
+  Model m = build(load_config(scene, {"seed=3", "block.width_mm=60", "block.height_mm=35"}), s);
   EXPECT_GE(s.settle_thrown, 1);
   EXPECT_GE(s.settle_loose, s.settle_thrown);
   // Extents of the discs that kept a bond, against every disc's and the supports'.

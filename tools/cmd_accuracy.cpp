@@ -213,12 +213,13 @@ std::vector<Case> make_cases(const AccArgs& a) {
   };
   add_group(cs, "ucs disc size", "radius scale", "ucs", list({0.6, 0.75, 1.0, 1.33}, {0.75, 1.0}), ucs,
             radii("specimen"));
-  // Cut: scenes/cut.toml's own 60 x 35 mm block, h = 15 mm, 2 mm penetration; a
-  // 20 x 10 mm block, h = 4 mm, 0.75 mm in --quick. Seed 1, on which docs/accuracy.md
-  // was measured (the scene's default seed has since moved to 22).
+  // Cut: a 60 x 35 mm block, h = 15 mm, 2 mm penetration, seed 1: scenes/cut.toml as it
+  // was when docs/accuracy.md was measured (its block and seed have since moved); a
+  // 20 x 10 mm block, h = 4 mm, 0.75 mm in --quick.
   std::vector<std::string> cut = {"material=" + a.material, "seed=1", "output.movie_every_mm=0",
                                   "output.maps_at_mm=[]"};
   if (q) cut.insert(cut.end(), {"block.width_mm=20", "block.height_mm=10", "pick.cut_depth_mm=4", "cut.stop_penetration_mm=0.75"});
+  else cut.insert(cut.end(), {"block.width_mm=60", "block.height_mm=35"});
   auto cut_cached = cut;
   cut_cached.push_back("block.specimen_file=" + a.out + "/cut_specimen.txt");
   add_group(cs, "cut pick speed", "pick.speed_m_s", "cut", list({0.1, 0.25, 0.5, 1.0, 2.0}, {0.25, 0.5, 1.0}),

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# Block-size check of the cut (issue 4): the default block against the block enlarged
-# by half, on the SAME packing and bond strengths (the default block is carved out of
-# the large one at the entry face and the top), so that each seed gives a paired
-# difference caused by the boundary alone.
+# Block-size check of the cut (issue 4): a block against the block enlarged by half, on
+# the SAME packing and bond strengths (the smaller block, "default" in the output, is
+# carved out of the large one at the entry face and the top), so that each seed gives a
+# paired difference caused by the boundary alone. The sizes are W x H = 60 x 35 mm (the
+# default block until 2026-12-16) and BW x BH = 90 x 52.5 mm unless set in the environment.
 # Usage: bench/cut/block_size.sh OUTDIR [seeds] [jobs] [extra --set args...]
 #   (after tools/build.sh; each job runs one thread). PACK_W=100 PACK_H=60 packs a
 #   block larger than both and carves both out of it, so that both have carved faces.
@@ -11,7 +12,7 @@ cd "$(dirname "$0")/../.."
 out="${1:-out/block_size}"; seeds="${2:-5}"; jobs="${3:-2}"
 shift $(( $# < 3 ? $# : 3 ))
 mkdir -p "$out"
-W=60; H=35; BW=90; BH=52.5
+W="${W:-60}"; H="${H:-35}"; BW="${BW:-90}"; BH="${BH:-52.5}"
 PW="${PACK_W:-$BW}"; PH="${PACK_H:-$BH}"
 export out W H BW BH PW PH
 export EXTRA="$*"

@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # Quasi-static check of the cut (issue 4): peak force, crack count and chip length
-# against pick speed, with the run time of each, on seed 1 (the default seed when it was
-# measured; block size: bench/cut/block_size.sh).
+# against pick speed, with the run time of each, on seed 1 in a 60 x 35 mm block (the
+# default seed and block when it was measured; block size: bench/cut/block_size.sh).
 # Usage: bench/cut/quasi_static.sh OUTDIR [threads]   (after tools/build.sh)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 out="${1:-out/quasi_static}"; threads="${2:-2}"
 mkdir -p "$out"
-common=(--quiet --threads "$threads" --set seed=1 --set output.movie_every_mm=0 --set output.results_h5=false
+common=(--quiet --threads "$threads" --set seed=1 --set block.width_mm=60 --set block.height_mm=35 --set output.movie_every_mm=0 --set output.results_h5=false
         --set "output.maps_at_mm=[2.0]" --set block.specimen_file="$out/specimen-seed1.txt")
 run() {  # name, extra --set arguments...
   local name=$1; shift
