@@ -109,20 +109,22 @@ TEST(MaterialIO, FindMaterialUsesEnvironment) {
   unsetenv("ROCKCUT_MATERIALS");
 }
 
+// Every shipped material loads, carries its calibration record and the bond model its
+// name says (rockN-pb: parallel bonds; rockN, rockN-fine: contact bonds).
 TEST(MaterialIO, ShippedMaterialsLoad) {
-  for (const char* name : {"rock1", "rock2", "rock3", "rock4", "rock5"}) {
-    std::string path;
-    try {
-      path = find_material(name);
-    } catch (const std::runtime_error&) {
-      continue;  // not calibrated yet
+  for (const char* suffix : {"", "-fine", "-pb"}) {
+    for (int k = 1; k <= 5; ++k) {
+      const std::string name = "rock" + std::to_string(k) + suffix;
+      std::string path;
+      ASSERT_NO_THROW(path = find_material(name)) << name;
+      SpecimenSpec sp;
+      CalibrationRecord rec;
+      const Material m = load_material(path, &sp, &rec);
+      const BondModel want = std::string(suffix) == "-pb" ? BondModel::kParallel : BondModel::kContact;
+      EXPECT_EQ(m.bond, want) << path;
+      EXPECT_TRUE(rec.present) << path;
+      EXPECT_GT(want == BondModel::kParallel ? m.pb_tn_mean : m.tn_mean, 0.0) << path;
     }
-    SpecimenSpec sp;
-    CalibrationRecord rec;
-    const Material m = load_material(path, &sp, &rec);
-    EXPECT_EQ(m.bond, BondModel::kContact) << path;
-    EXPECT_TRUE(rec.present) << path;
-    EXPECT_GT(m.tn_mean, 0.0);
   }
 }
 

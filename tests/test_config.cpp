@@ -2,6 +2,7 @@
 // that names the file, the key and the value. Also: docs/scene-keys.md and the parser agree.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <regex>
@@ -183,4 +184,21 @@ TEST(Config, SceneKeysDocumentMatchesTheParser) {
                                   << ": regenerate with build/rockcut scene-help > docs/scene-keys.md";
   }
   EXPECT_EQ(keys.size(), types.size() + 1) << "docs/scene-keys.md documents a scene type the parser lacks";
+}
+
+// Every shipped scene file parses, and the material it names is shipped too.
+TEST(Config, ShippedScenesParse) {
+  const std::filesystem::path dir = std::filesystem::path(ROCKCUT_TEST_DATA) / "../../scenes";
+  size_t n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    if (e.path().extension() != ".toml") continue;
+    ++n;
+    Config c;
+    ASSERT_NO_THROW(c = load_config(e.path().string(), {})) << e.path();
+    if (!c.values.count("material")) continue;
+    const std::string mat = c.str("material");
+    const std::string path = (dir / "../materials" / (mat + ".toml")).string();
+    EXPECT_TRUE(std::filesystem::exists(path)) << e.path() << " names material " << mat;
+  }
+  EXPECT_GE(n, 5u) << "scenes/ holds cut, cut-pb, ucs, brazilian and box";
 }
