@@ -128,6 +128,25 @@ void find_zone(const ParticleState& p, const BondState& bonds, const std::vector
   a.zone_hull_area = ah + polygon_perimeter(zx, zy, hull) * rbar + kPi * rbar * rbar;
 }
 
+// Branches of the radial chains: their cracks farther than `link` from the zone, linked
+// again among themselves, that reach `reach` beyond it. A ring of cracks hugging the zone
+// joins the cracks that leave it into one chain; without the ring's cracks each is a branch.
+int count_branches(const std::vector<double>& cx, const std::vector<double>& cy, const std::vector<double>& dist,
+                   Sets& chains, const std::vector<char>& radial, double link, double reach) {
+  std::vector<double> bx, by, bd;
+  for (uint32_t u = 0; u < cx.size(); ++u)
+    if (radial[chains.find(u)] && dist[u] > link) bx.push_back(cx[u]), by.push_back(cy[u]), bd.push_back(dist[u]);
+  Sets sets(bx.size());
+  for_near_pairs(bx, by, link, [&](uint32_t u, uint32_t v) {
+    if (std::hypot(bx[u] - bx[v], by[u] - by[v]) <= link) sets.unite(u, v);
+  });
+  std::vector<double> far(bx.size(), -std::numeric_limits<double>::infinity());
+  for (uint32_t u = 0; u < bx.size(); ++u) far[sets.find(u)] = std::max(far[sets.find(u)], bd[u]);
+  int n = 0;
+  for (uint32_t u = 0; u < bx.size(); ++u) n += sets.find(u) == u && far[u] >= reach;
+  return n;
+}
+
 // Radial cracks: chains (link_distance apart) of the cracks outside the zone that
 // start within link_distance of a zone disc and reach radial_min_length beyond it.
 void find_radial(const ParticleState& p, const std::vector<CrackEvent>& cracks, const CutAnalysisParams& cp,
@@ -162,11 +181,13 @@ void find_radial(const ParticleState& p, const std::vector<CrackEvent>& cracks, 
     dmin[root] = std::min(dmin[root], dist[u]);
     dmax[root] = std::max(dmax[root], dist[u]);
   }
+  std::vector<char> radial(cx.size(), 0);
   for (uint32_t u = 0; u < cx.size(); ++u) {
     if (sets.find(u) != u) continue;
     ++a.crack_chains;
-    if (dmin[u] <= link && dmax[u] >= a.radial_min_length) ++a.radial_cracks;
+    if (dmin[u] <= link && dmax[u] >= a.radial_min_length) ++a.radial_cracks, radial[u] = 1;
   }
+  a.radial_branches = count_branches(cx, cy, dist, sets, radial, link, a.radial_min_length);
 }
 
 // The outlined chip (outlined_chip.hpp). S and n/S stay MODEL.md's: the paper's S
@@ -270,6 +291,7 @@ nlohmann::json to_json(const CutAnalysis& a) {
   j["crushing_zone_hull_area_mm2"] = a.zone_hull_area * mm2;
   j["crushing_zone_discs"] = a.zone_discs;
   j["radial_cracks"] = a.radial_cracks;
+  j["radial_branches"] = a.radial_branches;
   j["crack_chains"] = a.crack_chains;
   j["cut_area_mm2"] = a.cut_area * mm2;
   j["cut_area_bulk_mm2"] = a.cut_area_bulk * mm2;

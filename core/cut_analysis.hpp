@@ -48,6 +48,7 @@ struct CutAnalysis {
   double zone_hull_area = 0;                  // hull of zone centres dilated by their mean radius [m^2]
   int crack_chains = 0;                       // chains of cracks outside the zone
   int radial_cracks = 0;                      // chains that leave the zone (definition in the docs)
+  int radial_branches = 0;                    // their branches beyond link_distance from the zone
   double cut_area = 0;                        // S: fragments + crushed, solid area [m^2]
   // The chip outlined by the crack network (core/outlined_chip.hpp), detached or not:
   // its largest fragment and how many there are.

@@ -96,6 +96,17 @@ std::vector<std::string> rock_materials(const std::string& out_dir, std::string*
   return out;
 }
 
+// A --set of one of the study table's own columns replaces that column's value in every
+// row, so that sweep.csv shows what ran; the columns the study varies cannot be set.
+static std::string checked_column_set(const StudySpec& s, const std::string& key, const std::string& value) {
+  const std::string varied = s.kind == "rock-strength" ? "material" : "pick.corner_radius_mm";
+  if (key == "seed" || key == "block.specimen_file" || key == varied)
+    throw std::runtime_error("--set " + key + "=" + value + ": the " + s.kind + " study sets " + key +
+                             " itself" +
+                             (key == "material" ? " (use --material-suffix for another variant of the rocks)" : ""));
+  return value;
+}
+
 SweepTable study_table(const StudySpec& s, const std::string& out_dir) {
   SweepTable t;
   t.file = s.kind + " study";
@@ -108,12 +119,17 @@ SweepTable study_table(const StudySpec& s, const std::string& out_dir) {
       row.scene = fs::absolute(s.scene).lexically_normal().string();
       row.cells = {std::to_string(seed), c.material, fmt(c.corner_radius_mm, 10),
                    spec_dir + "/seed-" + std::to_string(seed) + ".txt"};
-      for (size_t k = 0; k < t.columns.size(); ++k) row.sets.emplace_back(t.columns[k], row.cells[k]);
+      std::vector<std::pair<std::string, std::string>> extra;
       for (const std::string& kv : s.sets) {
         const size_t eq = kv.find('=');
         if (eq == std::string::npos) throw std::runtime_error("--set " + kv + ": expected key=value");
-        row.sets.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
+        const std::string key = kv.substr(0, eq), value = kv.substr(eq + 1);
+        const auto col = std::find(t.columns.begin(), t.columns.end(), key);
+        if (col == t.columns.end()) extra.emplace_back(key, value);
+        else row.cells[col - t.columns.begin()] = checked_column_set(s, key, value);
       }
+      for (size_t k = 0; k < t.columns.size(); ++k) row.sets.emplace_back(t.columns[k], row.cells[k]);
+      row.sets.insert(row.sets.end(), extra.begin(), extra.end());
       t.rows.push_back(row);
     }
   return t;
@@ -142,6 +158,7 @@ const std::vector<StudyMetric>& study_metrics() {
       {"crushed_area_mm2", "crushed area [mm2]"},
       {"crushing_zone_area_mm2", "crushing zone [mm2]"},
       {"radial_cracks", "radial cracks"},
+      {"radial_branches", "radial branches"},
       {"fragments.count", "fragments"},
       {"main_chip_length_mm", "main chip [mm]"},
       {"main_chip_detached_at_mm", "main chip off at [mm]"},

@@ -124,6 +124,8 @@ TrendCheck soft_vs_hard(const StudyStats& s, const std::string& key, const std::
 std::vector<TrendCheck> corner_radius_trends(const StudyStats& s) {
   return {monotone(s, "crushing_zone_area_mm2", paper::kTrendCrushingGrowsWithR, +1),
           monotone(s, "radial_cracks", paper::kTrendRadialGrowsWithR, +1),
+          monotone(s, "radial_branches", std::string(paper::kTrendRadialGrowsWithR) +
+                                             " (branches beyond the ring next to the zone)", +1),
           monotone(s, "fragments.count", paper::kTrendFragmentsGrowWithR, +1),
           monotone(s, "main_chip_length_mm", paper::kTrendChipShrinksWithR, -1),
           monotone(s, "outlined_chip_length_mm", std::string(paper::kTrendChipShrinksWithR) +

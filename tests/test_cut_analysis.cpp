@@ -124,6 +124,7 @@ TEST(CutAnalysis, ZoneRadialCracksAreaAndEnergy) {
   // Chains outside the zone: radial, short, far, chip; only the first is radial.
   EXPECT_EQ(a.crack_chains, 4);
   EXPECT_EQ(a.radial_cracks, 1);
+  EXPECT_EQ(a.radial_branches, 1);
   // Cut area: 6 chip + 10 crushed discs.
   EXPECT_NEAR(a.cut_area, 16 * disc, 1e-18);
   EXPECT_NEAR(a.main_chip_length, std::sqrt(5.0) * kS + 2 * kR, 1e-15);
@@ -146,6 +147,49 @@ TEST(CutAnalysis, RadialNeedsLengthBeyondZone) {
   cp.radial_min_length = 1.5e-3;  // now the short chain (1.56 mm) counts too
   a = analyse_cut(c.L.p, c.L.b, c.L.cracks, f, c.L.initial, {10 * kS, -5 * kS}, ramp(), cp);
   EXPECT_EQ(a.radial_cracks, 2);
+}
+
+// Two cracks leave the crushed block, one along x, one down; two ring cracks just
+// outside the block join them into one chain. Lattice D = 1 mm: link 1.5 mm, reach 3 mm.
+TEST(CutAnalysis, RingJoinsTwoRadialCracksIntoOneChainOfTwoBranches) {
+  for (bool ring : {false, true}) {
+    Lattice L;
+    for (int i = 9; i <= 11; ++i)
+      for (int j = 4; j <= 6; ++j) L.isolate(i, j, CrackType::kShear);
+    for (int i = 12; i <= 17; ++i) L.crack(i, 5, i, 6, CrackType::kTensile);   // along x, y = -5.5 mm
+    for (int j = 7; j <= 12; ++j) L.crack(10, j, 11, j, CrackType::kTensile);  // down, x = 10.5 mm
+    // At (12, -6.5) and (11.5, -7) mm, 0.62 mm from the block: each within 1.5 mm of its
+    // neighbour, so the two cracks above become one chain.
+    if (ring) L.crack(12, 6, 12, 7, CrackType::kTensile), L.crack(11, 7, 12, 7, CrackType::kTensile);
+    const FragmentResult f = find_fragments(L.p, L.b, L.boundary, L.initial);
+    CutAnalysisParams cp;
+    cp.damage_fraction = 0.8;  // the ring's discs lose 3 of 4 bonds: not damaged
+    const CutAnalysis a = analyse_cut(L.p, L.b, L.cracks, f, L.initial, {10 * kS, -5 * kS}, ramp(), cp);
+    ASSERT_EQ(a.zone_discs, 9) << "ring " << ring;
+    EXPECT_EQ(a.radial_cracks, ring ? 1 : 2);
+    EXPECT_EQ(a.radial_branches, 2) << "ring " << ring;
+    EXPECT_EQ(to_json(a)["radial_branches"].get<int>(), 2);
+  }
+}
+
+// A branch counts only where it reaches radial_min_length beyond the zone: a stub that
+// leaves the ring zone by 1.56 mm (the (13, -5.5) mm crack alone) does not.
+TEST(CutAnalysis, BranchesNeedTheReach) {
+  Lattice L;
+  for (int i = 9; i <= 11; ++i)
+    for (int j = 4; j <= 6; ++j) L.isolate(i, j, CrackType::kShear);
+  for (int i = 12; i <= 13; ++i) L.crack(i, 5, i, 6, CrackType::kTensile);   // stub: 1.56 mm out
+  for (int j = 7; j <= 12; ++j) L.crack(10, j, 11, j, CrackType::kTensile);  // down: 5.52 mm out
+  L.crack(12, 6, 12, 7, CrackType::kTensile), L.crack(11, 7, 12, 7, CrackType::kTensile);
+  const FragmentResult f = find_fragments(L.p, L.b, L.boundary, L.initial);
+  CutAnalysisParams cp;
+  cp.damage_fraction = 0.8;
+  CutAnalysis a = analyse_cut(L.p, L.b, L.cracks, f, L.initial, {10 * kS, -5 * kS}, ramp(), cp);
+  EXPECT_EQ(a.radial_cracks, 1);
+  EXPECT_EQ(a.radial_branches, 1);
+  cp.radial_min_length = 1.5e-3;  // now the stub reaches far enough
+  a = analyse_cut(L.p, L.b, L.cracks, f, L.initial, {10 * kS, -5 * kS}, ramp(), cp);
+  EXPECT_EQ(a.radial_branches, 2);
 }
 
 TEST(CutAnalysis, TipFarFromDamageGivesNoZone) {

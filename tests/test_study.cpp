@@ -2,6 +2,7 @@
 // (--material-suffix), and a clear error when a variant is missing.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 
@@ -31,6 +32,44 @@ TEST(StudyMaterials, MissingVariantIsAnErrorNamingIt) {
   } catch (const std::exception& e) {
     EXPECT_NE(std::string(e.what()).find("rock1-nosuch"), std::string::npos) << e.what();
   }
+}
+
+// A --set of a column the study table holds shows in the table (sweep.csv records what
+// ran); setting what the study varies, the seed or the shared specimen is refused.
+TEST(StudyTable, SetOfATableColumnReplacesItAndTheVariedOnesAreRefused) {
+  StudySpec cr = corner_radius_study("scenes/cut.toml", "materials/rock5.toml", 2, true);
+  cr.sets.push_back("material=materials/rock5-pb.toml");
+  cr.sets.push_back("block.width_mm=40");
+  const SweepTable t = study_table(cr, "/tmp/rockcut_study_table");
+  ASSERT_EQ(t.rows.size(), 8u);
+  const size_t mcol = std::find(t.columns.begin(), t.columns.end(), "material") - t.columns.begin();
+  ASSERT_LT(mcol, t.columns.size());
+  for (const SweepRow& row : t.rows) {
+    EXPECT_EQ(row.cells[mcol], "materials/rock5-pb.toml") << row.name;
+    int material_sets = 0;
+    for (const auto& kv : row.sets)
+      if (kv.first == "material") {
+        ++material_sets;
+        EXPECT_EQ(kv.second, "materials/rock5-pb.toml");
+      }
+    EXPECT_EQ(material_sets, 1) << row.name;
+    EXPECT_EQ(row.sets.back(), std::make_pair(std::string("block.width_mm"), std::string("40")));
+  }
+  auto refused = [](StudySpec s, const std::string& kv, const std::string& says) {
+    s.sets.push_back(kv);
+    try {
+      (void)study_table(s, "/tmp/rockcut_study_table");
+      ADD_FAILURE() << kv << " was accepted";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+    }
+  };
+  StudySpec base = corner_radius_study("scenes/cut.toml", "materials/rock5.toml", 2, true);
+  refused(base, "pick.corner_radius_mm=1", "pick.corner_radius_mm");
+  refused(base, "seed=4", "seed");
+  refused(base, "block.specimen_file=x.txt", "block.specimen_file");
+  const std::vector<std::string> rocks(5, "materials/rock5.toml");
+  refused(rock_strength_study("scenes/cut.toml", rocks, 2, true), "material=rock5-pb", "--material-suffix");
 }
 
 namespace {
@@ -65,9 +104,10 @@ TEST(StudyTrends, SoftAgainstHardNeedsMoreThanTheStandardErrors) {
 
 TEST(StudyTrends, GrowthWithRadiusNeedsRankOrderAndEnds) {
   const auto grows = corner_radius_trends(cases_with({10, 12, 14, 16}, 1, 5, true));
-  ASSERT_EQ(grows.size(), 6u);
+  ASSERT_EQ(grows.size(), 7u);
   EXPECT_TRUE(grows[0].reproduced) << grows[0].evidence;   // crushing zone grows
-  EXPECT_FALSE(grows[3].reproduced) << grows[3].evidence;  // so the chip does not shrink
+  EXPECT_TRUE(grows[2].reproduced) << grows[2].evidence;   // and the radial branches
+  EXPECT_FALSE(grows[4].reproduced) << grows[4].evidence;  // so the chip does not shrink
   const auto noisy = corner_radius_trends(cases_with({10, 12, 14, 16}, 20, 5, true));
   EXPECT_FALSE(noisy[0].reproduced) << noisy[0].evidence;
   const auto unordered = corner_radius_trends(cases_with({10, 16, 12, 14}, 0.1, 5, true));

@@ -86,7 +86,8 @@ std::string cut_markdown(const nlohmann::json& s) {
     << "| peak cutting force [kN/m] | " << fmt(s.value("peak_cutting_force_N", 0.0) * 1e-3) << " at "
     << num("peak_penetration_mm") << " mm | rises to a peak, drops when the chip forms |\n"
     << "| crushing zone [mm^2] | " << num("crushing_zone_area_mm2") << " | |\n"
-    << "| radial cracks | " << num("radial_cracks") << " | |\n";
+    << "| radial cracks (chains / branches) | " << num("radial_cracks") << " / " << num("radial_branches")
+    << " | |\n";
   const auto& se = s["specific_energy"];
   o << "\nSpecific energy three ways: crack proxy n/S = " << fmt(se.value("crack_proxy_per_mm2", 0.0))
     << " per mm^2 (the paper's E/E0), work / volume = " << fmt(se.value("work_MJ_per_m3", 0.0))
