@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "core/report_study.hpp"
@@ -136,4 +138,29 @@ TEST(StudyTrends, SimilarRocksAreNamed) {
   for (size_t q = 0; q < metrics.size(); ++q)
     if (std::string(metrics[q].key) == "material.ts_over_tn") s.cases[1].m[q].mean = 2.0, s.cases[3].m[q].mean = 3.0;
   EXPECT_EQ(similar_rocks_note(s), "") << "rocks 1, 2, 4 differ in ts/tn now";
+}
+
+// bench/cut/single_draw.sh on made-up studies: a crushing zone that grows with r in every
+// seed is always ordered; one equal in every run never is, and r = 3 never lies beyond r = 0.
+TEST(SingleDraw, CountsOrderedDraws) {
+  const fs::path dir = fs::temp_directory_path() / "rockcut_single_draw";
+  fs::remove_all(dir);
+  for (int r = 0; r <= 3; ++r)
+    for (int seed = 1; seed <= 3; ++seed) {
+      const fs::path run = dir / "runs" / ("r" + std::to_string(r) + "-s" + std::to_string(seed));
+      fs::create_directories(run);
+      std::ofstream(run / "summary.json")
+          << "{\"crushing_zone_area_mm2\": " << 10 * r + seed << ", \"radial_cracks\": 2, \"fragments\": []}";
+    }
+  const std::string script = std::string(ROCKCUT_TEST_DATA) + "/../../bench/cut/single_draw.sh";
+  FILE* f = popen(("bash " + script + " " + dir.string() + " 2000 2>&1").c_str(), "r");
+  ASSERT_NE(f, nullptr);
+  std::string out;
+  char buf[512];
+  while (fgets(buf, sizeof buf, f)) out += buf;
+  ASSERT_EQ(pclose(f), 0) << out;
+  EXPECT_NE(out.find("| crushing_zone_area_mm2 | grows | 1.000 | 1.000 |"), std::string::npos) << out;
+  EXPECT_NE(out.find("| radial_cracks | grows | 0.000 | 0.000 |"), std::string::npos) << out;
+  EXPECT_NE(out.find("| radial_branches | | n/a | n/a |"), std::string::npos) << out;
+  fs::remove_all(dir);
 }
