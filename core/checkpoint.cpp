@@ -2,6 +2,7 @@
 #include "core/checkpoint.hpp"
 
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -324,9 +325,15 @@ void save_checkpoint(const std::string& dir, const Model& m, const nlohmann::jso
   const std::string cur = dir + "/" + kCheckpointFile, prev = dir + "/" + kCheckpointPrev,
                     tmp = dir + "/" + kCheckpointTemp;
   write_file_synced(tmp, checkpoint_bytes(m, driver, scene));
-  // The new file is complete; only now does the old one step back to .prev.
-  if (file_exists(cur) && std::rename(cur.c_str(), prev.c_str()) != 0)
-    throw std::runtime_error("cannot rename '" + cur + "' to '" + prev + "': " + std::strerror(errno));
+  // The new file is complete; only now does the old one step back to .prev, as a hard
+  // link, so that checkpoint.bin exists at every instant (a rename would leave a moment
+  // without it, and a kill then would resume from the older file).
+  if (file_exists(cur)) {
+    if (file_exists(prev) && std::remove(prev.c_str()) != 0)
+      throw std::runtime_error("cannot remove '" + prev + "': " + std::strerror(errno));
+    if (::link(cur.c_str(), prev.c_str()) != 0 && std::rename(cur.c_str(), prev.c_str()) != 0)
+      throw std::runtime_error("cannot keep '" + cur + "' as '" + prev + "': " + std::strerror(errno));
+  }
   if (std::rename(tmp.c_str(), cur.c_str()) != 0)
     throw std::runtime_error("cannot rename '" + tmp + "' to '" + cur + "': " + std::strerror(errno));
   fsync_parent_dir(cur);

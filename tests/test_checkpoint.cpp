@@ -1,5 +1,6 @@
 // rockcut: checkpoints restore every field bit for bit; damaged files are refused; fallback works.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -179,9 +180,14 @@ TEST(Checkpoint, FallsBackToThePreviousFile) {
   save_checkpoint(dir, first, {{"n", 1}}, kScene);
   save_checkpoint(dir, second, {{"n", 2}}, kScene);
   std::string cur = dir + "/checkpoint.bin";
-  std::ifstream(dir + "/checkpoint.prev.bin").good();
   ASSERT_TRUE(std::ifstream(dir + "/checkpoint.prev.bin").good());
   ASSERT_FALSE(std::ifstream(dir + "/checkpoint.bin.tmp").good());
+  // .prev holds the first save, apart from the second (a hard link at the time of the save,
+  // then the second took checkpoint.bin's name): damaging one leaves the other.
+  struct stat sc {}, sp {};
+  ASSERT_EQ(stat(cur.c_str(), &sc), 0);
+  ASSERT_EQ(stat((dir + "/checkpoint.prev.bin").c_str(), &sp), 0);
+  EXPECT_NE(sc.st_ino, sp.st_ino);
   Model m;
   nlohmann::json drv;
   std::string scene, note;
@@ -196,7 +202,8 @@ TEST(Checkpoint, FallsBackToThePreviousFile) {
   EXPECT_EQ(drv["n"], 1);
   EXPECT_NE(note.find("previous checkpoint"), std::string::npos) << note;
   EXPECT_NE(note.find("checksum"), std::string::npos) << note;
-  // A crash between the two renames leaves only .prev (and the temp): still loads.
+  // Only .prev (and a temp) left, as a kill between two renames left it before saves kept
+  // .prev as a hard link: still loads.
   std::remove(cur.c_str());
   spit(dir + "/checkpoint.bin.tmp", "partial");
   ASSERT_TRUE(load_checkpoint(dir, m, drv, scene, &note));
