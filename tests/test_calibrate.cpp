@@ -110,17 +110,18 @@ TEST(MaterialIO, FindMaterialUsesEnvironment) {
 }
 
 // Every shipped material loads, carries its calibration record and the bond model its
-// name says (rockN-pb: parallel bonds; rockN, rockN-fine: contact bonds).
+// name says (rockN-pb, rock5-pb-fine: parallel bonds; rockN, rockN-fine: contact bonds).
 TEST(MaterialIO, ShippedMaterialsLoad) {
-  for (const char* suffix : {"", "-fine", "-pb"}) {
+  for (const char* suffix : {"", "-fine", "-pb", "-pb-fine"}) {
     for (int k = 1; k <= 5; ++k) {
+      if (std::string(suffix) == "-pb-fine" && k < 5) continue;  // only rock 5 has one
       const std::string name = "rock" + std::to_string(k) + suffix;
       std::string path;
       ASSERT_NO_THROW(path = find_material(name)) << name;
       SpecimenSpec sp;
       CalibrationRecord rec;
       const Material m = load_material(path, &sp, &rec);
-      const BondModel want = std::string(suffix) == "-pb" ? BondModel::kParallel : BondModel::kContact;
+      const BondModel want = std::string(suffix).rfind("-pb", 0) == 0 ? BondModel::kParallel : BondModel::kContact;
       EXPECT_EQ(m.bond, want) << path;
       EXPECT_TRUE(rec.present) << path;
       EXPECT_GT(want == BondModel::kParallel ? m.pb_tn_mean : m.tn_mean, 0.0) << path;
