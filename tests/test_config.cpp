@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/config.hpp"
+#include "core/material_io.hpp"
 #include "core/scene.hpp"
 
 using namespace rockcut;
@@ -196,9 +197,8 @@ TEST(Config, ShippedScenesParse) {
     Config c;
     ASSERT_NO_THROW(c = load_config(e.path().string(), {})) << e.path();
     if (!c.values.count("material")) continue;
-    const std::string mat = c.str("material");
-    const std::string path = (dir / "../materials" / (mat + ".toml")).string();
-    EXPECT_TRUE(std::filesystem::exists(path)) << e.path() << " names material " << mat;
+    const std::string mat = c.str("material");  // a name or a path, as the cut scene takes it
+    if (!std::filesystem::exists(mat)) EXPECT_NO_THROW(find_material(mat)) << e.path() << " names material " << mat;
   }
   EXPECT_GE(n, 5u) << "scenes/ holds cut, cut-pb, ucs, brazilian and box";
 }

@@ -173,7 +173,7 @@ TEST(CutAnalysis, RingJoinsTwoRadialCracksIntoOneChainOfTwoBranches) {
 }
 
 // A branch counts only where it reaches radial_min_length beyond the zone: a stub that
-// leaves the ring zone by 1.56 mm (the (13, -5.5) mm crack alone) does not.
+// reaches 1.56 mm beyond it (the (13, -5.5) mm crack alone, past the ring) does not.
 TEST(CutAnalysis, BranchesNeedTheReach) {
   Lattice L;
   for (int i = 9; i <= 11; ++i)
