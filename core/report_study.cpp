@@ -155,6 +155,7 @@ const std::vector<StudyMetric>& study_metrics() {
       {"cracks.shear", "shear cracks"},
       {"cut_area_mm2", "S [mm2]"},
       {"specific_energy.crack_proxy_per_mm2", "n/S [1/mm2]"},
+      {kPooledCrackProxy, "sum n / sum S [1/mm2]"},
       {"crushed_area_mm2", "crushed area [mm2]"},
       {"crushing_zone_area_mm2", "crushing zone [mm2]"},
       {"radial_cracks", "radial cracks"},
@@ -197,6 +198,22 @@ MeanSd mean_sd(const std::vector<double>& v) {
 
 }  // namespace
 
+MeanSd pooled_ratio(const std::vector<double>& num, const std::vector<double>& den) {
+  MeanSd r;
+  double sn = 0, sd = 0;
+  for (size_t k = 0; k < num.size() && k < den.size(); ++k) sn += num[k], sd += den[k];
+  const size_t n = std::min(num.size(), den.size());
+  if (n == 0 || !(sd > 0)) return r;
+  r.n = static_cast<int>(n);
+  r.mean = sn / sd;
+  if (n > 1) {
+    double ss = 0;
+    for (size_t k = 0; k < n; ++k) ss += (num[k] - r.mean * den[k]) * (num[k] - r.mean * den[k]);
+    r.sd = std::sqrt(ss / double(n - 1)) / (sd / double(n));
+  }
+  return r;
+}
+
 StudyStats study_stats(const StudySpec& s, const SweepTable& t, const SweepOptions& o) {
   StudyStats st;
   st.spec = s;
@@ -205,6 +222,7 @@ StudyStats study_stats(const StudySpec& s, const SweepTable& t, const SweepOptio
     CaseStats cs;
     cs.c = s.cases[c];
     std::vector<std::vector<double>> vals(metrics.size());
+    std::vector<double> cracks, areas;  // per run, paired
     for (int seed = 0; seed < s.seeds; ++seed) {
       const SweepRow& row = t.rows[c * s.seeds + seed];
       const std::string dir = sweep_row_dir(o, row);
@@ -219,19 +237,28 @@ StudyStats study_stats(const StudySpec& s, const SweepTable& t, const SweepOptio
       for (size_t k = 0; k < metrics.size(); ++k)
         for (const auto& [key, v] : flat)
           if (key == metrics[k].key) vals[k].push_back(v);
+      // A run with no chip adds its cracks and no area, as it would to one long cut.
+      auto find = [&flat](const char* key) {
+        return std::find_if(flat.begin(), flat.end(), [key](const auto& kv) { return kv.first == key; });
+      };
+      const auto n = find("cracks.total"), a = find("cut_area_mm2");
+      if (n != flat.end() && a != flat.end()) cracks.push_back(n->second), areas.push_back(a->second);
     }
     for (const auto& v : vals) cs.m.push_back(mean_sd(v));
+    cs.m[metric_index(kPooledCrackProxy)] = pooled_ratio(cracks, areas);
     st.cases.push_back(cs);
   }
   return st;
 }
 
-const MeanSd& stat(const CaseStats& c, const std::string& key) {
+size_t metric_index(const std::string& key) {
   const auto& metrics = study_metrics();
   for (size_t k = 0; k < metrics.size(); ++k)
-    if (key == metrics[k].key) return c.m.at(k);
+    if (key == metrics[k].key) return k;
   throw std::runtime_error("study: unknown metric " + key);
 }
+
+const MeanSd& stat(const CaseStats& c, const std::string& key) { return c.m.at(metric_index(key)); }
 
 std::string default_cut_scene() {
   if (fs::exists("scenes/cut.toml")) return fs::absolute("scenes/cut.toml").string();

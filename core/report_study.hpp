@@ -69,7 +69,16 @@ struct StudyStats {
   int failed_runs = 0;
 };
 StudyStats study_stats(const StudySpec& s, const SweepTable& t, const SweepOptions& o);
+// The ensemble's ratio of sums, sum(num) / sum(den) over the seeds (e.g. all the cracks of
+// a case over all its cut area, as if its cuts were one long cut), where the mean of the
+// per-cut ratios is ruled by the cuts with the smallest denominators. sd is the cuts' spread
+// about it, sqrt(sum (num - R den)^2 / (N - 1)) / mean(den), so sd / sqrt(N) is its
+// standard error to first order; n = 0 when the denominators sum to zero.
+MeanSd pooled_ratio(const std::vector<double>& num, const std::vector<double>& den);
 const MeanSd& stat(const CaseStats& c, const std::string& key);  // throws on an unknown key
+size_t metric_index(const std::string& key);                      // in study_metrics(); throws
+// The metric no summary holds: a case's cracks over its cut area, pooled (pooled_ratio).
+inline constexpr const char* kPooledCrackProxy = "specific_energy.pooled_crack_proxy_per_mm2";
 
 struct TrendCheck {
   std::string statement;  // the paper's claim

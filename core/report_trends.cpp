@@ -130,7 +130,9 @@ std::vector<TrendCheck> corner_radius_trends(const StudyStats& s) {
           monotone(s, "main_chip_length_mm", paper::kTrendChipShrinksWithR, -1),
           monotone(s, "outlined_chip_length_mm", std::string(paper::kTrendChipShrinksWithR) +
                                                      " (chip outlined by the cracks)", -1),
-          monotone(s, "specific_energy.crack_proxy_per_mm2", paper::kTrendEnergyGrowsWithR, +1)};
+          monotone(s, "specific_energy.crack_proxy_per_mm2", paper::kTrendEnergyGrowsWithR, +1),
+          monotone(s, kPooledCrackProxy, std::string(paper::kTrendEnergyGrowsWithR) +
+                                             " (pooled over the seeds: sum n / sum S)", +1)};
 }
 
 std::vector<TrendCheck> rock_strength_trends(const StudyStats& s) {
@@ -175,26 +177,33 @@ std::string similar_rocks_note(const StudyStats& s) {
          "proportion to kn), so differences between them are scatter or rate effects, not strength.\n\n";
 }
 
+// Beside the paper's Table 3: n, S and n/S, as the mean of the cuts' ratios and pooled.
+static std::string table3_markdown(const StudyStats& s) {
+  std::ostringstream o;
+  o << "| r [mm] | n sim | n paper | S sim [mm²] | S paper [mm²] | n/S sim | E/E0 paper | n/S ÷ (n/S at r=0) sim | "
+       "paper | Σn/ΣS sim | Σn/ΣS ÷ (at r=0) |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+  const double base = stat(s.cases.front(), "specific_energy.crack_proxy_per_mm2").mean;
+  const double pooled_base = stat(s.cases.front(), kPooledCrackProxy).mean;
+  for (size_t k = 0; k < s.cases.size() && k < paper::kTable3.size(); ++k) {
+    const auto& p = paper::kTable3[k];
+    const CaseStats& c = s.cases[k];
+    const MeanSd& e = stat(c, "specific_energy.crack_proxy_per_mm2");
+    const MeanSd& q = stat(c, kPooledCrackProxy);
+    o << "| " << num(c.c.corner_radius_mm) << " | " << pm(stat(c, "cracks.total")) << " | " << p.n_microcracks
+      << " | " << pm(stat(c, "cut_area_mm2")) << " | " << p.cut_area_mm2 << " | " << pm(e) << " | "
+      << p.E_over_E0_per_mm2 << " | " << (base > 0 ? num(e.mean / base) : "n/a") << " | "
+      << num(p.E_over_E0_per_mm2 / paper::kTable3[0].E_over_E0_per_mm2) << " | " << pm(q) << " | "
+      << (pooled_base > 0 && q.n > 0 ? num(q.mean / pooled_base) : "n/a") << " |\n";
+  }
+  return o.str() + "\n";
+}
+
 std::string study_markdown(const StudyStats& s, const std::vector<TrendCheck>& trends) {
   std::ostringstream o;
   const auto& metrics = study_metrics();
   o << "Ensemble of " << s.spec.seeds << " seed(s) per case (mean ± sample standard deviation)"
     << (s.spec.quick ? "; QUICK settings (smaller block, shallower cut, 1 mm penetration)" : "") << ".\n\n";
-  if (s.spec.kind == "corner-radius") {
-    o << "| r [mm] | n sim | n paper | S sim [mm²] | S paper [mm²] | n/S sim | E/E0 paper | n/S ÷ (n/S at r=0) sim | "
-         "paper |\n|---|---|---|---|---|---|---|---|---|\n";
-    const double base = stat(s.cases.front(), "specific_energy.crack_proxy_per_mm2").mean;
-    for (size_t k = 0; k < s.cases.size() && k < paper::kTable3.size(); ++k) {
-      const auto& p = paper::kTable3[k];
-      const CaseStats& c = s.cases[k];
-      const MeanSd& e = stat(c, "specific_energy.crack_proxy_per_mm2");
-      o << "| " << num(c.c.corner_radius_mm) << " | " << pm(stat(c, "cracks.total")) << " | " << p.n_microcracks
-        << " | " << pm(stat(c, "cut_area_mm2")) << " | " << p.cut_area_mm2 << " | " << pm(e) << " | "
-        << p.E_over_E0_per_mm2 << " | " << (base > 0 ? num(e.mean / base) : "n/a") << " | "
-        << num(p.E_over_E0_per_mm2 / paper::kTable3[0].E_over_E0_per_mm2) << " |\n";
-    }
-    o << "\n";
-  }
+  if (s.spec.kind == "corner-radius") o << table3_markdown(s);
   o << "| case |";
   for (const auto& m : metrics) o << " " << m.label << " |";
   o << "\n|---|";

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -106,7 +107,7 @@ TEST(StudyTrends, SoftAgainstHardNeedsMoreThanTheStandardErrors) {
 
 TEST(StudyTrends, GrowthWithRadiusNeedsRankOrderAndEnds) {
   const auto grows = corner_radius_trends(cases_with({10, 12, 14, 16}, 1, 5, true));
-  ASSERT_EQ(grows.size(), 7u);
+  ASSERT_EQ(grows.size(), 8u);
   EXPECT_TRUE(grows[0].reproduced) << grows[0].evidence;   // crushing zone grows
   EXPECT_TRUE(grows[2].reproduced) << grows[2].evidence;   // and the radial branches
   EXPECT_FALSE(grows[4].reproduced) << grows[4].evidence;  // so the chip does not shrink
@@ -114,6 +115,51 @@ TEST(StudyTrends, GrowthWithRadiusNeedsRankOrderAndEnds) {
   EXPECT_FALSE(noisy[0].reproduced) << noisy[0].evidence;
   const auto unordered = corner_radius_trends(cases_with({10, 16, 12, 14}, 0.1, 5, true));
   EXPECT_FALSE(unordered[0].reproduced) << unordered[0].evidence;  // rho = 0.4
+}
+
+// Sum over sum, where the mean of the cuts' ratios is ruled by the smallest area: two cuts
+// of 10 cracks on 1 and 100 mm2 average 5.05 per mm2, and pool to 20 / 101.
+TEST(StudyStats, PooledRatioIsSumOverSumWithTheCutsSpreadAboutIt) {
+  const MeanSd even = pooled_ratio({10, 30}, {10, 10});
+  EXPECT_EQ(even.n, 2);
+  EXPECT_DOUBLE_EQ(even.mean, 2.0);
+  EXPECT_NEAR(even.sd, std::sqrt(200.0) / 10.0, 1e-12);  // residuals -10, +10 over a mean area of 10
+  const MeanSd skewed = pooled_ratio({10, 10}, {1, 100});
+  EXPECT_DOUBLE_EQ(skewed.mean, 20.0 / 101.0);
+  EXPECT_EQ(pooled_ratio({5, 7}, {0, 0}).n, 0);  // no area at all: no value
+  const MeanSd one = pooled_ratio({6}, {3});
+  EXPECT_EQ(one.n, 1);
+  EXPECT_DOUBLE_EQ(one.mean, 2.0);
+  EXPECT_EQ(one.sd, 0.0);
+}
+
+// study_stats pairs each run's cracks with its own cut area, counts a run without a chip
+// (S = 0) in the pool but not in the mean of ratios, and leaves out an interrupted run.
+TEST(StudyStats, PoolsTheRunsSummaries) {
+  const fs::path dir = fs::temp_directory_path() / "rockcut_study_pooled";
+  fs::remove_all(dir);
+  const StudySpec spec = corner_radius_study("scenes/cut.toml", "materials/rock5.toml", 4, true);
+  const SweepTable t = study_table(spec, dir.string());
+  SweepOptions o;
+  o.out_dir = (dir / "runs").string();
+  const double n[4] = {10, 40, 20, 99}, S[4] = {1, 10, 0, 1};
+  for (int seed = 0; seed < 4; ++seed) {
+    const std::string run = sweep_row_dir(o, t.rows[seed]);  // case r0
+    fs::create_directories(run);
+    std::ofstream(run + "/summary.json")
+        << "{\"cracks\": {\"total\": " << n[seed] << "}, \"cut_area_mm2\": " << S[seed]
+        << ", \"specific_energy\": {\"crack_proxy_per_mm2\": " << (S[seed] > 0 ? std::to_string(n[seed] / S[seed]) : "null")
+        << "}" << (seed == 3 ? ", \"interrupted\": true" : "") << "}";
+  }
+  const StudyStats st = study_stats(spec, t, o);
+  const MeanSd& pooled = stat(st.cases[0], kPooledCrackProxy);
+  EXPECT_EQ(pooled.n, 3);
+  EXPECT_DOUBLE_EQ(pooled.mean, 70.0 / 11.0);
+  const MeanSd& mean = stat(st.cases[0], "specific_energy.crack_proxy_per_mm2");
+  EXPECT_EQ(mean.n, 2);
+  EXPECT_DOUBLE_EQ(mean.mean, 7.0);
+  EXPECT_EQ(stat(st.cases[1], kPooledCrackProxy).n, 0);  // r1: no summaries
+  fs::remove_all(dir);
 }
 
 TEST(StudyTrends, SimilarRocksAreNamed) {
