@@ -200,16 +200,16 @@ MeanSd mean_sd(const std::vector<double>& v) {
 
 MeanSd pooled_ratio(const std::vector<double>& num, const std::vector<double>& den) {
   MeanSd r;
-  double sn = 0, sd = 0;
-  for (size_t k = 0; k < num.size() && k < den.size(); ++k) sn += num[k], sd += den[k];
   const size_t n = std::min(num.size(), den.size());
-  if (n == 0 || !(sd > 0)) return r;
+  double sum_num = 0, sum_den = 0;
+  for (size_t k = 0; k < n; ++k) sum_num += num[k], sum_den += den[k];
+  if (n == 0 || !(sum_den > 0)) return r;
   r.n = static_cast<int>(n);
-  r.mean = sn / sd;
+  r.mean = sum_num / sum_den;
   if (n > 1) {
     double ss = 0;
     for (size_t k = 0; k < n; ++k) ss += (num[k] - r.mean * den[k]) * (num[k] - r.mean * den[k]);
-    r.sd = std::sqrt(ss / double(n - 1)) / (sd / double(n));
+    r.sd = std::sqrt(ss / double(n - 1)) / (sum_den / double(n));
   }
   return r;
 }
@@ -223,6 +223,7 @@ StudyStats study_stats(const StudySpec& s, const SweepTable& t, const SweepOptio
     cs.c = s.cases[c];
     std::vector<std::vector<double>> vals(metrics.size());
     std::vector<double> cracks, areas;  // per run, paired
+    const size_t k_cracks = metric_index("cracks.total"), k_area = metric_index("cut_area_mm2");
     for (int seed = 0; seed < s.seeds; ++seed) {
       const SweepRow& row = t.rows[c * s.seeds + seed];
       const std::string dir = sweep_row_dir(o, row);
@@ -234,15 +235,16 @@ StudyStats study_stats(const StudySpec& s, const SweepTable& t, const SweepOptio
         continue;
       }
       const auto flat = flatten_numeric(j);
+      double n = std::nan(""), a = std::nan("");
       for (size_t k = 0; k < metrics.size(); ++k)
         for (const auto& [key, v] : flat)
-          if (key == metrics[k].key) vals[k].push_back(v);
+          if (key == metrics[k].key) {
+            vals[k].push_back(v);
+            if (k == k_cracks) n = v;
+            if (k == k_area) a = v;
+          }
       // A run with no chip adds its cracks and no area, as it would to one long cut.
-      auto find = [&flat](const char* key) {
-        return std::find_if(flat.begin(), flat.end(), [key](const auto& kv) { return kv.first == key; });
-      };
-      const auto n = find("cracks.total"), a = find("cut_area_mm2");
-      if (n != flat.end() && a != flat.end()) cracks.push_back(n->second), areas.push_back(a->second);
+      if (!std::isnan(n) && !std::isnan(a)) cracks.push_back(n), areas.push_back(a);
     }
     for (const auto& v : vals) cs.m.push_back(mean_sd(v));
     cs.m[metric_index(kPooledCrackProxy)] = pooled_ratio(cracks, areas);
