@@ -55,8 +55,11 @@ else()
   endif()
 endif()
 
-add_subdirectory(kernels)
-add_subdirectory(core)
+include(cmake/layers.cmake)
+# One library per layer, each linking only the layers below it (ARCHITECTURE.md).
+foreach(layer kernels engine io setup analysis drivers studies)
+  add_subdirectory(${layer})
+endforeach()
 if(ROCKCUT_RENDER)
   add_subdirectory(render)
 endif()

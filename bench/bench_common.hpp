@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "core/config.hpp"
-#include "core/scene.hpp"
-#include "core/scene_box.hpp"
+#include "io/config.hpp"
+#include "drivers/scene.hpp"
+#include "drivers/scene_box.hpp"
 
 namespace rockcut::bench {
 
@@ -23,7 +23,7 @@ struct SpecimenSpec {
 };
 
 // Side of the square box [mm] that holds about spec.discs discs on the box
-// scene's lattice (same spacing formula as core/scene_box.cpp, area fraction 0.85).
+// scene's lattice (same spacing formula as drivers/scene_box.cpp, area fraction 0.85).
 inline double box_side_mm(const SpecimenSpec& s) {
   const double a = s.rmin_mm, b = s.rmax_mm;
   const double er2 = (a * a + a * b + b * b) / 3.0;

@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "bench_common.hpp"
-#include "core/engine.hpp"
+#include "engine/engine.hpp"
 
 using namespace rockcut;
 

@@ -3,7 +3,7 @@
 // Run with OMP_NUM_THREADS=1 on the shared 2-core machine.
 #include <benchmark/benchmark.h>
 
-#include "core/calibrate.hpp"
+#include "drivers/calibrate.hpp"
 
 using namespace rockcut;
 

@@ -11,10 +11,13 @@ if(NOT EXISTS ${ROCKCUT_FONT})
                       "package fonts-dejavu-core, or configure with -DROCKCUT_RENDER=OFF")
 endif()
 
-file(GLOB ROCKCUT_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(rockcut_render STATIC ${ROCKCUT_RENDER_SOURCES})
-target_include_directories(rockcut_render PUBLIC ${PROJECT_SOURCE_DIR})
+add_library(rockcut_render STATIC
+  async_writer.cpp canvas.cpp gl_context.cpp image.cpp movie.cpp overlay.cpp panel.cpp plot.cpp
+  renderer.cpp report_figures.cpp scene_sink.cpp snapshot.cpp text.cpp ticks.cpp)
 # GL entry points come straight from libOSMesa (GL_GLEXT_PROTOTYPES): Mesa's
 # libOSMesa exports the whole core API, so no loader is needed.
-target_link_libraries(rockcut_render PUBLIC rockcut_core
+target_link_libraries(rockcut_render PUBLIC rockcut_studies
   PRIVATE rockcut_flags PkgConfig::OSMESA PkgConfig::FREETYPE PNG::PNG Threads::Threads)
+# render/ reads a state and study tables and draws them; it never changes a state and
+# drives no run.
+rockcut_layer(rockcut_render render MAY_INCLUDE kernels engine io analysis studies)

@@ -7,7 +7,7 @@
 
 namespace rockcut::render {
 
-// One wall, with the geometry conventions of core/walls.hpp: a segment runs from
+// One wall, with the geometry conventions of engine/walls.hpp: a segment runs from
 // (ax, ay) to (bx, by); an arc is centred at (cx, cy), radius rho, spanning the
 // counter-clockwise angles [a0, a1] (rad). group indexes FrameData::wall_group_names.
 struct WallOutline {

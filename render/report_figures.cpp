@@ -4,7 +4,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "core/paper_reference.hpp"
+#include "studies/paper_reference.hpp"
 #include "render/image.hpp"
 #include "render/panel.hpp"
 #include "render/plot.hpp"

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "core/report_study.hpp"
-#include "core/results_h5.hpp"
+#include "studies/report_study.hpp"
+#include "io/results_h5.hpp"
 #include "render/frame_view.hpp"
 
 namespace rockcut::render {

@@ -4,7 +4,7 @@
 #include <memory>
 #include <string>
 
-#include "core/scene.hpp"
+#include "io/frame_sink.hpp"
 #include "render/async_writer.hpp"
 #include "render/renderer.hpp"
 

@@ -1,10 +1,10 @@
 // rockcut: builds a FrameData from core's state (reads core headers only).
 #pragma once
-#include <cstddef>  // core/state.hpp uses size_t without including it
+#include <cstddef>  // engine/state.hpp uses size_t without including it
 #include <vector>
 
-#include "core/state.hpp"
-#include "core/walls.hpp"
+#include "engine/state.hpp"
+#include "engine/walls.hpp"
 #include "render/frame_view.hpp"
 
 namespace rockcut::render {

@@ -1,6 +1,7 @@
 file(GLOB ROCKCUT_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(rockcut ${ROCKCUT_TOOL_SOURCES})
-target_link_libraries(rockcut PRIVATE rockcut_core CLI11::CLI11)
+target_link_libraries(rockcut PRIVATE rockcut_studies CLI11::CLI11)
+target_compile_definitions(rockcut PRIVATE ROCKCUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(ROCKCUT_RENDER)
   target_link_libraries(rockcut PRIVATE rockcut_render)
   target_compile_definitions(rockcut PRIVATE ROCKCUT_HAVE_RENDER=1)

@@ -22,8 +22,8 @@
 #include <string>
 #include <vector>
 
-#include "core/engine.hpp"
-#include "core/model.hpp"
+#include "engine/engine.hpp"
+#include "engine/model.hpp"
 #include "tools/commands.hpp"
 #ifdef ROCKCUT_HAVE_RENDER
 #include "render/image.hpp"

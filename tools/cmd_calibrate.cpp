@@ -9,10 +9,10 @@
 #include <filesystem>
 #include <memory>
 
-#include "core/calibrate.hpp"
-#include "core/config.hpp"
-#include "core/material_io.hpp"
-#include "core/paper_reference.hpp"
+#include "drivers/calibrate.hpp"
+#include "io/config.hpp"
+#include "setup/material_io.hpp"
+#include "studies/paper_reference.hpp"
 #include "tools/commands.hpp"
 
 namespace rockcut::tools {

@@ -5,9 +5,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "core/checkpoint.hpp"
-#include "core/h5file.hpp"
-#include "core/results_h5.hpp"
+#include "io/checkpoint.hpp"
+#include "io/h5file.hpp"
+#include "io/results_h5.hpp"
 #include "tools/commands.hpp"
 
 namespace rockcut::tools {
@@ -50,7 +50,8 @@ std::string describe_checkpoint(const std::string& path) {
     << "  contacts " << m.contacts.size() << ", walls " << m.walls.walls.size() << "\n"
     << "  cracks   " << m.cracks.size() << " (" << tensile << " tensile, "
     << m.cracks.size() - tensile << " shear)\n"
-    << "  penetration " << m.penetration * 1e3 << " mm\n"
+    << "  last crack at penetration "
+    << (m.cracks.empty() ? 0.0 : m.cracks.back().penetration * 1e3) << " mm\n"
     << "  scene    " << std::count(toml.begin(), toml.end(), '\n') << " lines of TOML\n"
     << "  driver  ";
   if (driver.is_object()) {

@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <sstream>
 
-#include "core/h5file.hpp"
-#include "core/results_h5.hpp"
+#include "io/h5file.hpp"
+#include "io/results_h5.hpp"
 #include "tools/commands.hpp"
 #ifdef ROCKCUT_HAVE_RENDER
 #include "render/image.hpp"

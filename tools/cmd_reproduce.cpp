@@ -12,11 +12,11 @@
 #include <sstream>
 #include <thread>
 
-#include "core/atomic_file.hpp"
-#include "core/material_io.hpp"
-#include "core/paper_reference.hpp"
-#include "core/provenance.hpp"
-#include "core/report_study.hpp"
+#include "io/atomic_file.hpp"
+#include "setup/material_io.hpp"
+#include "studies/paper_reference.hpp"
+#include "io/provenance.hpp"
+#include "studies/named_study.hpp"
 #include "tools/commands.hpp"
 
 namespace rockcut::tools {

@@ -1,8 +1,8 @@
 // rockcut run SCENE --out DIR [--set key=value]... [--threads N] [--quiet] [--resume]
 #include <memory>
 
-#include "core/config.hpp"
-#include "core/scene.hpp"
+#include "io/config.hpp"
+#include "drivers/scene.hpp"
 #include "tools/commands.hpp"
 #ifdef ROCKCUT_HAVE_RENDER
 #include "render/scene_sink.hpp"

@@ -3,8 +3,8 @@
 #include <memory>
 #include <thread>
 
-#include "core/report_study.hpp"
-#include "core/signals.hpp"
+#include "studies/named_study.hpp"
+#include "io/signals.hpp"
 #include "tools/commands.hpp"
 #ifdef ROCKCUT_HAVE_RENDER
 #include "render/report_figures.hpp"

@@ -3,8 +3,8 @@
 #include <memory>
 #include <thread>
 
-#include "core/signals.hpp"
-#include "core/sweep.hpp"
+#include "io/signals.hpp"
+#include "studies/sweep_run.hpp"
 #include "tools/commands.hpp"
 
 namespace rockcut::tools {

@@ -8,10 +8,10 @@
 #include <map>
 #include <string>
 
-#include "core/config.hpp"
-#include "core/engine.hpp"
-#include "core/provenance.hpp"
-#include "core/scene.hpp"
+#include "io/config.hpp"
+#include "engine/engine.hpp"
+#include "io/provenance.hpp"
+#include "drivers/scene.hpp"
 #include "tools/commands.hpp"
 
 namespace rockcut::tools {

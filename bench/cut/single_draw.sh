@@ -10,7 +10,7 @@ dir="${1:?usage: bench/cut/single_draw.sh STUDY_DIR [draws]}"; draws="${2:-20000
 /usr/bin/python3 - "$dir" "$draws" <<'PY'
 import glob, json, random, sys
 d, draws = sys.argv[1], int(sys.argv[2])
-# The study's trend checks (core/report_trends.cpp): +1 grows with r, -1 shrinks.
+# The study's trend checks (studies/report_trends.cpp): +1 grows with r, -1 shrinks.
 keys = [("crushing_zone_area_mm2", +1), ("radial_cracks", +1), ("radial_branches", +1),
         ("fragments.count", +1), ("main_chip_length_mm", -1), ("outlined_chip_length_mm", -1),
         ("specific_energy.crack_proxy_per_mm2", +1)]

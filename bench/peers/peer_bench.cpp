@@ -19,10 +19,10 @@
 #include <string>
 #include <vector>
 
-#include "core/config.hpp"
-#include "core/engine.hpp"
-#include "core/scene.hpp"
-#include "core/scene_box.hpp"
+#include "io/config.hpp"
+#include "engine/engine.hpp"
+#include "drivers/scene.hpp"
+#include "drivers/scene_box.hpp"
 
 using namespace rockcut;
 

@@ -5,7 +5,7 @@
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "ROCKCUT_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++-14")
 endif()
-add_executable(fuzz_config fuzz_config.cpp ${PROJECT_SOURCE_DIR}/core/config.cpp)
+add_executable(fuzz_config fuzz_config.cpp ${PROJECT_SOURCE_DIR}/io/config.cpp)
 target_include_directories(fuzz_config PRIVATE ${PROJECT_SOURCE_DIR})
 # NDEBUG as in Release: toml++ 3.3.0 has debug-only assertions its release code handles.
 target_compile_definitions(fuzz_config PRIVATE NDEBUG)

@@ -1,5 +1,5 @@
 // rockcut: libFuzzer target for the scene parser (load_config_text), built with clang 14
-// by tests/fuzz/run.sh. Only core/config.cpp is linked: the schemas of the scene types
+// by tests/fuzz/run.sh. Only io/config.cpp is linked: the schemas of the scene types
 // are read at start-up from docs/scene-keys.md (which a test keeps equal to the
 // binary's `rockcut scene-help`), so the fuzzer sees the real keys, types and ranges.
 #include <cstddef>
@@ -11,20 +11,7 @@
 #include <sstream>
 #include <string>
 
-#include "core/config.hpp"
-
-namespace rockcut {
-
-namespace {
-Schema& common() {
-  static Schema s;
-  return s;
-}
-}  // namespace
-
-const Schema& common_schema() { return common(); }
-
-}  // namespace rockcut
+#include "io/config.hpp"
 
 namespace {
 
@@ -49,6 +36,7 @@ void load_schemas(const std::string& path) {
   const std::regex sec("^## scene = \"([a-z_]+)\"");
   const std::regex row("^\\| `([^`]+)` \\| ([a-z ]+) \\| ([^|]*) \\| `([^`]*)` \\| ([^|]*) \\|");
   std::map<std::string, rockcut::Schema> types;
+  rockcut::Schema common;
   std::string section, line;
   std::smatch m;
   while (std::getline(in, line)) {
@@ -68,13 +56,14 @@ void load_schemas(const std::string& path) {
         if (!c.empty()) k.choices.push_back(c);
       }
     }
-    (section.empty() ? rockcut::common() : types[section]).push_back(k);
+    (section.empty() ? common : types[section]).push_back(k);
   }
   for (auto& [name, schema] : types) rockcut::register_schema(name, schema);
-  if (rockcut::common().empty() || types.empty()) {
+  if (common.empty() || types.empty()) {
     std::fprintf(stderr, "fuzz_config: no schemas found in %s\n", path.c_str());
     std::exit(2);
   }
+  rockcut::register_common_schema(common);
 }
 
 }  // namespace

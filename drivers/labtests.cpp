@@ -1,0 +1,267 @@
+// rockcut: uniaxial compression and Brazilian tests.
+#include "drivers/labtests.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <stdexcept>
+
+#include "setup/bonds.hpp"
+#include "engine/engine.hpp"
+
+namespace rockcut {
+
+double fit_slope(const std::vector<double>& x, const std::vector<double>& y) {
+  const size_t n = x.size();
+  if (n < 2) return 0.0;
+  double mx = 0, my = 0;
+  for (size_t k = 0; k < n; ++k) mx += x[k], my += y[k];
+  mx /= double(n);
+  my /= double(n);
+  double sxy = 0, sxx = 0;
+  for (size_t k = 0; k < n; ++k) {
+    sxy += (x[k] - mx) * (y[k] - my);
+    sxx += (x[k] - mx) * (x[k] - mx);
+  }
+  return sxx > 0.0 ? sxy / sxx : 0.0;
+}
+
+namespace {
+
+// The discs of the specimen, bonded, in a fresh model.
+void setup_model(Model& m, const Specimen& s, const Material& mat, const LabOptions& o,
+                 uint64_t bond_seed) {
+  if (o.threads > 0) omp_set_num_threads(o.threads);
+  m.params.materials = {mat};
+  add_specimen_discs(m, s, 0);
+  const double tol = o.gap_tol >= 0.0 ? o.gap_tol : s.spec.gap_tol * s.report.rmean;
+  Material bm = mat;
+  if (bm.bond == BondModel::kNone) throw std::runtime_error("labtests: material has no bond model");
+  install_bonds(m, bm, tol, bond_seed);
+  if (o.unbreakable)
+    for (size_t k = 0; k < m.bonds.size(); ++k) m.bonds.tn[k] = m.bonds.ts[k] = 1e300;
+}
+
+// A horizontal platen at height y from xa to xb moving with vertical speed vy.
+int add_platen(Model& m, const char* name, double xa, double xb, double y, double vy,
+               const Material& mat, const LabOptions& o) {
+  Wall w;
+  w.shape = WallShape::kSegment;
+  w.ax = xa;
+  w.bx = xb;
+  w.ay = w.by = y;
+  w.vy = vy;
+  w.kn = o.platen_kn_factor * mat.kn;
+  w.ks = o.platen_kn_factor * mat.ks;
+  w.mu = o.platen_mu;
+  w.group = m.walls.group(name);
+  m.walls.walls.push_back(w);
+  return w.group;
+}
+
+void count_cracks(const Model& m, int& tensile, int& shear) {
+  tensile = shear = 0;
+  for (const CrackEvent& c : m.cracks) (c.type == CrackType::kTensile ? tensile : shear)++;
+}
+
+// Median x displacement of a set of discs from their positions x0: robust to a side
+// disc that spalls off (a mean was thrown far by one flying disc at high ts/tn). The
+// median of the displacements, not of the positions: positions differ by a radius from
+// disc to disc, so their median jumps by far more than the micrometres measured.
+double side_dx(const ParticleState& p, const std::vector<uint32_t>& set,
+               const std::vector<double>& x0) {
+  if (set.empty()) return 0.0;
+  std::vector<double> dx(set.size());
+  for (size_t k = 0; k < set.size(); ++k) dx[k] = p.x[set[k]] - x0[k];
+  std::nth_element(dx.begin(), dx.begin() + dx.size() / 2, dx.end());
+  return dx[dx.size() / 2];
+}
+
+std::vector<double> x_of(const ParticleState& p, const std::vector<uint32_t>& set) {
+  std::vector<double> x(set.size());
+  for (size_t k = 0; k < set.size(); ++k) x[k] = p.x[set[k]];
+  return x;
+}
+
+// E, nu (tangent fits over the window before the peak) and the crack initiation stress.
+void ucs_moduli(UcsResult& r, const LabOptions& o) {
+  size_t ipk = 0;
+  for (size_t k = 0; k < r.curve.size(); ++k)
+    if (r.curve[k].stress > r.curve[ipk].stress) ipk = k;
+  const double peak = r.curve.empty() ? 0.0 : r.curve[ipk].stress;
+  std::vector<double> ea, sg, na, nl;
+  for (size_t k = 0; k <= ipk && k < r.curve.size(); ++k) {
+    const UcsRow& row = r.curve[k];
+    if (row.stress >= o.fit_lo * peak && row.stress <= o.fit_hi * peak) {
+      ea.push_back(row.strain_axial);
+      sg.push_back(row.stress);
+    }
+    if (row.stress >= o.nu_fit_lo * peak && row.stress <= o.nu_fit_hi * peak) {
+      na.push_back(row.strain_axial);
+      nl.push_back(row.strain_lateral);
+    }
+  }
+  r.E = fit_slope(ea, sg);
+  r.nu = fit_slope(na, nl);
+  const int at_peak = r.curve.empty() ? 0 : r.curve[ipk].tensile + r.curve[ipk].shear;
+  const int ci = std::max(1, int(std::ceil(0.01 * at_peak)));
+  for (const UcsRow& row : r.curve)
+    if (row.tensile + row.shear >= ci) {
+      r.sigma_ci = row.stress;
+      break;
+    }
+}
+
+// Cycles the bonded specimen with the platens at rest so that the forces locked in
+// by the generation are released before loading; clears the cracks this makes and
+// returns their number.
+int settle(Engine& e, Model& m, const LabOptions& o, double speed) {
+  for (Wall& w : m.walls.walls) w.vy = 0.0;
+  e.run(o.settle_steps);
+  const int n = int(m.cracks.size());
+  m.cracks.clear();
+  m.walls.walls[0].vy = -speed;
+  m.walls.walls[1].vy = speed;
+  return n;
+}
+
+}  // namespace
+
+UcsResult run_ucs(const Specimen& s, const Material& mat, const LabOptions& o, uint64_t bond_seed) {
+  if (s.spec.shape != SpecimenShape::kRectangle)
+    throw std::runtime_error("labtests: the UCS test needs a rectangular specimen");
+  const double t0 = omp_get_wtime();
+  Model m;
+  setup_model(m, s, mat, o, bond_seed);
+  const SpecimenSpec& sp = s.spec;
+  const double W = sp.width, H = sp.height, thick = m.params.sim.thickness;
+  const int top = add_platen(m, "top", sp.x0 - W, sp.x0 + 2 * W, sp.y0 + H, -o.platen_speed, mat, o);
+  const int bot = add_platen(m, "bottom", sp.x0 - W, sp.x0 + 2 * W, sp.y0, o.platen_speed, mat, o);
+  // Side discs: those within half a mean radius of the removed side walls, away from
+  // the platens (the middle 80 % of the height, as PFC's gauge discs).
+  std::vector<uint32_t> left, right;
+  const double band = 0.5 * s.report.rmean;
+  for (uint32_t k = 0; k < m.p.size(); ++k) {
+    if (std::fabs(m.p.y[k] - (sp.y0 + 0.5 * H)) > 0.4 * H) continue;
+    if (m.p.x[k] - m.p.r[k] < sp.x0 + band) left.push_back(k);
+    if (m.p.x[k] + m.p.r[k] > sp.x0 + W - band) right.push_back(k);
+  }
+  Engine e(m);
+  UcsResult r;
+  r.discs = m.p.size();
+  r.bonds = m.bonds.size();
+  r.settle_cracks = settle(e, m, o, o.platen_speed);
+  const int64_t step0 = m.step;
+  const std::vector<double> xl0 = x_of(m.p, left), xr0 = x_of(m.p, right);
+  const Wall& wt = m.walls.walls[0];
+  const Wall& wb = m.walls.walls[1];
+  double peak = 0.0, first = -1.0;
+  while (m.step - step0 < o.max_steps) {
+    e.step();
+    const double stress = 0.5 * (m.walls.group_fy[top] - m.walls.group_fy[bot]) / (W * thick);
+    if (first < 0.0) first = std::max(0.0, stress);
+    const double eax = (H - (wt.ay - wb.ay)) / H;
+    if (stress > peak) {
+      peak = stress;
+      r.strain_at_peak = eax;
+    }
+    if ((m.step - step0) % o.record_every != 0) continue;
+    UcsRow row;
+    row.step = m.step;
+    row.strain_axial = eax;
+    row.strain_lateral = (side_dx(m.p, right, xr0) - side_dx(m.p, left, xl0)) / W;
+    row.stress = stress;
+    count_cracks(m, row.tensile, row.shear);
+    r.curve.push_back(row);
+    if (o.stop_stress > 0.0 && stress >= o.stop_stress) break;
+    if (eax > o.max_strain) break;
+    // A post-peak drop counts only once the load is well above what settling left.
+    if (peak > 5.0 * first && eax > r.strain_at_peak && row.tensile + row.shear >= 10 &&
+        stress < o.stop_fraction * peak)
+      break;
+  }
+  r.ucs = peak;
+  ucs_moduli(r, o);
+  count_cracks(m, r.tensile, r.shear);
+  r.steps = m.step - step0;
+  r.seconds = omp_get_wtime() - t0;
+  return r;
+}
+
+BrazilianResult run_brazilian(const Specimen& s, const Material& mat, const LabOptions& o,
+                              uint64_t bond_seed) {
+  if (s.spec.shape != SpecimenShape::kCircle)
+    throw std::runtime_error("labtests: the Brazilian test needs a circular specimen");
+  const double t0 = omp_get_wtime();
+  Model m;
+  setup_model(m, s, mat, o, bond_seed);
+  const SpecimenSpec& sp = s.spec;
+  const double D = sp.diameter, thick = m.params.sim.thickness;
+  const int top = add_platen(m, "top", sp.x0 - D, sp.x0 + D, sp.y0 + 0.5 * D, -o.platen_speed, mat, o);
+  const int bot = add_platen(m, "bottom", sp.x0 - D, sp.x0 + D, sp.y0 - 0.5 * D, o.platen_speed, mat, o);
+  Engine e(m);
+  BrazilianResult r;
+  r.discs = m.p.size();
+  r.bonds = m.bonds.size();
+  r.settle_cracks = settle(e, m, o, o.platen_speed);
+  const int64_t step0 = m.step;
+  const Wall& wt = m.walls.walls[0];
+  const Wall& wb = m.walls.walls[1];
+  double disp_at_peak = 0.0, first = -1.0;
+  while (m.step - step0 < o.max_steps) {
+    e.step();
+    const double force = 0.5 * (m.walls.group_fy[top] - m.walls.group_fy[bot]);
+    if (first < 0.0) first = std::max(0.0, force);
+    const double disp = D - (wt.ay - wb.ay);
+    if (force > r.f_max) {
+      r.f_max = force;
+      disp_at_peak = disp;
+    }
+    if ((m.step - step0) % o.record_every != 0) continue;
+    BrazilianRow row{m.step, disp, force, 0, 0};
+    count_cracks(m, row.tensile, row.shear);
+    r.curve.push_back(row);
+    if (disp > o.max_strain * D) break;
+    // Failure needs a crack network: a dip of the load alone is not a post-peak drop.
+    if (r.f_max > 5.0 * first && disp > disp_at_peak && row.tensile + row.shear >= 10 &&
+        force < o.stop_fraction * r.f_max)
+      break;
+  }
+  r.sigma_t = 2.0 * r.f_max / (M_PI * D * thick);
+  count_cracks(m, r.tensile, r.shear);
+  r.steps = m.step - step0;
+  r.seconds = omp_get_wtime() - t0;
+  return r;
+}
+
+void write_ucs_csv(const UcsResult& r, const std::string& path) {
+  std::ofstream f(path);
+  if (!f) throw std::runtime_error("labtests: cannot write " + path);
+  f << "step,axial_strain,lateral_strain,axial_stress_Pa,tensile_cracks,shear_cracks\n";
+  char buf[200];
+  for (const UcsRow& row : r.curve) {
+    std::snprintf(buf, sizeof buf, "%lld,%.9g,%.9g,%.9g,%d,%d\n", (long long)row.step,
+                  row.strain_axial, row.strain_lateral, row.stress, row.tensile, row.shear);
+    f << buf;
+  }
+  if (!f) throw std::runtime_error("labtests: write failed for " + path);
+}
+
+void write_brazilian_csv(const BrazilianResult& r, const std::string& path) {
+  std::ofstream f(path);
+  if (!f) throw std::runtime_error("labtests: cannot write " + path);
+  f << "step,displacement_m,force_N,tensile_cracks,shear_cracks\n";
+  char buf[200];
+  for (const BrazilianRow& row : r.curve) {
+    std::snprintf(buf, sizeof buf, "%lld,%.9g,%.9g,%d,%d\n", (long long)row.step,
+                  row.displacement, row.force, row.tensile, row.shear);
+    f << buf;
+  }
+  if (!f) throw std::runtime_error("labtests: write failed for " + path);
+}
+
+}  // namespace rockcut

@@ -1,0 +1,52 @@
+// rockcut: scene types. A scene type declares its keys (a Schema) and a run
+// function that builds the model from a Config, drives it and writes its outputs.
+#pragma once
+#include <functional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "io/config.hpp"
+#include "io/frame_sink.hpp"
+#include "engine/model.hpp"
+
+namespace rockcut {
+
+struct RunOptions {
+  std::string out_dir;
+  std::string scene_path;   // as given on the command line
+  int threads = 0;          // 0: OpenMP default
+  bool quiet = false;
+  bool resume = false;      // continue from out_dir's last checkpoint
+  FrameSink* sink = nullptr;  // pictures; nullptr draws nothing
+};
+
+struct SceneType {
+  std::string name;
+  std::string doc;
+  Schema schema;
+  // Returns the process exit code; writes out_dir/summary.json and friends.
+  std::function<int(const Config&, const RunOptions&)> run;
+};
+
+// Registers the built-in scene types (explicitly: a static library would drop
+// self-registering objects).
+void register_builtin_scenes();
+// Adds one scene type; the scene modules' register_* functions call it.
+void register_scene_type(SceneType t);
+const SceneType& scene_type(const std::string& name);
+int run_scene(const Config& cfg, const RunOptions& opt);
+
+// Fills SimParams from the common "sim.*" keys.
+void apply_sim_keys(const Config& cfg, SimParams& sim);
+
+// The summary every run writes: resolved scene, seed, provenance, sizes, timing.
+nlohmann::json base_summary(const Config& cfg, const Model& m, double wall_s, int64_t steps);
+// Writes json to dir/name atomically (creating dir).
+void write_json(const std::string& dir, const std::string& name, const nlohmann::json& j);
+// Writes a CSV of named columns atomically.
+void write_csv(const std::string& dir, const std::string& name,
+               const std::vector<std::string>& header,
+               const std::vector<std::vector<double>>& rows);
+
+}  // namespace rockcut

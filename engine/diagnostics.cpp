@@ -1,0 +1,119 @@
+// rockcut: stability guard, energies and the state hash.
+#include <cmath>
+#include <cstring>
+#include <sstream>
+
+#include "engine/diagnostics.hpp"
+#include "engine/forces.hpp"
+#include "kernels/contact_laws.hpp"
+
+namespace rockcut {
+namespace {
+
+std::string disc_text(const ParticleState& p, size_t q) {
+  std::ostringstream o;
+  o << "disc " << p.id[q] << " (index " << q << ") at (" << p.x[q] * 1e3 << ", " << p.y[q] * 1e3
+    << ") mm, radius " << p.r[q] * 1e3 << " mm, velocity (" << p.vx[q] << ", " << p.vy[q]
+    << ") m/s";
+  return o.str();
+}
+
+}  // namespace
+
+void check_stability(const Model& m_) {
+  const ParticleState& p = m_.p;
+  const double dt_ok = m_.params.sim.dt_safety * m_.dt_critical;
+  // A step above the estimate is the likely cause; else the estimate itself was
+  // not enough (a fast wall, a violent impact) and half the step is the suggestion.
+  auto fail = [&](const std::string& what, double) {
+    std::ostringstream o;
+    const double suggest = m_.dt > dt_ok * (1.0 + 1e-9) ? dt_ok : 0.5 * m_.dt;
+    o << "unstable at step " << m_.step << " (t = " << m_.time << " s): " << what
+      << "; timestep " << m_.dt << " s, critical estimate " << m_.dt_critical
+      << " s; a stable timestep would be at most " << suggest << " s";
+    throw Unstable(o.str());
+  };
+  double vmax2 = 0.0;
+  size_t qmax = 0;
+  for (size_t q = 0; q < p.size(); ++q) {
+    if (!std::isfinite(p.x[q]) || !std::isfinite(p.y[q]) || !std::isfinite(p.vx[q]) ||
+        !std::isfinite(p.vy[q]) || !std::isfinite(p.w[q]))
+      fail("non-finite state of " + disc_text(p, q), 2.0);
+    const double v2 = p.vx[q] * p.vx[q] + p.vy[q] * p.vy[q];
+    if (v2 > vmax2) vmax2 = v2, qmax = q;
+  }
+  // A disc that crosses half the skin in one step can miss a contact.
+  if (std::sqrt(vmax2) * m_.dt > 0.5 * m_.skin)
+    fail("runaway " + disc_text(p, qmax) + " moves more than half the neighbour skin per step",
+         std::sqrt(vmax2) * m_.dt / (0.5 * m_.skin));
+  const ContactList& c = m_.contacts;
+  for (size_t k = 0; k < c.size(); ++k) {
+    if (c.kn[k] <= 0.0) continue;
+    const uint32_t i = c.i[k], j = c.j[k];
+    const double d = std::hypot(p.x[j] - p.x[i], p.y[j] - p.y[i]);
+    const double overlap = p.r[i] + p.r[j] - d, rmin = std::min(p.r[i], p.r[j]);
+    if (overlap > m_.params.sim.guard_overlap * rmin) {
+      std::ostringstream o;
+      o << "overlap " << overlap * 1e3 << " mm (" << 100.0 * overlap / rmin
+        << "% of the smaller radius) between " << disc_text(p, i) << " and disc " << p.id[j];
+      fail(o.str(), overlap / (m_.params.sim.guard_overlap * rmin));
+    }
+  }
+}
+
+double kinetic_energy(const ParticleState& p) {
+  double e = 0.0;
+  for (size_t q = 0; q < p.size(); ++q)
+    e += 0.5 * p.m[q] * (p.vx[q] * p.vx[q] + p.vy[q] * p.vy[q]) +
+         0.5 * p.inertia[q] * p.w[q] * p.w[q];
+  return e;
+}
+
+double strain_energy(const Model& m) {
+  const ParticleState& p = m.p;
+  const ContactList& c = m.contacts;
+  auto table = material_table(m.params);
+  double e = 0.0;
+  for (size_t k = 0; k < c.size(); ++k) {
+    if (c.kn[k] <= 0.0) continue;
+    const uint16_t mi = p.mat[c.i[k]], mj = p.mat[c.j[k]];
+    e += kernels::spring_energy(kernels::series(table.kn[mi], table.kn[mj]),
+                                kernels::series(table.ks[mi], table.ks[mj]), c.fn[k], c.fs[k]);
+    const int b = c.bond[k];
+    if (m.bonds.model == BondModel::kParallel && b >= 0 && m.bonds.intact[b]) {
+      const auto g = kernels::parallel_bond_geom(table.pb_lambda[mi], p.r[c.i[k]], p.r[c.j[k]],
+                                                 m.params.sim.thickness);
+      e += kernels::parallel_bond_energy(g, table.pb_kn[mi], table.pb_ks[mi], m.bonds.pb_fn[b],
+                                         m.bonds.pb_fs[b], m.bonds.pb_m[b]);
+    }
+  }
+  for (size_t q = 0; q < m.wall_contacts.size(); ++q) {
+    if (m.wall_contacts.fn[q] <= 0.0) continue;
+    const Wall& w = m.walls.walls[m.wall_contacts.w[q]];
+    const uint16_t mi = p.mat[m.wall_contacts.p[q]];
+    e += kernels::spring_energy(kernels::series(table.kn[mi], w.kn),
+                                kernels::series(table.ks[mi], w.ks), m.wall_contacts.fn[q],
+                                m.wall_contacts.fs[q]);
+  }
+  return e;
+}
+
+uint64_t state_hash(const Model& m) {
+  // FNV-1a over the raw bits, in index order.
+  uint64_t h = 1469598103934665603ull;
+  auto mix = [&h](const std::vector<double>& v) {
+    for (double d : v) {
+      uint64_t b;
+      std::memcpy(&b, &d, sizeof b);
+      for (int s = 0; s < 64; s += 8) {
+        h ^= (b >> s) & 0xff;
+        h *= 1099511628211ull;
+      }
+    }
+  };
+  mix(m.p.x); mix(m.p.y); mix(m.p.vx); mix(m.p.vy); mix(m.p.w);
+  mix(m.contacts.fn); mix(m.contacts.fs);
+  return h;
+}
+
+}  // namespace rockcut

@@ -1,0 +1,64 @@
+// rockcut: the time step, assembled from the stages a scene needs.
+//
+//   step():  [rebuild neighbours if the skin is used up]
+//            [re-estimate the critical timestep every dt_every steps]
+//            contact + bond forces  (parallel over contacts; per-contact results)
+//            bond breaks -> crack log  (serial, contact order)          if bonds
+//            wall forces             (serial, (disc, wall) order)       if walls
+//            gather + damping + integrate (parallel over discs, CSR order)
+//            move walls                                                 if walls
+//            stability guard every guard_every steps
+#pragma once
+#include <stdexcept>
+#include <string>
+
+#include "engine/diagnostics.hpp"
+#include "engine/forces.hpp"
+#include "engine/model.hpp"
+#include "engine/scratch.hpp"
+
+namespace rockcut {
+
+// Wall-clock seconds spent in each stage since the engine was made.
+struct StageTimes {
+  double neighbour = 0, contacts = 0, breaks = 0, walls = 0, integrate = 0, guard = 0;
+  int64_t rebuilds = 0, dt_estimates = 0;
+};
+
+class Engine {
+ public:
+  // Prepares the scratch buffers, the plan and the first timestep. The model must
+  // outlive the engine. Call again (make a new Engine) after adding or removing discs.
+  explicit Engine(Model& m);
+
+  void step();
+  void run(int64_t steps);
+
+  // Critical timestep estimate of the current contacts (before the safety factor).
+  double estimate_critical_dt();
+  // Throws Unstable with a diagnosis if the state is not finite or has run away.
+  void check_stability() const { rockcut::check_stability(m_); }
+
+  const StepPlan& plan() const { return plan_; }
+  const StageTimes& times() const { return times_; }
+  // Bytes held by every per-disc, per-contact and per-bond array of the model and
+  // of the engine's scratch (capacities, not sizes).
+  size_t memory_bytes() const;
+  Model& model() { return m_; }
+  // Forces a neighbour rebuild at the next step (after moving discs by hand).
+  void invalidate() { m_.need_rebuild = true; }
+  // Set once a warning about a user timestep above the estimate has been printed.
+  bool warned_dt = false;
+
+ private:
+  void update_timestep();
+  double gather_and_integrate();
+
+  Model& m_;
+  Scratch s_;
+  StepPlan plan_;
+  MaterialTable mt_;
+  StageTimes times_;
+};
+
+}  // namespace rockcut

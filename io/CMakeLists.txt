@@ -1,0 +1,12 @@
+# Files in and out: scene files, atomic writes, checkpoints, HDF5 results, provenance,
+# progress, signals, and the interface through which a run asks for pictures.
+add_library(rockcut_io STATIC
+  atomic_file.cpp checkpoint.cpp config.cpp h5file.cpp progress.cpp provenance.cpp
+  results_h5.cpp signals.cpp)
+target_include_directories(rockcut_io PUBLIC ${HDF5_INCLUDE_DIRS})
+target_link_libraries(rockcut_io PUBLIC rockcut_engine tomlplusplus::tomlplusplus
+  nlohmann_json::nlohmann_json ${HDF5_C_LIBRARIES})
+# Only provenance.cpp sees the version and hash, so a new commit recompiles one file.
+set_source_files_properties(provenance.cpp PROPERTIES COMPILE_DEFINITIONS
+  "ROCKCUT_VERSION=\"${PROJECT_VERSION}\";ROCKCUT_GIT_HASH=\"${ROCKCUT_GIT_HASH}\"")
+rockcut_layer(rockcut_io io MAY_INCLUDE kernels engine FORBID CLI GL png ft2build)

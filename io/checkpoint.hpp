@@ -1,0 +1,43 @@
+// rockcut: checkpoints that restore the whole Model bit for bit, plus the driver's own state.
+// Format (docs/results-format.md): magic, version, byte-order mark, tagged sections with
+// sizes, and a 64-bit checksum of everything before it.
+#pragma once
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "engine/model.hpp"
+
+namespace rockcut {
+
+inline constexpr const char* kCheckpointFile = "checkpoint.bin";
+inline constexpr const char* kCheckpointPrev = "checkpoint.prev.bin";
+inline constexpr const char* kCheckpointTemp = "checkpoint.bin.tmp";
+
+// Writes dir/checkpoint.bin.tmp, syncs it, moves the old checkpoint.bin to
+// checkpoint.prev.bin and renames the new one into place: at every instant one
+// complete checkpoint exists. dir is created if missing.
+void save_checkpoint(const std::string& dir, const Model& m, const nlohmann::json& driver_state,
+                     const std::string& scene_toml);
+
+// Loads dir/checkpoint.bin, or checkpoint.prev.bin when the newest is missing or damaged
+// (saying so on stderr and in *note). Returns false when dir holds no checkpoint at all;
+// throws naming both files when every candidate is damaged. The Model is replaced only
+// on success.
+bool load_checkpoint(const std::string& dir, Model& m, nlohmann::json& driver_state,
+                     std::string& scene_toml, std::string* note = nullptr);
+
+// The serialized form, and its parser (throws naming `what` on damage); for tests and tools.
+std::string checkpoint_bytes(const Model& m, const nlohmann::json& driver_state,
+                             const std::string& scene_toml);
+void parse_checkpoint(const std::string& bytes, const std::string& what, Model& m,
+                      nlohmann::json& driver_state, std::string& scene_toml);
+
+// Hash of the entire persistent Model state (same bytes as a checkpoint's model sections):
+// equal hashes mean bit-identical runs. Cheap enough to compare after a resume.
+uint64_t model_hash(const Model& m);
+
+// The checksum used by the format: FNV-1a style over 64-bit words, then the tail bytes.
+uint64_t checksum64(const void* data, size_t n);
+
+}  // namespace rockcut

@@ -1,0 +1,78 @@
+// rockcut: scene files (TOML) checked against a schema of documented keys.
+// Every key a scene may hold is declared with its type, unit, default, range and
+// meaning; the parser accepts nothing else, and `rockcut scene-help` prints them.
+#pragma once
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace rockcut {
+
+enum class KeyType { kFloat, kInt, kBool, kString, kFloatList };
+
+struct KeySpec {
+  std::string key;    // dotted path, e.g. "pick.corner_radius_mm"
+  KeyType type;
+  std::string def;    // default, written as in a scene file
+  std::string unit;
+  std::string doc;
+  double lo = -1e308, hi = 1e308;  // inclusive range for numbers (each list item too)
+  std::vector<std::string> choices;  // allowed strings, if restricted
+};
+using Schema = std::vector<KeySpec>;
+
+struct ConfigError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct Value {
+  KeyType type = KeyType::kFloat;
+  double num = 0;
+  bool flag = false;
+  std::string str;
+  std::vector<double> list;
+};
+
+// A resolved scene: every schema key with its value (given or default).
+class Config {
+ public:
+  std::string file;        // where it came from, for error messages
+  std::string scene;       // the scene type
+  std::map<std::string, Value> values;
+  std::vector<std::string> given;  // keys set by the file or --set
+
+  double num(const std::string& key) const;
+  long long integer(const std::string& key) const;
+  bool flag(const std::string& key) const;
+  const std::string& str(const std::string& key) const;
+  const std::vector<double>& list(const std::string& key) const;
+  // Throws a ConfigError naming the file, the key and its value.
+  [[noreturn]] void fail(const std::string& key, const std::string& why) const;
+
+  std::string to_toml() const;       // the resolved scene, re-loadable
+  nlohmann::json to_json() const;
+};
+
+// The schema of each scene type (registered by the scene modules).
+const Schema& schema_for(const std::string& scene_type, const std::string& file);
+std::vector<std::string> scene_types();
+void register_schema(const std::string& scene_type, Schema schema);
+// Keys every scene has (seed, threads, output and integration settings): registered
+// once by the layer that owns the scenes (drivers/scene.cpp), read by the parser.
+void register_common_schema(Schema schema);
+const Schema& common_schema();
+
+// Reads a scene file, applies --set key=value overrides, fills defaults and checks
+// every key. Guards the TOML parser: size cap, no NUL or control bytes, bounded
+// nesting (Debian's toml++ 3.3.0 has input-triggered defects; nothing odd reaches it).
+Config load_config(const std::string& path, const std::vector<std::string>& overrides);
+Config load_config_text(const std::string& text, const std::string& name,
+                        const std::vector<std::string>& overrides);
+
+// Documentation of every key of every scene type, as Markdown.
+std::string scene_help_markdown();
+
+}  // namespace rockcut

@@ -1,0 +1,600 @@
+// rockcut: the results file, HDF5 laid out after H5MD 1.1, plus an XDMF sidecar for ParaView.
+#include "io/results_h5.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "io/h5file.hpp"
+#include "io/provenance.hpp"
+
+namespace rockcut {
+
+namespace {
+
+const std::string kRock = "/particles/rock";
+const char* const kCrackCols[] = {"step", "time",   "x", "y", "angle",     "length",
+                                  "type", "i",      "j", "energy", "penetration"};
+const char* const kWallCols =
+    "shape group ax ay bx by cx cy rho a0 a1";  // documented in walls/value's "columns"
+
+bool is_int_crack_column(const std::string& c) {
+  return c == "step" || c == "type" || c == "i" || c == "j";
+}
+
+std::string base_name(const std::string& p) {
+  size_t s = p.rfind('/');
+  return s == std::string::npos ? p : p.substr(s + 1);
+}
+
+// H5MD time-dependent element: step, time and value with frame_dims after the frame axis.
+template <class T>
+void create_element(h5::File& f, const std::string& g, const h5::Dims& frame_dims) {
+  f.create_series<int64_t>(g + "/step", {});
+  f.create_series<double>(g + "/time", {});
+  f.create_series<T>(g + "/value", frame_dims);
+}
+
+template <class T>
+void append_element(h5::File& f, const std::string& g, int64_t step, double time,
+                    const std::vector<T>& v) {
+  f.append_one<int64_t>(g + "/step", step);
+  f.append_one<double>(g + "/time", time);
+  f.append(g + "/value", v);
+}
+
+}  // namespace
+
+std::string xdmf_path_for(const std::string& h5_path) {
+  size_t dot = h5_path.rfind('.');
+  size_t slash = h5_path.rfind('/');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return h5_path + ".xdmf";
+  return h5_path.substr(0, dot) + ".xdmf";
+}
+
+ResultsWriter::ResultsWriter(const std::string& path, const nlohmann::json& prov,
+                             const std::string& scene_toml, uint64_t seed)
+    : path_(path), h5tmp_(path, path + ".partial") {
+  file_ = std::make_unique<h5::File>(h5::File::create(h5tmp_.temp_path()));
+  h5::File& f = *file_;
+  f.ensure_group("/h5md");
+  f.set_attr("/h5md", "version", std::vector<int32_t>{1, 1});
+  f.ensure_group("/h5md/author");
+  f.set_attr("/h5md/author", "name", prov.value("author", std::string("rockcut user")));
+  f.ensure_group("/h5md/creator");
+  write_provenance_attrs(f, "/h5md/creator", prov);
+  f.set_attr("/h5md/creator", "name", std::string("rockcut"));
+  f.set_attr("/h5md/creator", "version", prov.value("version", std::string("unknown")));
+  f.set_attr("/h5md/creator", "git_hash", prov.value("git_hash", std::string("unknown")));
+  f.ensure_group("/parameters");
+  f.set_attr("/parameters", "scene_toml", scene_toml);
+  f.set_attr("/parameters", "seed", std::to_string(seed));  // a string: uint64 fits exactly
+  f.flush();
+}
+
+ResultsWriter::ResultsWriter(Reopen, const std::string& path)
+    : path_(path), h5tmp_(path, path + ".partial") {}
+
+std::unique_ptr<ResultsWriter> ResultsWriter::resume(const std::string& path,
+                                                     const nlohmann::json& prov,
+                                                     const std::string& scene_toml, uint64_t seed,
+                                                     const Model& m, std::string* note) {
+  const std::string partial = path + ".partial";
+  std::string why;
+  if (!std::ifstream(partial) && std::ifstream(path) && std::rename(path.c_str(), partial.c_str()) != 0)
+    why = "cannot rename '" + path + "' to '" + partial + "'";
+  if (why.empty() && !std::ifstream(partial)) why = "no '" + partial + "' or '" + path + "' to continue";
+  if (why.empty()) {
+    try {
+      std::unique_ptr<ResultsWriter> w(new ResultsWriter(Reopen{}, path));
+      w->reopen(scene_toml, seed, m);
+      return w;
+    } catch (const std::exception& e) {
+      why = e.what();
+    }
+  }
+  if (note) *note = "results file started anew (frames before the checkpoint are lost): " + why;
+  auto w = std::make_unique<ResultsWriter>(path, prov, scene_toml, seed);
+  w->write_static(m);
+  return w;
+}
+
+// Keeps what the killed (or stopped) run wrote up to the checkpoint's step.
+void ResultsWriter::reopen(const std::string& scene_toml, uint64_t seed, const Model& m) {
+  const std::string tmp = h5tmp_.temp_path();
+  {
+    const ResultsReader r(tmp);  // validates shapes; throws naming the file
+    if (r.scene_toml() != scene_toml) throw std::runtime_error("'" + tmp + "' holds another scene");
+    if (r.seed() != seed) throw std::runtime_error("'" + tmp + "' holds another seed");
+  }
+  file_ = std::make_unique<h5::File>(h5::File::open_rw(tmp));
+  h5::File& f = *file_;
+  ids_ = f.read<uint32_t>(kRock + "/id");
+  n_ = ids_.size();
+  for (size_t k = 0; k < n_; ++k) slot_.emplace(ids_[k], k);
+  for (size_t k = 0; k < m.p.size(); ++k)
+    if (!slot_.count(m.p.id.size() == m.p.size() ? m.p.id[k] : uint32_t(k)))
+      throw std::runtime_error("'" + tmp + "' lacks disc id " + std::to_string(m.p.id[k]));
+  walls_ = f.shape("/walls/value").at(1);
+  if (walls_ != m.walls.walls.size()) throw std::runtime_error("'" + tmp + "' has another wall count");
+  if (f.shape("/bonds/i").at(0) != m.bonds.size()) throw std::runtime_error("'" + tmp + "' has another bond table");
+  // Frames up to the checkpoint's step stay (steps increase along the file).
+  const std::vector<int64_t> steps = f.read<int64_t>(kRock + "/position/step");
+  frames_ = 0;
+  while (size_t(frames_) < steps.size() && steps[frames_] <= m.step) ++frames_;
+  for (const char* g : {"position", "velocity", "angular_velocity", "speed", "fragment_id"})
+    for (const char* d : {"/step", "/time", "/value"}) f.resize_series(kRock + "/" + g + d, frames_);
+  for (const char* d : {"/step", "/time", "/value"}) f.resize_series(std::string("/walls") + d, frames_);
+  times_ = f.read<double>(kRock + "/position/time");
+  // Cracks are written in log order: keep those of the checkpoint's log.
+  const std::vector<int64_t> cs = f.read<int64_t>("/cracks/step");
+  size_t keep = 0;
+  while (keep < cs.size() && keep < m.cracks.size() && cs[keep] <= m.step) ++keep;
+  for (const char* c : kCrackCols) f.resize_series(std::string("/cracks/") + c, keep);
+  cracks_written_ = keep;
+  history_names_ = f.list("/observables/history");
+  for (const auto& n : history_names_) f.resize_series("/observables/history/" + n, 0);
+  history_rows_ = 0;
+  write_bond_state(m.bonds);
+  static_done_ = true;
+  f.flush();
+}
+
+ResultsWriter::~ResultsWriter() {
+  try {
+    if (file_) file_->close();
+  } catch (...) {
+  }
+  // h5tmp_ removes the temp (the run failed before close()).
+}
+
+void ResultsWriter::write_static(const Model& m) {
+  if (static_done_) throw std::runtime_error(path_ + ": write_static called twice");
+  h5::File& f = *file_;
+  const ParticleState& p = m.p;
+  n_ = p.size();
+  ids_.resize(n_);
+  for (size_t k = 0; k < n_; ++k) {
+    ids_[k] = p.id.size() == n_ ? p.id[k] : static_cast<uint32_t>(k);
+    if (!slot_.emplace(ids_[k], k).second)
+      throw std::runtime_error(path_ + ": duplicate disc id " + std::to_string(ids_[k]));
+  }
+  f.ensure_group(kRock + "/box");
+  f.set_attr(kRock + "/box", "dimension", int64_t{2});
+  f.set_attr(kRock + "/box", "boundary", std::vector<std::string>{"none", "none"});
+  f.write(kRock + "/id", {n_}, ids_);
+  f.write(kRock + "/radius", {n_}, p.r);
+  f.set_attr(kRock + "/radius", "unit", std::string("m"));
+  std::vector<int32_t> mat(p.mat.begin(), p.mat.end());
+  if (mat.size() != n_) mat.assign(n_, 0);
+  f.write(kRock + "/material", {n_}, mat);
+  create_element<double>(f, kRock + "/position", {n_, 2});
+  create_element<double>(f, kRock + "/velocity", {n_, 2});
+  create_element<double>(f, kRock + "/angular_velocity", {n_});
+  create_element<double>(f, kRock + "/speed", {n_});
+  create_element<int32_t>(f, kRock + "/fragment_id", {n_});
+  f.set_attr(kRock + "/position/value", "unit", std::string("m"));
+  f.set_attr(kRock + "/velocity/value", "unit", std::string("m s-1"));
+  f.set_attr(kRock + "/angular_velocity/value", "unit", std::string("rad s-1"));
+  f.set_attr(kRock + "/speed/value", "unit", std::string("m s-1"));
+  // Walls: one row of kWallColumns per wall and frame.
+  walls_ = m.walls.walls.size();
+  create_element<double>(f, "/walls", {walls_, static_cast<hsize_t>(kWallColumns)});
+  f.set_attr("/walls/value", "columns", std::string(kWallCols));
+  f.set_attr("/walls", "group_names", m.walls.group_names.empty()
+                                          ? std::vector<std::string>{""}
+                                          : m.walls.group_names);
+  const BondState& b = m.bonds;
+  size_t nb = b.size();
+  f.write("/bonds/i", {nb}, b.i);
+  f.write("/bonds/j", {nb}, b.j);
+  f.write("/bonds/tn", {nb}, b.tn.size() == nb ? b.tn : std::vector<double>(nb, 0.0));
+  f.write("/bonds/ts", {nb}, b.ts.size() == nb ? b.ts : std::vector<double>(nb, 0.0));
+  f.write("/bonds/model", {1}, std::vector<int32_t>{static_cast<int32_t>(b.model)});
+  write_bond_state(b);
+  for (const char* c : kCrackCols) {
+    std::string col = std::string("/cracks/") + c;
+    if (is_int_crack_column(c))
+      f.create_series<int64_t>(col, {});
+    else
+      f.create_series<double>(col, {});
+  }
+  f.ensure_group("/observables/history");
+  static_done_ = true;
+  f.flush();
+}
+
+void ResultsWriter::write_bond_state(const BondState& b) {
+  size_t nb = b.i.size();
+  std::vector<uint8_t> intact = b.intact.size() == nb ? b.intact : std::vector<uint8_t>(nb, 1);
+  std::vector<int64_t> brk = b.break_step.size() == nb ? b.break_step : std::vector<int64_t>(nb, -1);
+  file_->write("/bonds/intact", {nb}, intact);
+  file_->write("/bonds/break_step", {nb}, brk);
+}
+
+void ResultsWriter::write_walls(const Model& m) {
+  if (m.walls.walls.size() != walls_)
+    throw std::runtime_error(path_ + ": wall count changed from " + std::to_string(walls_) + " to " +
+                             std::to_string(m.walls.walls.size()));
+  std::vector<double> v;
+  v.reserve(walls_ * kWallColumns);
+  for (const Wall& w : m.walls.walls)
+    for (double x : {double(w.shape), double(w.group), w.ax, w.ay, w.bx, w.by, w.cx, w.cy, w.rho,
+                     w.a0, w.a1})
+      v.push_back(x);
+  append_element(*file_, "/walls", m.step, m.time, v);
+}
+
+void ResultsWriter::append_frame(const Model& m, const std::vector<int32_t>& fragment_id) {
+  if (!static_done_) throw std::runtime_error(path_ + ": append_frame before write_static");
+  const ParticleState& p = m.p;
+  const size_t np = p.size();
+  if (!fragment_id.empty() && fragment_id.size() != np)
+    throw std::runtime_error(path_ + ": fragment_id has " + std::to_string(fragment_id.size()) +
+                             " entries for " + std::to_string(np) + " discs");
+  // Slot of each current disc: identity unless discs were removed.
+  std::vector<size_t> slot(np);
+  bool identity = np == n_;
+  for (size_t k = 0; k < np; ++k) {
+    uint32_t id = p.id.size() == np ? p.id[k] : static_cast<uint32_t>(k);
+    if (identity && ids_[k] == id) { slot[k] = k; continue; }
+    identity = false;
+    auto it = slot_.find(id);
+    if (it == slot_.end())
+      throw std::runtime_error(path_ + ": disc id " + std::to_string(id) + " was not in write_static");
+    slot[k] = it->second;
+  }
+  const double nan = std::nan("");
+  std::vector<double> pos(2 * n_, nan), vel(2 * n_, nan), w(n_, nan), speed(n_, nan);
+  std::vector<int32_t> frag(n_, kFragmentRemoved);
+  for (size_t k = 0; k < np; ++k) {
+    size_t s = slot[k];
+    pos[2 * s] = p.x[k];
+    pos[2 * s + 1] = p.y[k];
+    vel[2 * s] = p.vx[k];
+    vel[2 * s + 1] = p.vy[k];
+    w[s] = p.w[k];
+    speed[s] = std::hypot(p.vx[k], p.vy[k]);
+    frag[s] = fragment_id.empty() ? kFragmentUnknown : fragment_id[k];
+  }
+  h5::File& f = *file_;
+  append_element(f, kRock + "/position", m.step, m.time, pos);
+  append_element(f, kRock + "/velocity", m.step, m.time, vel);
+  append_element(f, kRock + "/angular_velocity", m.step, m.time, w);
+  append_element(f, kRock + "/speed", m.step, m.time, speed);
+  append_element(f, kRock + "/fragment_id", m.step, m.time, frag);
+  write_walls(m);
+  write_bond_state(m.bonds);
+  write_cracks(m.cracks);
+  times_.push_back(m.time);
+  ++frames_;
+  f.flush();
+}
+
+void ResultsWriter::write_cracks(const std::vector<CrackEvent>& c) {
+  if (!static_done_) throw std::runtime_error(path_ + ": write_cracks before write_static");
+  if (c.size() < cracks_written_)
+    throw std::runtime_error(path_ + ": crack log shrank from " + std::to_string(cracks_written_) +
+                             " to " + std::to_string(c.size()));
+  size_t n = c.size() - cracks_written_;
+  if (n == 0) return;
+  std::vector<int64_t> step(n), type(n), i(n), j(n);
+  std::vector<double> t(n), x(n), y(n), angle(n), len(n), energy(n), pen(n);
+  for (size_t k = 0; k < n; ++k) {
+    const CrackEvent& e = c[cracks_written_ + k];
+    step[k] = e.step; type[k] = static_cast<int64_t>(e.type); i[k] = e.i; j[k] = e.j;
+    t[k] = e.time; x[k] = e.x; y[k] = e.y; angle[k] = e.angle; len[k] = e.length;
+    energy[k] = e.energy; pen[k] = e.penetration;
+  }
+  h5::File& f = *file_;
+  f.append_rows("/cracks/step", step.data(), n);
+  f.append_rows("/cracks/time", t.data(), n);
+  f.append_rows("/cracks/x", x.data(), n);
+  f.append_rows("/cracks/y", y.data(), n);
+  f.append_rows("/cracks/angle", angle.data(), n);
+  f.append_rows("/cracks/length", len.data(), n);
+  f.append_rows("/cracks/type", type.data(), n);
+  f.append_rows("/cracks/i", i.data(), n);
+  f.append_rows("/cracks/j", j.data(), n);
+  f.append_rows("/cracks/energy", energy.data(), n);
+  f.append_rows("/cracks/penetration", pen.data(), n);
+  cracks_written_ = c.size();
+  f.flush();
+}
+
+void ResultsWriter::write_history(const std::vector<std::string>& names,
+                                  const std::vector<std::vector<double>>& cols) {
+  if (!static_done_) throw std::runtime_error(path_ + ": write_history before write_static");
+  if (names.size() != cols.size())
+    throw std::runtime_error(path_ + ": history has " + std::to_string(names.size()) + " names and " +
+                             std::to_string(cols.size()) + " columns");
+  if (history_names_.empty()) {
+    for (const auto& n : names) {
+      if (n.empty() || n.find('/') != std::string::npos)
+        throw std::runtime_error(path_ + ": bad history column name '" + n + "'");
+      file_->create_series<double>("/observables/history/" + n, {});
+    }
+    history_names_ = names;
+  } else {
+    // A reopened file lists its columns in HDF5's (alphabetical) order: compare as sets.
+    std::vector<std::string> a = names, b = history_names_;
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    if (a != b) throw std::runtime_error(path_ + ": history columns changed between calls");
+    history_names_ = names;
+  }
+  size_t rows = cols.empty() ? 0 : cols[0].size();
+  for (size_t c = 0; c < cols.size(); ++c)
+    if (cols[c].size() != rows)
+      throw std::runtime_error(path_ + ": history column '" + names[c] + "' has " +
+                               std::to_string(cols[c].size()) + " rows, expected " + std::to_string(rows));
+  if (rows < history_rows_) throw std::runtime_error(path_ + ": history shrank");
+  for (size_t c = 0; c < cols.size(); ++c)
+    file_->append_rows("/observables/history/" + names[c], cols[c].data() + history_rows_,
+                       rows - history_rows_);
+  history_rows_ = rows;
+  file_->flush();
+}
+
+std::string ResultsWriter::xdmf_text() const {
+  const std::string h5 = base_name(path_);
+  std::ostringstream o;
+  o.precision(17);
+  o << "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
+    << "<Xdmf Version=\"2.0\">\n <Domain>\n"
+    << "  <Grid Name=\"rock\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  // A hyperslab picking frame k of a [F][N](...) series.
+  auto slab = [&](const std::string& ds, int64_t k, int comps, const char* type, int prec) {
+    std::ostringstream s;
+    std::string fd = comps > 1 ? " " + std::to_string(comps) : "";
+    std::string start = comps > 1 ? " 0" : "", stride = comps > 1 ? " 1" : "";
+    s << "     <DataItem ItemType=\"HyperSlab\" Dimensions=\"" << n_ << fd << "\" Type=\"HyperSlab\">\n"
+      << "      <DataItem Dimensions=\"3 " << (comps > 1 ? 3 : 2) << "\" Format=\"XML\">" << k
+      << " 0" << start << " 1 1" << stride << " 1 " << n_ << fd << "</DataItem>\n"
+      << "      <DataItem Dimensions=\"" << frames_ << " " << n_ << fd << "\" NumberType=\"" << type
+      << "\" Precision=\"" << prec << "\" Format=\"HDF\">" << h5 << ":" << ds << "</DataItem>\n"
+      << "     </DataItem>\n";
+    return s.str();
+  };
+  for (int64_t k = 0; k < frames_; ++k) {
+    o << "   <Grid Name=\"frame" << k << "\" GridType=\"Uniform\">\n"
+      << "    <Time Value=\"" << times_[k] << "\"/>\n"
+      << "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n_
+      << "\" NodesPerElement=\"1\"/>\n"
+      << "    <Geometry GeometryType=\"XY\">\n"
+      << slab(kRock + "/position/value", k, 2, "Float", 8) << "    </Geometry>\n"
+      << "    <Attribute Name=\"radius\" AttributeType=\"Scalar\" Center=\"Node\">\n"
+      << "     <DataItem Dimensions=\"" << n_ << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">"
+      << h5 << ":" << kRock << "/radius</DataItem>\n    </Attribute>\n"
+      << "    <Attribute Name=\"fragment_id\" AttributeType=\"Scalar\" Center=\"Node\">\n"
+      << slab(kRock + "/fragment_id/value", k, 1, "Int", 4) << "    </Attribute>\n"
+      << "    <Attribute Name=\"speed\" AttributeType=\"Scalar\" Center=\"Node\">\n"
+      << slab(kRock + "/speed/value", k, 1, "Float", 8) << "    </Attribute>\n"
+      << "   </Grid>\n";
+  }
+  o << "  </Grid>\n </Domain>\n</Xdmf>\n";
+  return o.str();
+}
+
+void ResultsWriter::close() {
+  if (!file_) throw std::runtime_error(path_ + ": closed twice");
+  if (!static_done_) {
+    Model empty;
+    write_static(empty);
+  }
+  file_->close();
+  file_.reset();
+  h5tmp_.commit();
+  write_file_atomic(xdmf_path_for(path_), xdmf_text());
+}
+
+// ---------------------------------------------------------------------------------------------
+// Reading back.
+
+ResultsReader::ResultsReader(const std::string& path)
+    : file_(std::make_unique<h5::File>(h5::File::open_read(path))) {
+  validate();
+}
+
+ResultsReader::~ResultsReader() = default;
+
+void ResultsReader::validate() {
+  h5::File& f = *file_;
+  auto bad = [&](const std::string& what) {
+    throw std::runtime_error("results file '" + f.path() + "': " + what);
+  };
+  if (!f.exists("/h5md/creator"))
+    bad("no /h5md/creator group: not an H5MD file written by rockcut");
+  std::string creator = f.has_attr("/h5md/creator", "name") ? f.attr_string("/h5md/creator", "name") : "";
+  if (creator != "rockcut") bad("written by '" + creator + "', not by rockcut");
+  if (!f.has_attr("/h5md", "version") || f.attr_ints("/h5md", "version") != std::vector<int32_t>{1, 1})
+    bad("H5MD version attribute missing or not [1, 1]");
+  auto need = [&](const std::string& ds) -> h5::Dims {
+    if (!f.is_dataset(ds)) bad("dataset " + ds + " missing (incomplete file?)");
+    return f.shape(ds);
+  };
+  h5::Dims rad = need(kRock + "/radius");
+  if (rad.size() != 1) bad(kRock + "/radius is not one-dimensional");
+  n_ = rad[0];
+  if (need(kRock + "/id") != h5::Dims{n_}) bad(kRock + "/id does not match radius in length");
+  h5::Dims st = need(kRock + "/position/step");
+  if (st.size() != 1) bad(kRock + "/position/step is not one-dimensional");
+  const hsize_t nf = st[0];
+  struct Elem { std::string g; h5::Dims frame; };
+  const hsize_t nw = f.is_dataset("/walls/value") ? f.shape("/walls/value").at(1) : 0;
+  for (const Elem& e : {Elem{kRock + "/position", {n_, 2}}, Elem{kRock + "/velocity", {n_, 2}},
+                        Elem{kRock + "/angular_velocity", {n_}}, Elem{kRock + "/speed", {n_}},
+                        Elem{kRock + "/fragment_id", {n_}},
+                        Elem{"/walls", {nw, static_cast<hsize_t>(kWallColumns)}}}) {
+    h5::Dims v{nf};
+    v.insert(v.end(), e.frame.begin(), e.frame.end());
+    if (need(e.g + "/step") != h5::Dims{nf} || need(e.g + "/time") != h5::Dims{nf} ||
+        need(e.g + "/value") != v)
+      bad(e.g + ": step, time and value disagree in shape (" + std::to_string(nf) + " frames of " +
+          std::to_string(n_) + " discs expected)");
+  }
+  h5::Dims nb = need("/bonds/i");
+  for (const char* c : {"j", "tn", "ts", "intact", "break_step"})
+    if (need(std::string("/bonds/") + c) != nb) bad(std::string("/bonds/") + c + " length differs from /bonds/i");
+  need("/bonds/model");
+  h5::Dims nc = need("/cracks/step");
+  for (const char* c : kCrackCols)
+    if (need(std::string("/cracks/") + c) != nc) bad(std::string("/cracks/") + c + " length differs");
+  if (!f.has_attr("/parameters", "scene_toml") || !f.has_attr("/parameters", "seed"))
+    bad("/parameters lacks the scene_toml or seed attribute");
+  steps_ = f.read<int64_t>(kRock + "/position/step");
+  times_ = f.read<double>(kRock + "/position/time");
+  if (!f.exists("/observables/history")) bad("/observables/history group missing");
+  std::vector<std::string> h = history_names();
+  for (const auto& n : h)
+    if (need("/observables/history/" + n) != need("/observables/history/" + h[0]))
+      bad("history column '" + n + "' length differs from '" + h[0] + "'");
+}
+
+std::vector<CrackEvent> ResultsReader::cracks() const {
+  h5::File& f = *file_;
+  auto i64 = [&](const char* c) { return f.read<int64_t>(std::string("/cracks/") + c); };
+  auto dbl = [&](const char* c) { return f.read<double>(std::string("/cracks/") + c); };
+  auto step = i64("step"), type = i64("type"), i = i64("i"), j = i64("j");
+  auto t = dbl("time"), x = dbl("x"), y = dbl("y"), a = dbl("angle"), l = dbl("length"),
+       e = dbl("energy"), p = dbl("penetration");
+  std::vector<CrackEvent> out(step.size());
+  for (size_t k = 0; k < out.size(); ++k)
+    out[k] = CrackEvent{step[k], t[k], x[k], y[k], a[k], l[k], static_cast<CrackType>(type[k]),
+                        static_cast<uint32_t>(i[k]), static_cast<uint32_t>(j[k]), e[k], p[k]};
+  return out;
+}
+
+BondState ResultsReader::bonds() const {
+  h5::File& f = *file_;
+  BondState b;
+  b.i = f.read<uint32_t>("/bonds/i");
+  b.j = f.read<uint32_t>("/bonds/j");
+  b.tn = f.read<double>("/bonds/tn");
+  b.ts = f.read<double>("/bonds/ts");
+  b.intact = f.read<uint8_t>("/bonds/intact");
+  b.break_step = f.read<int64_t>("/bonds/break_step");
+  std::vector<int32_t> model = f.read<int32_t>("/bonds/model");
+  b.model = model.empty() ? BondModel::kNone : static_cast<BondModel>(model[0]);
+  return b;
+}
+
+ResultsFrame ResultsReader::frame(size_t k) const {
+  h5::File& f = *file_;
+  if (k >= frames())
+    throw std::runtime_error("results file '" + f.path() + "': frame " + std::to_string(k) +
+                             " requested, file has " + std::to_string(frames()));
+  ResultsFrame fr;
+  fr.step = steps_[k];
+  fr.time = times_[k];
+  fr.id = f.read<uint32_t>(kRock + "/id");
+  fr.r = f.read<double>(kRock + "/radius");
+  std::vector<double> pos = f.read_frame<double>(kRock + "/position/value", k);
+  std::vector<double> vel = f.read_frame<double>(kRock + "/velocity/value", k);
+  fr.x.resize(n_); fr.y.resize(n_); fr.vx.resize(n_); fr.vy.resize(n_);
+  for (size_t s = 0; s < n_; ++s) {
+    fr.x[s] = pos[2 * s]; fr.y[s] = pos[2 * s + 1];
+    fr.vx[s] = vel[2 * s]; fr.vy[s] = vel[2 * s + 1];
+  }
+  fr.w = f.read_frame<double>(kRock + "/angular_velocity/value", k);
+  fr.fragment_id = f.read_frame<int32_t>(kRock + "/fragment_id/value", k);
+  std::vector<double> wv = f.read_frame<double>("/walls/value", k);
+  for (size_t r = 0; r + kWallColumns <= wv.size(); r += kWallColumns) {
+    const double* c = &wv[r];
+    Wall w;
+    w.shape = static_cast<WallShape>(static_cast<int>(c[0]));
+    w.group = static_cast<int>(c[1]);
+    w.ax = c[2]; w.ay = c[3]; w.bx = c[4]; w.by = c[5];
+    w.cx = c[6]; w.cy = c[7]; w.rho = c[8]; w.a0 = c[9]; w.a1 = c[10];
+    fr.walls.push_back(w);
+  }
+  for (const CrackEvent& e : cracks())
+    if (e.step <= fr.step) fr.cracks.push_back(e);
+  // A bond holds at this frame unless it broke at or before the frame's step.
+  BondState b = bonds();
+  fr.bond_intact.resize(b.size());
+  for (size_t q = 0; q < b.size(); ++q) fr.bond_intact[q] = b.break_step[q] < 0 || b.break_step[q] > fr.step;
+  return fr;
+}
+
+std::vector<std::string> ResultsReader::history_names() const {
+  return file_->list("/observables/history");
+}
+
+std::vector<double> ResultsReader::history(const std::string& name) const {
+  return file_->read<double>("/observables/history/" + name);
+}
+
+std::string ResultsReader::scene_toml() const { return file_->attr_string("/parameters", "scene_toml"); }
+
+uint64_t ResultsReader::seed() const {
+  std::string s = file_->attr_string("/parameters", "seed");
+  try {
+    return std::stoull(s);
+  } catch (const std::exception&) {
+    throw std::runtime_error("results file '" + file_->path() + "': seed '" + s + "' is not a number");
+  }
+}
+
+std::string ResultsReader::creator_attr(const std::string& name) const {
+  return file_->has_attr("/h5md/creator", name) ? file_->attr_string("/h5md/creator", name) : "";
+}
+
+std::vector<std::string> ResultsReader::wall_group_names() const {
+  h5::File& f = *file_;
+  return f.has_attr("/walls", "group_names") ? f.attr_strings("/walls", "group_names")
+                                             : std::vector<std::string>{};
+}
+
+namespace {
+
+// Table headers and the scene's name/title keys, for a one-glance summary.
+std::string scene_summary(const std::string& toml) {
+  std::istringstream in(toml);
+  std::string line, tables, name;
+  size_t lines = 0;
+  while (std::getline(in, line)) {
+    ++lines;
+    size_t a = line.find_first_not_of(" \t");
+    if (a == std::string::npos) continue;
+    if (line[a] == '[') tables += (tables.empty() ? "" : " ") + line.substr(a, line.find(']', a) - a + 1);
+    if (name.empty() && (line.compare(a, 4, "name") == 0 || line.compare(a, 5, "title") == 0) &&
+        line.find('=') != std::string::npos)
+      name = line.substr(line.find('=') + 1);
+  }
+  return std::to_string(lines) + " lines" + (name.empty() ? "" : ", name" + name) +
+         (tables.empty() ? "" : ", tables " + tables);
+}
+
+}  // namespace
+
+std::string describe(const std::string& path) {
+  ResultsReader r(path);
+  std::ostringstream o;
+  o << path << ": rockcut results (H5MD 1.1)\n"
+    << "  creator  rockcut " << r.creator_attr("version") << ", git " << r.creator_attr("git_hash")
+    << ", " << r.creator_attr("build_type") << ", " << r.creator_attr("date_utc") << " on "
+    << r.creator_attr("host") << "\n"
+    << "  scene    " << scene_summary(r.scene_toml()) << "; seed " << r.seed() << "\n"
+    << "  discs    " << r.discs() << "\n  frames   " << r.frames();
+  if (r.frames() > 0)
+    o << " (steps " << r.steps().front() << " .. " << r.steps().back() << ", t = " << r.times().front()
+      << " .. " << r.times().back() << " s)";
+  BondState b = r.bonds();
+  size_t intact = b.intact_count();
+  o << "\n  bonds    " << b.size() << " (" << intact << " intact, " << b.size() - intact << " broken)\n";
+  size_t tensile = 0, shear = 0;
+  std::vector<CrackEvent> c = r.cracks();
+  for (const auto& e : c) (e.type == CrackType::kTensile ? tensile : shear)++;
+  o << "  cracks   " << c.size() << " (" << tensile << " tensile, " << shear << " shear)\n";
+  std::vector<std::string> h = r.history_names();
+  o << "  history  " << (h.empty() ? 0 : r.history(h[0]).size()) << " rows:";
+  for (const auto& n : h) o << " " << n;
+  o << "\n";
+  return o.str();
+}
+
+}  // namespace rockcut

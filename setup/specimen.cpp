@@ -1,0 +1,479 @@
+// rockcut: PFC-style specimen generation, and the specimen file.
+#include "setup/specimen.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <memory>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+
+#include "engine/engine.hpp"
+#include "engine/neighbor.hpp"
+#include "kernels/wall_geometry.hpp"
+
+namespace rockcut {
+
+double uniform01(uint64_t bits) { return double(bits >> 11) * 0x1.0p-53; }
+
+namespace {
+
+double box_area(const SpecimenSpec& s) {
+  return s.shape == SpecimenShape::kRectangle ? s.width * s.height
+                                              : 0.25 * M_PI * s.diameter * s.diameter;
+}
+
+void set_radius(ParticleState& p, size_t k, double r, double rho, double t) {
+  p.r[k] = r;
+  p.m[k] = rho * M_PI * r * r * t;
+  p.inertia[k] = 0.5 * p.m[k] * r * r;
+  p.inv_m[k] = 1.0 / p.m[k];
+  p.inv_i[k] = 1.0 / p.inertia[k];
+}
+
+// The generation model: frictionless discs of the generation stiffness in a rigid box.
+void box_walls(Model& m, const SpecimenSpec& s) {
+  Wall w;
+  w.kn = s.kn;
+  w.ks = s.kn;
+  w.mu = 0.0;
+  w.group = m.walls.group("box");
+  if (s.shape == SpecimenShape::kCircle) {
+    w.shape = WallShape::kArc;
+    w.cx = s.x0;
+    w.cy = s.y0;
+    w.rho = 0.5 * s.diameter;
+    w.a0 = 0.0;
+    w.a1 = 2.0 * M_PI;
+    m.walls.walls.push_back(w);
+    return;
+  }
+  const double xa = s.x0, xb = s.x0 + s.width, ya = s.y0, yb = s.y0 + s.height;
+  const double pts[5][2] = {{xa, ya}, {xb, ya}, {xb, yb}, {xa, yb}, {xa, ya}};
+  for (int e = 0; e < 4; ++e) {
+    w.ax = pts[e][0];
+    w.ay = pts[e][1];
+    w.bx = pts[e + 1][0];
+    w.by = pts[e + 1][1];
+    m.walls.walls.push_back(w);
+  }
+}
+
+// Radii drawn until their area fills (1 - porosity) of the box; centres placed at
+// random (no overlap check) where the reduced disc lies inside the box.
+void place_discs(Model& m, const SpecimenSpec& s, std::mt19937_64& rng, double shrink) {
+  const double solid = (1.0 - s.porosity) * box_area(s);
+  std::vector<double> radii;
+  double area = 0.0;
+  while (area < solid) {
+    const double r = s.rmin + (s.rmax - s.rmin) * uniform01(rng());
+    radii.push_back(r);
+    area += M_PI * r * r;
+  }
+  for (double r : radii) {
+    const double rr = r * shrink;
+    double x, y;
+    if (s.shape == SpecimenShape::kRectangle) {
+      x = s.x0 + rr + (s.width - 2 * rr) * uniform01(rng());
+      y = s.y0 + rr + (s.height - 2 * rr) * uniform01(rng());
+    } else {
+      const double big = 0.5 * s.diameter - rr;
+      do {
+        x = big * (2.0 * uniform01(rng()) - 1.0);
+        y = big * (2.0 * uniform01(rng()) - 1.0);
+      } while (x * x + y * y > big * big);
+      x += s.x0;
+      y += s.y0;
+    }
+    m.p.add(x, y, rr, s.density, m.params.sim.thickness, 0);
+  }
+}
+
+// Mean unbalanced force / mean contact normal force (PFC's equilibrium measure).
+double ubf_ratio(const Model& m) {
+  double fsum = 0.0, csum = 0.0;
+  size_t nc = 0;
+  for (size_t k = 0; k < m.p.size(); ++k) fsum += std::hypot(m.p.fx[k], m.p.fy[k]);
+  for (size_t k = 0; k < m.contacts.size(); ++k)
+    if (m.contacts.kn[k] > 0.0) {
+      csum += std::fabs(m.contacts.fn[k]);
+      ++nc;
+    }
+  if (nc == 0 || csum <= 0.0) return 1.0;
+  return (fsum / double(m.p.size())) / (csum / double(nc));
+}
+
+// Isotropic stress from the disc-disc contacts: (1 / 2A t) sum f . l, compression +.
+double isotropic_stress(const Model& m, double area) {
+  double s = 0.0;
+  const ContactList& c = m.contacts;
+  for (size_t k = 0; k < c.size(); ++k) {
+    if (c.kn[k] <= 0.0) continue;
+    const double lx = m.p.x[c.j[k]] - m.p.x[c.i[k]], ly = m.p.y[c.j[k]] - m.p.y[c.i[k]];
+    s += c.fx[k] * lx + c.fy[k] * ly;
+  }
+  return s / (2.0 * area * m.params.sim.thickness);
+}
+
+// Cycles in blocks until the unbalanced force ratio is below the threshold.
+int equilibrate(Engine& e, double tol, int max_cycles) {
+  int done = 0;
+  while (done < max_cycles) {
+    e.run(100);
+    done += 100;
+    if (ubf_ratio(e.model()) < tol) break;
+  }
+  return done;
+}
+
+// Gap from disc k to wall w (distance minus radius) [m].
+double wall_gap(const Model& m, size_t k, const Wall& wl) {
+  const auto q = wl.shape == WallShape::kSegment
+                     ? kernels::closest_on_segment(m.p.x[k], m.p.y[k], wl.ax, wl.ay, wl.bx, wl.by)
+                     : kernels::closest_on_arc(m.p.x[k], m.p.y[k], wl.cx, wl.cy, wl.rho, wl.a0,
+                                               wl.a1);
+  return std::sqrt(q.d2) - m.p.r[k];
+}
+
+// Contacts per disc (disc-disc from the pair list, and walls) with gap below tol.
+std::vector<int> contact_counts(const Model& m, double tol, bool walls) {
+  std::vector<int> n(m.p.size(), 0);
+  const ContactList& c = m.contacts;
+  for (size_t k = 0; k < c.size(); ++k) {
+    const uint32_t i = c.i[k], j = c.j[k];
+    const double g = std::hypot(m.p.x[j] - m.p.x[i], m.p.y[j] - m.p.y[i]) - m.p.r[i] - m.p.r[j];
+    if (g < tol) ++n[i], ++n[j];
+  }
+  if (walls)
+    for (size_t k = 0; k < m.p.size(); ++k)
+      for (const Wall& wl : m.walls.walls)
+        if (wall_gap(m, k, wl) < tol) ++n[k];
+  return n;
+}
+
+// Grows each floater by its third-smallest gap so that it touches three bodies,
+// unless that would grow it by more than cap x its radius. Returns the number grown.
+int grow_floaters(Model& m, const std::vector<int>& counts, double rho, double extra,
+                  double cap) {
+  int grown = 0;
+  std::vector<double> gaps;
+  for (size_t k = 0; k < m.p.size(); ++k) {
+    if (counts[k] >= 3) continue;
+    gaps.clear();
+    for (size_t j = 0; j < m.p.size(); ++j)
+      if (j != k)
+        gaps.push_back(std::hypot(m.p.x[j] - m.p.x[k], m.p.y[j] - m.p.y[k]) - m.p.r[j] -
+                       m.p.r[k]);
+    for (const Wall& wl : m.walls.walls) gaps.push_back(wall_gap(m, k, wl));
+    std::partial_sort(gaps.begin(), gaps.begin() + 3, gaps.end());
+    if (gaps[2] > cap * m.p.r[k]) continue;
+    set_radius(m.p, k, m.p.r[k] + std::max(0.0, gaps[2]) + extra, rho, m.params.sim.thickness);
+    ++grown;
+  }
+  return grown;
+}
+
+// Shrinks all radii uniformly until the isotropic stress is below the set level.
+// The strain estimate uses a bulk modulus of ~0.15 kn / t (measured on these
+// frictionless packings near jamming; a hexagonal lattice would give 0.43 kn / t).
+int relax_stress(Engine& e, const SpecimenSpec& s, double area, int budget) {
+  Model& m = e.model();
+  int cycles = 0;
+  for (int round = 0; round < 8 && cycles < budget; ++round) {
+    const double sig = isotropic_stress(m, area);
+    if (sig < s.stress_level) break;
+    const double bulk = 0.15 * s.kn / m.params.sim.thickness;
+    const double eps = 0.8 * (sig - 0.5 * s.stress_level) / (2.0 * bulk);
+    for (size_t k = 0; k < m.p.size(); ++k)
+      set_radius(m.p, k, m.p.r[k] * (1.0 - eps), s.density, m.params.sim.thickness);
+    e.invalidate();
+    cycles += equilibrate(e, s.ubf_ratio, std::min(1000, budget - cycles));
+    if (std::getenv("ROCKCUT_SPECIMEN_DEBUG"))
+      std::fprintf(stderr, "relax round %d: stress %.4g -> %.4g MPa, shrink %.3g, ubf %.3g\n",
+                   round, sig * 1e-6, isotropic_stress(m, area) * 1e-6, eps, ubf_ratio(m));
+  }
+  return cycles;
+}
+
+void validate_spec(const SpecimenSpec& s) {
+  auto bad = [](const std::string& what) {
+    throw std::runtime_error("specimen: " + what);
+  };
+  if (!(s.rmin > 0.0 && s.rmax >= s.rmin)) bad("need 0 < rmin <= rmax");
+  if (!(s.porosity > 0.0 && s.porosity < 0.5)) bad("porosity must be in (0, 0.5)");
+  const double span = s.shape == SpecimenShape::kRectangle ? std::min(s.width, s.height)
+                                                           : s.diameter;
+  if (!(span > 8.0 * s.rmax)) bad("box must span at least 8 largest radii");
+  if (!(s.kn > 0.0 && s.density > 0.0)) bad("kn and density must be positive");
+}
+
+}  // namespace
+
+Specimen make_specimen(const SpecimenSpec& spec, uint64_t seed) {
+  validate_spec(spec);
+  const double t0 = omp_get_wtime();
+  std::mt19937_64 rng(seed);
+  Model m;
+  Material gen;
+  gen.density = spec.density;
+  gen.kn = gen.ks = spec.kn;
+  gen.mu = 0.0;
+  m.params.materials.push_back(gen);
+  // Random placement leaves deep overlaps that launch discs at first: a wide skin
+  // and a smaller step keep that start inside the stability guard.
+  m.params.sim.skin_fraction = 1.0;
+  m.params.sim.dt_safety = 0.5;
+  m.params.sim.guard_overlap = 1.5;  // random placement overlaps deeply by design
+  box_walls(m, spec);
+  const double shrink0 = 0.45;
+  place_discs(m, spec, rng, shrink0);
+  const size_t n = m.p.size();
+  std::vector<double> r_final(m.p.r);
+  for (double& r : r_final) r /= shrink0;
+  auto eng = std::make_unique<Engine>(m);
+  Engine& e = *eng;
+  // Radius expansion in ten stages (one jump would explode), then equilibrium.
+  int cycles = 0;
+  for (int stage = 1; stage <= 10; ++stage) {
+    const double f = shrink0 + (1.0 - shrink0) * stage / 10.0;
+    for (size_t k = 0; k < n; ++k)
+      set_radius(m.p, k, r_final[k] * f, spec.density, m.params.sim.thickness);
+    e.invalidate();
+    e.run(150);
+    cycles += 150;
+  }
+  const double area = box_area(spec);
+  cycles += equilibrate(e, spec.ubf_ratio, spec.max_cycles / 4);
+  if (std::getenv("ROCKCUT_SPECIMEN_DEBUG"))
+    std::fprintf(stderr, "expanded: %d cycles, stress %.4g MPa, ubf %.3g\n", cycles,
+                 isotropic_stress(m, area) * 1e-6, ubf_ratio(m));
+  cycles += relax_stress(e, spec, area, spec.max_cycles / 2);
+
+  Specimen out;
+  out.spec = spec;
+  out.seed = seed;
+  const double tol = spec.gap_tol * 0.5 * (spec.rmin + spec.rmax);
+  int grown = 0, removed = 0;
+  // Floaters grown to touch three bodies, then the stress they add is relaxed again;
+  // each round fills more of the rattlers' cages.
+  for (int round = 0; round < 3; ++round) {
+    e.invalidate();
+    e.step();
+    const std::vector<int> cnt0 = contact_counts(m, tol, true);
+    if (std::getenv("ROCKCUT_SPECIMEN_DEBUG")) {
+      int f = 0, z = 0;
+      for (int c : cnt0) f += c < 3, z += c == 0;
+      std::fprintf(stderr, "floater round %d: %d floaters (%d free) of %zu\n", round, f, z, cnt0.size());
+    }
+    const int g = grow_floaters(m, cnt0, spec.density, 0.0, 0.3);
+    if (g == 0) break;
+    grown += g;
+    e.invalidate();
+    cycles += 1 + equilibrate(e, spec.ubf_ratio, 800);
+    cycles += relax_stress(e, spec, area, 3000);
+  }
+  // Final pass without cycling: each remaining floater grows to touch its third
+  // nearest body (so it is bonded at three points); one that would need more than
+  // 2% growth (a locked-in overlap too large for the bonds) is removed, and the neighbours that leaves short grow next pass.
+  Scratch scratch;
+  for (int pass = 0; pass < 8; ++pass) {
+    rebuild_neighbours(m, scratch);
+    grown += grow_floaters(m, contact_counts(m, tol, true), spec.density, 0.5 * tol, 0.02);
+    rebuild_neighbours(m, scratch);
+    const std::vector<int> cnt = contact_counts(m, tol, true);
+    std::vector<char> keep(m.p.size());
+    size_t kept = 0;
+    for (size_t k = 0; k < m.p.size(); ++k) kept += (keep[k] = cnt[k] >= 3);
+    if (kept == m.p.size()) break;
+    removed += int(m.p.size() - kept);
+    m.p.compact(keep);
+    m.contacts = ContactList();
+    m.wall_contacts = WallContactList();
+  }
+  // One step for the contact forces of the final state (positions as they were).
+  {
+    const std::vector<double> x = m.p.x, y = m.p.y;
+    m.need_rebuild = true;
+    eng = std::make_unique<Engine>(m);
+    eng->step();
+    m.p.x = x;
+    m.p.y = y;
+  }
+  out.report.residual_stress = isotropic_stress(m, area);
+  out.report.ubf_ratio = ubf_ratio(m);
+  out.x = m.p.x;
+  out.y = m.p.y;
+  out.r = m.p.r;
+  SpecimenReport& rep = out.report;
+  rep.discs = out.size();
+  double solid = 0.0;
+  rep.rmin = 1e300;
+  for (double r : out.r) {
+    solid += M_PI * r * r;
+    rep.rmin = std::min(rep.rmin, r);
+    rep.rmax = std::max(rep.rmax, r);
+    rep.rmean += r / double(out.size());
+  }
+  rep.porosity = 1.0 - solid / area;
+  const std::vector<int> cnt = contact_counts(m, tol, false);
+  double csum = 0.0;
+  for (int c : cnt) csum += c;
+  rep.coordination = csum / double(out.size());
+  rep.cycles = cycles;
+  rep.floaters_grown = grown;
+  rep.floaters_removed = removed;
+  rep.seconds = omp_get_wtime() - t0;
+  return out;
+}
+
+void add_specimen_discs(Model& m, const Specimen& s, uint16_t mat) {
+  const double rho = m.params.materials.at(mat).density;
+  for (size_t k = 0; k < s.size(); ++k)
+    m.p.add(s.x[k], s.y[k], s.r[k], rho, m.params.sim.thickness, mat);
+}
+
+std::string specimen_report(const Specimen& s) {
+  const SpecimenReport& r = s.report;
+  char buf[640];
+  std::snprintf(buf, sizeof buf,
+                "discs %zu, porosity %.4f (target %.4f), coordination %.3f, radii %.4g..%.4g mm "
+                "(mean %.4g mm), residual isotropic stress %.4g MPa, unbalanced force ratio "
+                "%.2e, cycles %d, floaters grown %d removed %d, %.2f s",
+                r.discs, r.porosity, s.spec.porosity, r.coordination, r.rmin * 1e3, r.rmax * 1e3,
+                r.rmean * 1e3, r.residual_stress * 1e-6, r.ubf_ratio, r.cycles, r.floaters_grown,
+                r.floaters_removed, r.seconds);
+  return buf;
+}
+
+// File layout: "rockcut-specimen 1", then "key value" lines, then "discs N" and N
+// lines "x y r" [m]. Every number is written with 17 digits (exact round trip).
+void save_specimen(const Specimen& s, const std::string& path) {
+  std::ofstream f(path);
+  if (!f) throw std::runtime_error("specimen: cannot write " + path);
+  const SpecimenSpec& p = s.spec;
+  const SpecimenReport& r = s.report;
+  char buf[128];
+  auto kv = [&](const char* key, double v) {
+    std::snprintf(buf, sizeof buf, "%s %.17g\n", key, v);
+    f << buf;
+  };
+  f << "rockcut-specimen 1\n";
+  f << "shape " << (p.shape == SpecimenShape::kCircle ? "circle" : "rectangle") << "\n";
+  f << "seed " << s.seed << "\n";
+  kv("x0", p.x0); kv("y0", p.y0); kv("width", p.width); kv("height", p.height);
+  kv("diameter", p.diameter); kv("rmin", p.rmin); kv("rmax", p.rmax);
+  kv("porosity_target", p.porosity); kv("density", p.density); kv("kn_generation", p.kn);
+  kv("stress_level", p.stress_level); kv("ubf_target", p.ubf_ratio); kv("gap_tol", p.gap_tol);
+  kv("porosity", r.porosity); kv("coordination", r.coordination);
+  kv("residual_stress", r.residual_stress); kv("ubf_ratio", r.ubf_ratio);
+  kv("cycles", r.cycles); kv("floaters_grown", r.floaters_grown);
+  kv("floaters_removed", r.floaters_removed); kv("seconds", r.seconds);
+  f << "discs " << s.size() << "\n";
+  for (size_t k = 0; k < s.size(); ++k) {
+    std::snprintf(buf, sizeof buf, "%.17g %.17g %.17g\n", s.x[k], s.y[k], s.r[k]);
+    f << buf;
+  }
+  f.flush();
+  if (!f) throw std::runtime_error("specimen: write failed for " + path);
+}
+
+namespace {
+
+// Parses the "key value" header lines into the spec and the report.
+void read_header_value(Specimen& s, const std::string& key, const std::string& val,
+                       const std::string& where) {
+  if (key == "shape") {
+    if (val != "rectangle" && val != "circle")
+      throw std::runtime_error(where + ": shape must be rectangle or circle, not '" + val + "'");
+    s.spec.shape = val == "circle" ? SpecimenShape::kCircle : SpecimenShape::kRectangle;
+    return;
+  }
+  char* end = nullptr;
+  if (key == "seed") {
+    s.seed = std::strtoull(val.c_str(), &end, 10);
+    if (*end) throw std::runtime_error(where + ": bad seed '" + val + "'");
+    return;
+  }
+  const double v = std::strtod(val.c_str(), &end);
+  if (end == val.c_str() || *end || !std::isfinite(v))
+    throw std::runtime_error(where + ": bad number '" + val + "' for " + key);
+  SpecimenSpec& p = s.spec;
+  SpecimenReport& r = s.report;
+  struct Slot { const char* key; double* d; int* i; };
+  const Slot slots[] = {
+      {"x0", &p.x0, nullptr}, {"y0", &p.y0, nullptr}, {"width", &p.width, nullptr},
+      {"height", &p.height, nullptr}, {"diameter", &p.diameter, nullptr},
+      {"rmin", &p.rmin, nullptr}, {"rmax", &p.rmax, nullptr},
+      {"porosity_target", &p.porosity, nullptr}, {"density", &p.density, nullptr},
+      {"kn_generation", &p.kn, nullptr}, {"stress_level", &p.stress_level, nullptr},
+      {"ubf_target", &p.ubf_ratio, nullptr}, {"gap_tol", &p.gap_tol, nullptr},
+      {"porosity", &r.porosity, nullptr}, {"coordination", &r.coordination, nullptr},
+      {"residual_stress", &r.residual_stress, nullptr}, {"ubf_ratio", &r.ubf_ratio, nullptr},
+      {"cycles", nullptr, &r.cycles}, {"floaters_grown", nullptr, &r.floaters_grown},
+      {"floaters_removed", nullptr, &r.floaters_removed}, {"seconds", &r.seconds, nullptr}};
+  for (const Slot& sl : slots)
+    if (key == sl.key) {
+      if (sl.d) *sl.d = v;
+      else *sl.i = int(v);
+      return;
+    }
+  throw std::runtime_error(where + ": unknown key '" + key + "'");
+}
+
+}  // namespace
+
+Specimen load_specimen(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw std::runtime_error("specimen: cannot open " + path);
+  std::string line;
+  int ln = 1;
+  if (!std::getline(f, line) || line != "rockcut-specimen 1")
+    throw std::runtime_error(path + ":1: not a rockcut specimen file (version 1)");
+  Specimen s;
+  size_t n = 0;
+  bool have_discs = false;
+  while (!have_discs && std::getline(f, line)) {
+    ++ln;
+    std::istringstream ls(line);
+    std::string key, val;
+    ls >> key >> val;
+    const std::string where = path + ":" + std::to_string(ln);
+    if (key == "discs") {
+      char* end = nullptr;
+      n = std::strtoull(val.c_str(), &end, 10);
+      if (*end || val.empty()) throw std::runtime_error(where + ": bad disc count '" + val + "'");
+      have_discs = true;
+    } else {
+      read_header_value(s, key, val, where);
+    }
+  }
+  if (!have_discs) throw std::runtime_error(path + ": missing 'discs' line");
+  s.x.resize(n);
+  s.y.resize(n);
+  s.r.resize(n);
+  for (size_t k = 0; k < n; ++k) {
+    ++ln;
+    if (!(f >> s.x[k] >> s.y[k] >> s.r[k]) || !std::isfinite(s.x[k]) || !std::isfinite(s.y[k]) ||
+        !(s.r[k] > 0.0))
+      throw std::runtime_error(path + ":" + std::to_string(ln) + ": bad disc line (want x y r, r > 0)");
+  }
+  std::string extra;
+  if (f >> extra) throw std::runtime_error(path + ": trailing data after " + std::to_string(n) + " discs");
+  s.report.discs = n;
+  double rsum = 0.0;
+  s.report.rmin = 1e300;
+  for (double r : s.r) {
+    rsum += r;
+    s.report.rmin = std::min(s.report.rmin, r);
+    s.report.rmax = std::max(s.report.rmax, r);
+  }
+  s.report.rmean = n ? rsum / double(n) : 0.0;
+  return s;
+}
+
+}  // namespace rockcut

@@ -1,0 +1,256 @@
+// rockcut: trend checks of the studies against the paper, and their tables.
+// A trend "grows with r" is reproduced when the Spearman rank correlation of the case
+// means with r is at least 0.8 (at most one adjacent swap among four radii) and the
+// r = 3 mean exceeds the r = 0 mean by more than their combined standard errors.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <numeric>
+#include <sstream>
+
+#include "io/atomic_file.hpp"
+#include "studies/paper_reference.hpp"
+#include "studies/report_trends.hpp"
+
+namespace rockcut {
+
+namespace {
+
+std::string num(double v, int prec = 3) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*g", prec, v);
+  return b;
+}
+
+std::string pm(const MeanSd& s) {
+  if (s.n == 0) return "n/a";
+  return s.n > 1 ? num(s.mean) + " ± " + num(s.sd, 2) : num(s.mean);
+}
+
+std::vector<double> ranks(const std::vector<double>& v) {
+  std::vector<size_t> idx(v.size());
+  std::iota(idx.begin(), idx.end(), 0);
+  std::sort(idx.begin(), idx.end(), [&](size_t a, size_t b) { return v[a] < v[b]; });
+  std::vector<double> r(v.size());
+  for (size_t k = 0; k < idx.size();) {
+    size_t e = k;
+    while (e + 1 < idx.size() && v[idx[e + 1]] == v[idx[k]]) ++e;
+    for (size_t q = k; q <= e; ++q) r[idx[q]] = 0.5 * double(k + e);  // ties share the mean rank
+    k = e + 1;
+  }
+  return r;
+}
+
+double spearman(const std::vector<double>& x, const std::vector<double>& y) {
+  const auto rx = ranks(x), ry = ranks(y);
+  const double mx = std::accumulate(rx.begin(), rx.end(), 0.0) / rx.size();
+  const double my = std::accumulate(ry.begin(), ry.end(), 0.0) / ry.size();
+  double sxy = 0, sxx = 0, syy = 0;
+  for (size_t k = 0; k < rx.size(); ++k) {
+    sxy += (rx[k] - mx) * (ry[k] - my);
+    sxx += (rx[k] - mx) * (rx[k] - mx);
+    syy += (ry[k] - my) * (ry[k] - my);
+  }
+  return sxx > 0 && syy > 0 ? sxy / std::sqrt(sxx * syy) : 0.0;
+}
+
+double se(const MeanSd& s) { return s.n > 1 ? s.sd / std::sqrt(double(s.n)) : 0.0; }
+
+// sign = +1: grows with r; -1: shrinks.
+TrendCheck monotone(const StudyStats& s, const std::string& key, const std::string& statement, int sign) {
+  TrendCheck t;
+  t.statement = statement;
+  std::vector<double> r, m;
+  std::string vals;
+  for (const CaseStats& c : s.cases) {
+    const MeanSd& v = stat(c, key);
+    r.push_back(c.c.corner_radius_mm);
+    m.push_back(sign * v.mean);
+    vals += (vals.empty() ? "" : ", ") + ("r=" + num(c.c.corner_radius_mm) + ": " + pm(v));
+  }
+  const MeanSd& a = stat(s.cases.front(), key);
+  const MeanSd& b = stat(s.cases.back(), key);
+  const double rho = spearman(r, m);
+  const bool ends = sign * (b.mean - a.mean) > se(a) + se(b);
+  t.reproduced = rho >= 0.8 && ends && a.n > 0 && b.n > 0;
+  t.evidence = key + ": " + vals + "; Spearman rho = " + num(sign * rho, 2) + " (needs " +
+               (sign > 0 ? ">= 0.8" : "<= -0.8") + "), end-to-end change " + num(b.mean - a.mean) +
+               " against standard errors " + num(se(a) + se(b), 2);
+  return t;
+}
+
+// Mean over cases of a key, for rocks in [lo, hi], and its standard error from the
+// cases' own standard errors.
+struct GroupMean {
+  double mean = 0, se = 0;
+  int n = 0;
+};
+GroupMean group(const StudyStats& s, const std::string& key, int lo, int hi) {
+  GroupMean g;
+  double var = 0;
+  for (const CaseStats& c : s.cases) {
+    const MeanSd& v = stat(c, key);
+    if (c.c.rock < lo || c.c.rock > hi || v.n == 0) continue;
+    ++g.n;
+    g.mean += v.mean;
+    var += se(v) * se(v);
+  }
+  if (g.n > 0) {
+    g.mean /= g.n;
+    g.se = std::sqrt(var) / g.n;
+  }
+  return g;
+}
+
+// Reproduced when the soft rocks' mean differs from the harder rocks' in the paper's
+// direction by more than the two standard errors together (as the corner-radius ends).
+TrendCheck soft_vs_hard(const StudyStats& s, const std::string& key, const std::string& statement,
+                        bool soft_larger) {
+  TrendCheck t;
+  t.statement = statement;
+  const GroupMean soft = group(s, key, 1, 2), hard = group(s, key, 3, 5);
+  const double diff = soft_larger ? soft.mean - hard.mean : hard.mean - soft.mean;
+  t.reproduced = soft.n > 0 && hard.n > 0 && diff > soft.se + hard.se;
+  std::string per;
+  for (const CaseStats& c : s.cases) per += (per.empty() ? "" : ", ") + ("rock " + std::to_string(c.c.rock) + ": " + pm(stat(c, key)));
+  t.evidence = key + ": soft (rocks 1-2) mean " + num(soft.mean) + " ± " + num(soft.se, 2) +
+               " vs medium-hard/hard (3-5) mean " + num(hard.mean) + " ± " + num(hard.se, 2) +
+               " (standard errors; needs a difference above their sum) (" + per + ")";
+  return t;
+}
+
+}  // namespace
+
+std::vector<TrendCheck> corner_radius_trends(const StudyStats& s) {
+  return {monotone(s, "crushing_zone_area_mm2", paper::kTrendCrushingGrowsWithR, +1),
+          monotone(s, "radial_cracks", paper::kTrendRadialGrowsWithR, +1),
+          monotone(s, "radial_branches", std::string(paper::kTrendRadialGrowsWithR) +
+                                             " (branches beyond the ring next to the zone)", +1),
+          monotone(s, "fragments.count", paper::kTrendFragmentsGrowWithR, +1),
+          monotone(s, "main_chip_length_mm", paper::kTrendChipShrinksWithR, -1),
+          monotone(s, "outlined_chip_length_mm", std::string(paper::kTrendChipShrinksWithR) +
+                                                     " (chip outlined by the cracks)", -1),
+          monotone(s, "specific_energy.crack_proxy_per_mm2", paper::kTrendEnergyGrowsWithR, +1),
+          monotone(s, kPooledCrackProxy, std::string(paper::kTrendEnergyGrowsWithR) +
+                                             " (pooled over the seeds: sum n / sum S)", +1)};
+}
+
+std::vector<TrendCheck> rock_strength_trends(const StudyStats& s) {
+  return {soft_vs_hard(s, "cracks.total", paper::kTrendSoftLessDamage, false),
+          soft_vs_hard(s, "crushing_zone_area_mm2", paper::kTrendSoftLargerCrushing, true)};
+}
+
+std::string trends_markdown(const std::vector<TrendCheck>& trends) {
+  std::ostringstream o;
+  o << "| paper's trend | result | numbers |\n|---|---|---|\n";
+  for (const TrendCheck& t : trends)
+    o << "| " << t.statement << " | **" << (t.reproduced ? "reproduced" : "not reproduced") << "** | "
+      << t.evidence << " |\n";
+  return o.str();
+}
+
+// Rocks equal in their dimensionless micro groups (on one packing) are scaled copies: at quasi-static speed
+// they cut alike, forces in proportion to kn (tests/system/test_cut_similarity.cpp). Naming them
+// tells the reader which differences between rocks the strength cannot explain.
+std::string similar_rocks_note(const StudyStats& s) {
+  const double tol = 0.05;
+  auto close = [tol](double a, double b) { return a == b || std::abs(a - b) <= tol * std::max(std::abs(a), std::abs(b)); };
+  auto alike = [&](const CaseStats& ca, const CaseStats& cb) {
+    for (const char* k : {"material.tn_over_kn_um", "material.ts_over_tn", "material.kn_over_ks", "material.friction"})
+      if (stat(ca, k).n == 0 || stat(cb, k).n == 0 || !close(stat(ca, k).mean, stat(cb, k).mean)) return false;
+    return true;
+  };
+  std::vector<int> group(s.cases.size(), -1);
+  std::ostringstream o;
+  for (size_t a = 0; a < s.cases.size(); ++a) {
+    if (group[a] >= 0) continue;
+    std::string members = s.cases[a].c.label;
+    int n = 1;
+    for (size_t b = a + 1; b < s.cases.size(); ++b) {
+      if (group[b] < 0 && alike(s.cases[a], s.cases[b])) group[b] = int(a), members += ", " + s.cases[b].c.label, ++n;
+    }
+    if (n > 1) o << (o.tellp() > 0 ? "; " : "") << members;
+  }
+  if (o.tellp() == 0) return "";
+  return "Similar rocks (tn/kn, ts/tn, kn/ks and friction within 5 %): " + o.str() +
+         ". At quasi-static speed such rocks are scaled copies of one another (same cracks, forces in "
+         "proportion to kn), so differences between them are scatter or rate effects, not strength.\n\n";
+}
+
+// Beside the paper's Table 3: n, S and n/S, as the mean of the cuts' ratios and pooled.
+static std::string table3_markdown(const StudyStats& s) {
+  std::ostringstream o;
+  o << "| r [mm] | n sim | n paper | S sim [mm²] | S paper [mm²] | n/S sim | E/E0 paper | n/S ÷ (n/S at r=0) sim | "
+       "paper | Σn/ΣS sim | Σn/ΣS ÷ (at r=0) |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+  const double base = stat(s.cases.front(), "specific_energy.crack_proxy_per_mm2").mean;
+  const double pooled_base = stat(s.cases.front(), kPooledCrackProxy).mean;
+  for (size_t k = 0; k < s.cases.size() && k < paper::kTable3.size(); ++k) {
+    const auto& p = paper::kTable3[k];
+    const CaseStats& c = s.cases[k];
+    const MeanSd& e = stat(c, "specific_energy.crack_proxy_per_mm2");
+    const MeanSd& q = stat(c, kPooledCrackProxy);
+    o << "| " << num(c.c.corner_radius_mm) << " | " << pm(stat(c, "cracks.total")) << " | " << p.n_microcracks
+      << " | " << pm(stat(c, "cut_area_mm2")) << " | " << p.cut_area_mm2 << " | " << pm(e) << " | "
+      << p.E_over_E0_per_mm2 << " | " << (base > 0 ? num(e.mean / base) : "n/a") << " | "
+      << num(p.E_over_E0_per_mm2 / paper::kTable3[0].E_over_E0_per_mm2) << " | " << pm(q) << " | "
+      << (pooled_base > 0 && q.n > 0 ? num(q.mean / pooled_base) : "n/a") << " |\n";
+  }
+  return o.str() + "\n";
+}
+
+std::string study_markdown(const StudyStats& s, const std::vector<TrendCheck>& trends) {
+  std::ostringstream o;
+  const auto& metrics = study_metrics();
+  o << "Ensemble of " << s.spec.seeds << " seed(s) per case (mean ± sample standard deviation)"
+    << (s.spec.quick ? "; QUICK settings (smaller block, shallower cut, 1 mm penetration)" : "") << ".\n\n";
+  if (s.spec.kind == "corner-radius") o << table3_markdown(s);
+  o << "| case |";
+  for (const auto& m : metrics) o << " " << m.label << " |";
+  o << "\n|---|";
+  for (size_t k = 0; k < metrics.size(); ++k) o << "---|";
+  o << "\n";
+  for (const CaseStats& c : s.cases) {
+    o << "| " << c.c.label << " |";
+    for (const MeanSd& v : c.m) o << " " << pm(v) << " |";
+    o << "\n";
+  }
+  if (s.failed_runs > 0) o << "\n" << s.failed_runs << " run(s) failed or were interrupted and are left out.\n";
+  o << "\n";
+  if (s.spec.kind == "rock-strength") o << similar_rocks_note(s);
+  o << trends_markdown(trends);
+  return o.str();
+}
+
+void write_study_tables(const StudyStats& s, const std::vector<TrendCheck>& trends, const std::string& dir) {
+  const auto& metrics = study_metrics();
+  std::ostringstream csv;
+  csv.precision(10);
+  csv << "case,corner_radius_mm,rock,material,seeds_ok";
+  for (const auto& m : metrics) csv << "," << m.key << ".mean," << m.key << ".sd";
+  csv << "\n";
+  nlohmann::json j;
+  j["study"] = s.spec.kind;
+  j["seeds"] = s.spec.seeds;
+  j["quick"] = s.spec.quick;
+  j["sets"] = s.spec.sets;
+  for (const CaseStats& c : s.cases) {
+    csv << c.c.label << "," << c.c.corner_radius_mm << "," << c.c.rock << "," << c.c.material << ","
+        << (c.m.empty() ? 0 : c.m[0].n);
+    nlohmann::json cj = {{"case", c.c.label}, {"corner_radius_mm", c.c.corner_radius_mm},
+                         {"rock", c.c.rock}, {"material", c.c.material}, {"seed1_dir", c.seed1_dir}};
+    for (size_t k = 0; k < metrics.size(); ++k) {
+      csv << "," << c.m[k].mean << "," << c.m[k].sd;
+      cj["metrics"][metrics[k].key] = {{"mean", c.m[k].mean}, {"sd", c.m[k].sd}, {"n", c.m[k].n}};
+    }
+    csv << "\n";
+    j["cases"].push_back(cj);
+  }
+  for (const TrendCheck& t : trends)
+    j["trends"].push_back({{"statement", t.statement}, {"reproduced", t.reproduced}, {"evidence", t.evidence}});
+  std::filesystem::create_directories(dir);
+  write_file_atomic(dir + "/table.csv", csv.str());
+  write_file_atomic(dir + "/table.json", j.dump(2) + "\n");
+  write_file_atomic(dir + "/table.md", study_markdown(s, trends));
+}
+
+}  // namespace rockcut

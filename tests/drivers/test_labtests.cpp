@@ -1,0 +1,132 @@
+// rockcut: laboratory tests against the analytical moduli of a bonded hexagonal lattice.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "io/config.hpp"
+#include "drivers/labtests.hpp"
+#include "drivers/scene.hpp"
+#include "setup/specimen.hpp"
+
+using namespace rockcut;
+
+namespace {
+
+// Hexagonal packing of equal discs (rows along x, alternate rows offset by R) that
+// exactly fills a rectangle: every neighbour pair touches at zero gap.
+Specimen hex_lattice(int nx, int ny, double R) {
+  Specimen s;
+  const double dy = std::sqrt(3.0) * R;
+  for (int row = 0; row < ny; ++row)
+    for (int col = 0; col < nx; ++col) {
+      s.x.push_back(R + 2.0 * R * col + (row % 2 ? R : 0.0));
+      s.y.push_back(R + dy * row);
+      s.r.push_back(R);
+    }
+  s.spec.shape = SpecimenShape::kRectangle;
+  s.spec.width = 2.0 * R * nx + R;
+  s.spec.height = 2.0 * R + dy * (ny - 1);
+  s.spec.rmin = s.spec.rmax = R;
+  s.report.rmean = R;
+  s.report.discs = s.size();
+  return s;
+}
+
+}  // namespace
+
+// Affine deformation is exact in the hexagonal lattice (every disc is a centre of
+// inversion symmetry, so forces and moments balance). Strain energy per area with
+// contact stiffnesses Kn, Ks, thickness t, three bond directions per disc:
+//   W = [3/8 (Kn - Ks) (tr e)^2 + 3/4 (Kn + Ks) e:e] / (sqrt(3) t)
+// so the Lame constants are lambda = sqrt(3)/4 (Kn - Ks)/t, mu = sqrt(3)/4 (Kn + Ks)/t,
+// and the in-plane Young's modulus and Poisson's ratio are
+//   E  = 2 sqrt(3) Kn (Kn + Ks) / ((3 Kn + Ks) t)      (Ks = 0: 2 Kn / (sqrt(3) t))
+//   nu = (Kn - Ks) / (3 Kn + Ks).
+// The platen gap also includes the two disc-platen contacts of each column, in series.
+TEST(LabTests, HexLatticeModulusAndPoisson) {
+  const double R = 0.5e-3;
+  const int nx = 40, ny = 36;
+  const Specimen s = hex_lattice(nx, ny, R);
+  Material mat;
+  mat.kn = 4e10;
+  mat.ks = mat.kn / 2.5;
+  mat.mu = 0.5;
+  mat.bond = BondModel::kContact;
+  mat.tn_mean = mat.ts_mean = 1e6;
+  LabOptions o;
+  o.unbreakable = true;
+  o.stop_stress = 20e6;
+  o.platen_speed = 0.02;
+  o.settle_steps = 0;
+  o.record_every = 20;
+  o.fit_lo = 0.3;
+  o.fit_hi = 0.9;
+  o.gap_tol = 1e-6 * R;
+  o.max_steps = 40000;
+  const UcsResult r = run_ucs(s, mat, o, 1);
+  EXPECT_EQ(r.bonds, size_t((nx - 1) * ny + (2 * nx - 1) * (ny - 1)));
+  const double Kn = 0.5 * mat.kn, Ks = 0.5 * mat.ks, t = 1.0;
+  const double E = 2.0 * std::sqrt(3.0) * Kn * (Kn + Ks) / ((3.0 * Kn + Ks) * t);
+  const double nu = (Kn - Ks) / (3.0 * Kn + Ks);
+  const double Kw = 0.5 * mat.kn;  // disc and platen (kn each) in series
+  const double Hc = std::sqrt(3.0) * R * (ny - 1), H = s.spec.height;
+  const double compliance = Hc / E + 2.0 * s.spec.width * t / (nx * Kw);
+  // The driver divides the force by the box width (2 R nx + R, the offset rows stick
+  // out by R); the lattice that carries it is 2 R nx wide. The serrated free sides
+  // leave a further ~1/nx of softening, inside the tolerance.
+  const double E_platen = H / compliance * (2.0 * R * nx) / s.spec.width;
+  EXPECT_NEAR(r.E / E_platen, 1.0, 0.03) << "E " << r.E << " lattice " << E;
+  // Lateral strain from the side discs; the lattice strain there is the bulk one.
+  // nu_measured = eps_lat / eps_platen = nu E_platen / E.
+  EXPECT_NEAR(r.nu * E / E_platen, nu, 0.02) << "nu " << r.nu;
+  EXPECT_EQ(r.tensile + r.shear, 0);
+}
+
+TEST(LabTests, UcsAndBrazilianOnRandomSpecimen) {
+  SpecimenSpec sp;
+  sp.width = 0.012;
+  sp.height = 0.024;
+  const Specimen s = make_specimen(sp, 5);
+  Material mat;
+  mat.kn = 4e10;
+  mat.ks = mat.kn / 1.7;
+  mat.mu = 0.5;
+  mat.bond = BondModel::kContact;
+  mat.tn_mean = 3e4;
+  mat.tn_std = 7.5e3;
+  mat.ts_mean = 6e4;
+  mat.ts_std = 1.5e4;
+  LabOptions o;
+  o.platen_speed = 0.2;  // fast, to keep the test short; the rates are compared in docs/
+  const UcsResult u = run_ucs(s, mat, o, 1);
+  EXPECT_GT(u.ucs, 5e6);
+  EXPECT_GT(u.E, 0.1 * mat.kn);
+  EXPECT_LT(u.E, 0.6 * mat.kn);
+  EXPECT_GT(u.nu, 0.0);  // rough on a 12 x 24 mm specimen (side discs spall)
+  EXPECT_GT(u.tensile + u.shear, 10);
+  EXPECT_LT(u.curve.back().stress, 0.8 * u.ucs);  // stopped post-peak
+  EXPECT_GT(u.sigma_ci, 0.0);
+  EXPECT_LT(u.sigma_ci, u.ucs);
+  SpecimenSpec bp = sp;
+  bp.shape = SpecimenShape::kCircle;
+  bp.diameter = 0.016;
+  const Specimen b = make_specimen(bp, 5);
+  const BrazilianResult br = run_brazilian(b, mat, o, 1);
+  EXPECT_NEAR(br.sigma_t, 2.0 * br.f_max / (M_PI * bp.diameter), 1e-6 * br.sigma_t);
+  EXPECT_GT(br.sigma_t, 0.02 * u.ucs);
+  EXPECT_LT(br.sigma_t, u.ucs);
+  EXPECT_GT(br.tensile, 0);
+}
+
+// A material is calibrated with LabOptions' defaults and then used by the lab scenes:
+// the two must load at the same rate and build the same packing, or a scene of a
+// calibrated rock does not reproduce its calibration (they once differed by 2x).
+TEST(LabTests, ScenesLoadAsCalibrationDoes) {
+  register_builtin_scenes();
+  const Schema& sc = schema_for("ucs", "test");
+  double speed = -1.0;
+  for (const KeySpec& k : sc)
+    if (k.key == "lab.platen_speed_m_s") speed = std::stod(k.def);
+  EXPECT_DOUBLE_EQ(speed, LabOptions{}.platen_speed);
+  EXPECT_DOUBLE_EQ(SpecimenSpec{}.kn, kGenerationKn);
+}

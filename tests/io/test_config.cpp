@@ -1,0 +1,204 @@
+// rockcut: scene files: the good path, and malformed scenes refused with a ConfigError
+// that names the file, the key and the value. Also: docs/scene-keys.md and the parser agree.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
+
+#include "io/config.hpp"
+#include "setup/material_io.hpp"
+#include "drivers/scene.hpp"
+
+using namespace rockcut;
+
+namespace {
+
+struct Registered {
+  Registered() { register_builtin_scenes(); }
+};
+const Registered registered;
+
+// The ConfigError's message; fails the test when none is thrown.
+std::string error_of(const std::string& text, const std::vector<std::string>& sets = {},
+                     const std::string& name = "bad.toml") {
+  try {
+    load_config_text(text, name, sets);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no ConfigError for:\n" << text;
+  return "";
+}
+
+void expect_names(const std::string& msg, std::initializer_list<const char*> parts) {
+  for (const char* p : parts) EXPECT_NE(msg.find(p), std::string::npos) << "'" << p << "' not in: " << msg;
+}
+
+// A value written as in a scene file, from a schema default.
+std::string toml_value(KeyType t, const std::string& def) {
+  return t == KeyType::kString ? "\"" + def + "\"" : def;
+}
+
+std::string slurp(const std::string& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+TEST(Config, GoodSceneAndOverrides) {
+  const Config c = load_config_text("scene = \"cut\"\nseed = 7\n[pick]\ncorner_radius_mm = 1.5\n",
+                                    "good.toml", {"cut.stop_penetration_mm=0.25", "output.maps_at_mm=[0.1, 0.2]"});
+  EXPECT_EQ(c.scene, "cut");
+  EXPECT_EQ(c.integer("seed"), 7);
+  EXPECT_DOUBLE_EQ(c.num("pick.corner_radius_mm"), 1.5);
+  EXPECT_DOUBLE_EQ(c.num("cut.stop_penetration_mm"), 0.25);
+  EXPECT_EQ(c.list("output.maps_at_mm"), (std::vector<double>{0.1, 0.2}));
+  EXPECT_DOUBLE_EQ(c.num("pick.cone_angle_deg"), 75.0);  // default filled
+  // The resolved scene re-loads to the same values.
+  const Config again = load_config_text(c.to_toml(), "again.toml", {});
+  EXPECT_EQ(again.to_toml(), c.to_toml());
+}
+
+TEST(Config, UnknownKeyNamesFileKeyAndValue) {
+  expect_names(error_of("scene = \"cut\"\n[pick]\ncorner_radios_mm = 2.0\n"),
+               {"bad.toml", "pick.corner_radios_mm", "2", "unknown key"});
+  expect_names(error_of("scene = \"cut\"\n", {"pick.nope=3"}), {"--set", "pick.nope", "3"});
+}
+
+TEST(Config, UnknownListOrTableKeyIsWrittenOutInTheMessage) {
+  // Written by node_text itself, not toml++'s formatter, which misbehaves on |x| < 1 in arrays
+  // (tests/fuzz/regressions/array-of-tables-small-float.toml).
+  expect_names(error_of("scene = \"cut\"\n[[b]]\nep = -0.5\nmm = -5.0\n"),
+               {"bad.toml", "'b'", "[{ ep = -0.5, mm = -5.0 }]", "unknown key"});
+  expect_names(error_of("scene = \"cut\"\nxs = [0.25, [1, 2], {}]\n"), {"'xs'", "[0.25, [1, 2], {}]"});
+}
+
+TEST(Config, WrongTypeNamesFileKeyAndValue) {
+  expect_names(error_of("scene = \"cut\"\n[pick]\ncorner_radius_mm = \"two\"\n"),
+               {"bad.toml", "pick.corner_radius_mm", "two"});
+  expect_names(error_of("scene = \"cut\"\nseed = 1.5\n"), {"bad.toml", "seed", "1.5"});
+  expect_names(error_of("scene = \"cut\"\n[output]\nresults_h5 = 1\n"), {"bad.toml", "output.results_h5", "1"});
+  expect_names(error_of("scene = 3\n"), {"bad.toml", "scene"});
+}
+
+TEST(Config, NegativeRadiusAndOutOfRange) {
+  expect_names(error_of("scene = \"cut\"\n[pick]\ncorner_radius_mm = -1.0\n"),
+               {"bad.toml", "pick.corner_radius_mm", "-1"});
+  expect_names(error_of("scene = \"box\"\n[box]\nrmin_mm = -0.2\n"), {"bad.toml", "box.rmin_mm", "-0.2"});
+  expect_names(error_of("scene = \"cut\"\n[pick]\nattack_angle_deg = 95\n"),
+               {"bad.toml", "pick.attack_angle_deg", "95"});
+  expect_names(error_of("scene = \"cut\"\n[output]\nmaps_at_mm = [0.5, -1.0]\n"),
+               {"bad.toml", "output.maps_at_mm", "-1"});
+  expect_names(error_of("scene = \"cut\"\n[sim]\ndamping = \"sticky\"\n"), {"bad.toml", "sim.damping", "sticky"});
+  expect_names(error_of("scene = \"nosuch\"\n"), {"bad.toml", "scene", "nosuch"});
+}
+
+TEST(Config, NonNumberSetIsRefused) {
+  expect_names(error_of("scene = \"cut\"\n", {"pick.corner_radius_mm=abc"}),
+               {"--set", "pick.corner_radius_mm", "abc"});
+  expect_names(error_of("scene = \"cut\"\n", {"pick.corner_radius_mm=1e999"}),
+               {"--set", "pick.corner_radius_mm", "1e999"});
+  expect_names(error_of("scene = \"cut\"\n", {"pick.corner_radius_mm=nan"}), {"pick.corner_radius_mm", "nan"});
+  expect_names(error_of("scene = \"cut\"\n", {"seed"}), {"--set", "seed", "key=value"});
+}
+
+TEST(Config, ControlBytesAndDeepNestingAreRefused) {
+  expect_names(error_of(std::string("scene = \"cut\"\nseed = 1\x01\n")), {"bad.toml", "control character"});
+  expect_names(error_of(std::string("scene = \"cut\"\n\0seed = 1\n", 22)), {"bad.toml", "control character"});
+  expect_names(error_of("scene = \"cut\"\nx = [[[[[[[[[[1]]]]]]]]]]\n"), {"bad.toml", "nested"});
+  expect_names(error_of("scene = \"cut\"\ntitle = \"caf\xc3\xa9\"\n"), {"bad.toml", "ASCII"});
+  expect_names(error_of("scene = \"cut\"\n[pick\n"), {"bad.toml"});  // parser's own error, with line
+  expect_names(error_of(std::string(2u << 20, '#')), {"bad.toml", "1 MiB"});
+}
+
+TEST(Config, MissingFileIsNamed) {
+  try {
+    load_config("/nonexistent/scene.toml", {});
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/scene.toml"), std::string::npos);
+  }
+}
+
+// A scene using every key of its type (at its default) parses and holds each key.
+TEST(Config, EverySchemaKeyOfEverySceneTypeParses) {
+  for (const std::string& type : scene_types()) {
+    std::ostringstream t;
+    t << "scene = \"" << type << "\"\n";
+    size_t keys = 1;
+    for (const Schema* s : {&common_schema(), &schema_for(type, "test")})
+      for (const KeySpec& ks : *s) {
+        if (ks.key == "scene") continue;
+        t << ks.key << " = " << toml_value(ks.type, ks.def) << "\n";
+        ++keys;
+      }
+    Config c;
+    ASSERT_NO_THROW(c = load_config_text(t.str(), type + ".toml", {})) << t.str();
+    EXPECT_EQ(c.given.size(), keys) << type;  // scene itself is given too
+    // And an undocumented key beside them is refused.
+    expect_names(error_of(t.str() + "undocumented_key_xyz = 1\n", {}, type + ".toml"),
+                 {"undocumented_key_xyz", "unknown key"});
+  }
+}
+
+// docs/scene-keys.md lists every key of every type, and only keys the parser accepts.
+TEST(Config, SceneKeysDocumentMatchesTheParser) {
+  const std::string doc = slurp(std::string(ROCKCUT_TEST_DATA) + "/../../docs/scene-keys.md");
+  ASSERT_FALSE(doc.empty()) << "docs/scene-keys.md missing";
+  struct DocKey { std::string key, type, def; };
+  std::map<std::string, std::vector<DocKey>> keys;  // section ("" for common) -> its rows
+  std::string section;
+  std::istringstream in(doc);
+  std::string line;
+  const std::regex sec("^## scene = \"([a-z_]+)\""), row("^\\| `([A-Za-z0-9_.]+)` \\| ([a-z ]+) \\|[^|]*\\| `([^`]*)` \\|");
+  std::smatch m;
+  while (std::getline(in, line)) {
+    if (line.rfind("## Keys of every scene", 0) == 0) section = "";
+    else if (std::regex_search(line, m, sec)) section = m[1];
+    else if (std::regex_search(line, m, row)) keys[section].push_back({m[1], m[2], m[3]});
+  }
+  ASSERT_FALSE(keys[""].empty()) << "no common keys found in docs/scene-keys.md";
+  std::vector<std::string> types = scene_types();
+  for (const std::string& type : types) {
+    ASSERT_TRUE(keys.count(type)) << "docs/scene-keys.md has no section for scene type " << type;
+    // A scene holding every documented key, at its documented default, parses.
+    std::vector<std::string> documented;
+    std::string text = "scene = \"" + type + "\"\n";
+    for (const auto* list : {&keys[""], &keys[type]})
+      for (const DocKey& d : *list) {
+        documented.push_back(d.key);
+        if (d.key != "scene") text += d.key + " = " + (d.type == "string" ? "\"" + d.def + "\"" : d.def) + "\n";
+      }
+    EXPECT_NO_THROW(load_config_text(text, "doc-" + type + ".toml", {})) << text;
+    std::vector<std::string> schema;
+    for (const Schema* s : {&common_schema(), &schema_for(type, "test")})
+      for (const KeySpec& ks : *s) schema.push_back(ks.key);
+    std::sort(documented.begin(), documented.end());
+    std::sort(schema.begin(), schema.end());
+    EXPECT_EQ(documented, schema) << "scene type " << type
+                                  << ": regenerate with build/rockcut scene-help > docs/scene-keys.md";
+  }
+  EXPECT_EQ(keys.size(), types.size() + 1) << "docs/scene-keys.md documents a scene type the parser lacks";
+}
+
+// Every shipped scene file parses, and the material it names is shipped too.
+TEST(Config, ShippedScenesParse) {
+  const std::filesystem::path dir = std::filesystem::path(ROCKCUT_TEST_DATA) / "../../scenes";
+  size_t n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    if (e.path().extension() != ".toml") continue;
+    ++n;
+    Config c;
+    ASSERT_NO_THROW(c = load_config(e.path().string(), {})) << e.path();
+    if (!c.values.count("material")) continue;
+    const std::string mat = c.str("material");  // a name or a path, as the cut scene takes it
+    if (!std::filesystem::exists(mat)) EXPECT_NO_THROW(find_material(mat)) << e.path() << " names material " << mat;
+  }
+  EXPECT_GE(n, 5u) << "scenes/ holds cut, cut-pb, ucs, brazilian and box";
+}
