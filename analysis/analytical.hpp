@@ -23,24 +23,25 @@ double goktan_force(double sigma_t, double h, double cone_angle, double tool_fri
 
 // Nishimatsu (1972), plane-strain wedge of width w: F_c = 2/(n+1) tau_s h w cos(phi_f)
 // / (1 - sin(phi_f - alpha + psi)), n = 11.3 - 0.18 alpha[deg] [N].
-double nishimatsu_force(double tau_s, double h, double width, double rake, double internal_friction_angle,
-                        double tool_friction_angle);
+double nishimatsu_force(double tau_s, double h, double width, double rake,
+                        double internal_friction_angle, double tool_friction_angle);
 
 // One cutting case, as in the pick scene.
 struct CuttingCase {
-  double ucs = 0, sigma_t = 0;   // rock strengths [Pa]
-  double cut_depth = 0.015;      // h [m]
+  double ucs = 0, sigma_t = 0;             // rock strengths [Pa]
+  double cut_depth = 0.015;                // h [m]
   double cone_angle = 1.3089969389957472;  // theta [rad]
   double rake = 0.2181661564992912;        // front-flank rake alpha [rad] (12.5 deg)
-  double tool_friction = 0.0;    // pick-rock friction coefficient mu; psi = atan(mu)
-  double width = 0.020;          // w [m]: Nishimatsu's wedge width, and the width
-                                 // that turns the conical estimates into N per metre
+  double tool_friction = 0.0;              // pick-rock friction coefficient mu; psi = atan(mu)
+  double width = 0.020;                    // w [m]: Nishimatsu's wedge width, and the width
+                                           // that turns the conical estimates into N per metre
 };
 
 struct ForceEstimates {
   MohrCoulomb mc;
-  double evans = 0, goktan = 0, nishimatsu = 0;                    // [N]
-  double evans_per_m = 0, goktan_per_m = 0, nishimatsu_per_m = 0;  // F / w [N/m], vs the 2D F_c at t = 1 m
+  double evans = 0, goktan = 0, nishimatsu = 0;  // [N]
+  double evans_per_m = 0, goktan_per_m = 0,
+         nishimatsu_per_m = 0;  // F / w [N/m], vs the 2D F_c at t = 1 m
 };
 ForceEstimates cutting_force_estimates(const CuttingCase& c);
 

@@ -1,8 +1,6 @@
 // rockcut: analysis of a finished cut. Definitions (and why) in docs/cut-results.md.
 #include "analysis/cut_analysis.hpp"
 
-#include "analysis/outlined_chip.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -10,12 +8,16 @@
 #include <stdexcept>
 #include <unordered_map>
 
+#include "analysis/outlined_chip.hpp"
+
 namespace rockcut {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-[[noreturn]] void fail(const std::string& what) { throw std::runtime_error("analyse_cut: " + what); }
+[[noreturn]] void fail(const std::string& what) {
+  throw std::runtime_error("analyse_cut: " + what);
+}
 
 // Smallest-index-root union-find (deterministic labels whatever the pair order).
 struct Sets {
@@ -34,7 +36,8 @@ struct Sets {
 // Calls f(a, b), a < b, for every pair of points closer than `cell` (and some
 // farther ones: f must test the distance itself). Uniform grid of that cell size.
 template <class F>
-void for_near_pairs(const std::vector<double>& x, const std::vector<double>& y, double cell, F&& f) {
+void for_near_pairs(const std::vector<double>& x, const std::vector<double>& y, double cell,
+                    F&& f) {
   std::unordered_map<uint64_t, std::vector<uint32_t>> grid;
   auto key = [](int64_t ix, int64_t iy) {
     return (static_cast<uint64_t>(ix) << 32) ^ (static_cast<uint64_t>(iy) & 0xffffffffULL);
@@ -60,20 +63,24 @@ void check(const ParticleState& p, const BondState& bonds, const std::vector<Cra
            const CutAnalysisParams& cp) {
   const size_t n = p.size();
   if (initial_bonds.size() != n)
-    fail("initial_bonds has " + std::to_string(initial_bonds.size()) + " entries for " + std::to_string(n) + " discs");
+    fail("initial_bonds has " + std::to_string(initial_bonds.size()) + " entries for " +
+         std::to_string(n) + " discs");
   if (frags.id.size() != n)
-    fail("fragment result labels " + std::to_string(frags.id.size()) + " discs, state has " + std::to_string(n));
+    fail("fragment result labels " + std::to_string(frags.id.size()) + " discs, state has " +
+         std::to_string(n));
   if (bonds.intact.size() != bonds.size()) fail("bond arrays i and intact differ in size");
   for (size_t k = 0; k < cracks.size(); ++k)
     if (cracks[k].i >= n || cracks[k].j >= n)
-      fail("crack " + std::to_string(k) + " names disc " + std::to_string(std::max(cracks[k].i, cracks[k].j)) +
-           ", but the state has " + std::to_string(n) + " discs");
+      fail("crack " + std::to_string(k) + " names disc " +
+           std::to_string(std::max(cracks[k].i, cracks[k].j)) + ", but the state has " +
+           std::to_string(n) + " discs");
   auto bad = [](const char* key, double v, const char* why) {
     std::ostringstream s;
     s << key << " = " << v << " " << why;
     fail(s.str());
   };
-  if (!(cp.damage_fraction > 0.0 && cp.damage_fraction <= 1.0)) bad("damage_fraction", cp.damage_fraction, "is outside (0, 1]");
+  if (!(cp.damage_fraction > 0.0 && cp.damage_fraction <= 1.0))
+    bad("damage_fraction", cp.damage_fraction, "is outside (0, 1]");
   if (!(cp.porosity >= 0.0 && cp.porosity < 1.0)) bad("porosity", cp.porosity, "is outside [0, 1)");
   if (!(cp.cut_depth > 0.0)) bad("cut_depth", cp.cut_depth, "m must be > 0");
   if (!(cp.thickness > 0.0)) bad("thickness", cp.thickness, "m must be > 0");
@@ -83,8 +90,9 @@ void check(const ParticleState& p, const BondState& bonds, const std::vector<Cra
 
 // Crushing zone: damaged discs (lost >= damage_fraction of their initial bonds),
 // the touching clusters of them that come within seed_distance of the tip.
-void find_zone(const ParticleState& p, const BondState& bonds, const std::vector<uint32_t>& initial_bonds,
-               PickPoint tip, const CutAnalysisParams& cp, CutAnalysis& a) {
+void find_zone(const ParticleState& p, const BondState& bonds,
+               const std::vector<uint32_t>& initial_bonds, PickPoint tip,
+               const CutAnalysisParams& cp, CutAnalysis& a) {
   const size_t n = p.size();
   const std::vector<uint32_t> now = bonds_per_disc(bonds, n, true);
   std::vector<uint32_t> dmg;
@@ -102,12 +110,14 @@ void find_zone(const ParticleState& p, const BondState& bonds, const std::vector
   Sets sets(dmg.size());
   for_near_pairs(dx, dy, 2.0 * rmax + a.touch_tolerance, [&](uint32_t u, uint32_t v) {
     const uint32_t i = dmg[u], j = dmg[v];
-    if (std::hypot(p.x[i] - p.x[j], p.y[i] - p.y[j]) <= p.r[i] + p.r[j] + a.touch_tolerance) sets.unite(u, v);
+    if (std::hypot(p.x[i] - p.x[j], p.y[i] - p.y[j]) <= p.r[i] + p.r[j] + a.touch_tolerance)
+      sets.unite(u, v);
   });
   std::vector<char> seeded(dmg.size(), 0);
   for (uint32_t u = 0; u < dmg.size(); ++u) {
     const uint32_t i = dmg[u];
-    if (std::hypot(p.x[i] - tip.x, p.y[i] - tip.y) - p.r[i] <= a.seed_distance) seeded[sets.find(u)] = 1;
+    if (std::hypot(p.x[i] - tip.x, p.y[i] - tip.y) - p.r[i] <= a.seed_distance)
+      seeded[sets.find(u)] = 1;
   }
   std::vector<double> zx, zy;
   double rsum = 0;
@@ -131,11 +141,13 @@ void find_zone(const ParticleState& p, const BondState& bonds, const std::vector
 // Branches of the radial chains: their cracks farther than `link` from the zone, linked
 // again among themselves, that reach `reach` beyond it. A ring of cracks hugging the zone
 // joins the cracks that leave it into one chain; without the ring's cracks each is a branch.
-int count_branches(const std::vector<double>& cx, const std::vector<double>& cy, const std::vector<double>& dist,
-                   Sets& chains, const std::vector<char>& radial, double link, double reach) {
+int count_branches(const std::vector<double>& cx, const std::vector<double>& cy,
+                   const std::vector<double>& dist, Sets& chains, const std::vector<char>& radial,
+                   double link, double reach) {
   std::vector<double> bx, by, bd;
   for (uint32_t u = 0; u < cx.size(); ++u)
-    if (radial[chains.find(u)] && dist[u] > link) bx.push_back(cx[u]), by.push_back(cy[u]), bd.push_back(dist[u]);
+    if (radial[chains.find(u)] && dist[u] > link)
+      bx.push_back(cx[u]), by.push_back(cy[u]), bd.push_back(dist[u]);
   Sets sets(bx.size());
   for_near_pairs(bx, by, link, [&](uint32_t u, uint32_t v) {
     if (std::hypot(bx[u] - bx[v], by[u] - by[v]) <= link) sets.unite(u, v);
@@ -149,8 +161,8 @@ int count_branches(const std::vector<double>& cx, const std::vector<double>& cy,
 
 // Radial cracks: chains (link_distance apart) of the cracks outside the zone that
 // start within link_distance of a zone disc and reach radial_min_length beyond it.
-void find_radial(const ParticleState& p, const std::vector<CrackEvent>& cracks, const CutAnalysisParams& cp,
-                 CutAnalysis& a) {
+void find_radial(const ParticleState& p, const std::vector<CrackEvent>& cracks,
+                 const CutAnalysisParams& cp, CutAnalysis& a) {
   if (a.zone_discs == 0) return;  // no zone: nothing to radiate from
   std::vector<uint32_t> zone;
   for (uint32_t i = 0; i < p.size(); ++i)
@@ -213,16 +225,17 @@ double mean_diameter(const ParticleState& p) {
 
 double cutting_work(const ForceHistory& force, double max_penetration, double* travel) {
   if (force.penetration.size() != force.fc.size())
-    throw std::runtime_error("cutting_work: force history has " + std::to_string(force.penetration.size()) +
-                             " penetrations but " + std::to_string(force.fc.size()) + " forces");
+    throw std::runtime_error("cutting_work: force history has " +
+                             std::to_string(force.penetration.size()) + " penetrations but " +
+                             std::to_string(force.fc.size()) + " forces");
   double w = 0, first = 0, last = 0;
   bool have = false;
   for (size_t k = 0; k < force.fc.size(); ++k) {
     const double x = force.penetration[k];
     if (k > 0 && x < force.penetration[k - 1]) {
       std::ostringstream s;
-      s << "cutting_work: penetration decreases at sample " << k << " (" << force.penetration[k - 1] << " -> " << x
-        << " m)";
+      s << "cutting_work: penetration decreases at sample " << k << " (" << force.penetration[k - 1]
+        << " -> " << x << " m)";
       throw std::runtime_error(s.str());
     }
     if (x < 0.0 || x > max_penetration) continue;
@@ -235,8 +248,9 @@ double cutting_work(const ForceHistory& force, double max_penetration, double* t
   return w;
 }
 
-CutAnalysis analyse_cut(const ParticleState& p, const BondState& bonds, const std::vector<CrackEvent>& cracks,
-                        const FragmentResult& frags, const std::vector<uint32_t>& initial_bonds, PickPoint tip,
+CutAnalysis analyse_cut(const ParticleState& p, const BondState& bonds,
+                        const std::vector<CrackEvent>& cracks, const FragmentResult& frags,
+                        const std::vector<uint32_t>& initial_bonds, PickPoint tip,
                         const ForceHistory& force, const CutAnalysisParams& cp,
                         const std::vector<uint8_t>* boundary) {
   check(p, bonds, cracks, frags, initial_bonds, cp);
@@ -246,7 +260,8 @@ CutAnalysis analyse_cut(const ParticleState& p, const BondState& bonds, const st
   a.touch_tolerance = cp.touch_tolerance > 0 ? cp.touch_tolerance : 0.1 * dbar;
   a.link_distance = cp.link_distance > 0 ? cp.link_distance : 1.5 * dbar;
   a.radial_min_length = cp.radial_min_length > 0 ? cp.radial_min_length : 3.0 * dbar;
-  if (p.size() > 0 && !(a.link_distance > 0.0)) fail("link_distance is 0 and the discs have zero radius");
+  if (p.size() > 0 && !(a.link_distance > 0.0))
+    fail("link_distance is 0 and the discs have zero radius");
 
   for (const CrackEvent& c : cracks) {
     if (c.penetration > cp.max_penetration) continue;
@@ -280,7 +295,9 @@ nlohmann::json to_json(const CutAnalysis& a) {
   const double mm = 1e3, mm2 = 1e6;
   json frags = json::array();
   for (const Fragment& f : a.fragments)
-    frags.push_back({{"discs", f.discs}, {"area_mm2", f.area * mm2}, {"feret_mm", f.feret * mm},
+    frags.push_back({{"discs", f.discs},
+                     {"area_mm2", f.area * mm2},
+                     {"feret_mm", f.feret * mm},
                      {"centroid_mm", {f.cx * mm, f.cy * mm}}});
   json j;
   j["cracks"] = {{"tensile", a.tensile}, {"shear", a.shear}, {"total", a.tensile + a.shear}};
@@ -303,13 +320,18 @@ nlohmann::json to_json(const CutAnalysis& a) {
                           {"area_basis", a.bulk_area_for_energy ? "bulk" : "solid"}};
   if (a.outlined_done) {
     const Fragment& f = a.outlined_chip;
-    j["outlined_chip"] = {{"length_mm", f.feret * mm}, {"area_mm2", f.area * mm2}, {"discs", f.discs},
-                          {"centroid_mm", {f.cx * mm, f.cy * mm}}, {"fragments", a.outlined_fragments},
+    j["outlined_chip"] = {{"length_mm", f.feret * mm},
+                          {"area_mm2", f.area * mm2},
+                          {"discs", f.discs},
+                          {"centroid_mm", {f.cx * mm, f.cy * mm}},
+                          {"fragments", a.outlined_fragments},
                           {"seal_radius_mm", 0.5 * a.link_distance * mm}};
     j["outlined_chip_length_mm"] = f.feret * mm;
   }
-  j["definitions_used_mm"] = {{"seed_distance", a.seed_distance * mm}, {"touch_tolerance", a.touch_tolerance * mm},
-                              {"link_distance", a.link_distance * mm}, {"radial_min_length", a.radial_min_length * mm}};
+  j["definitions_used_mm"] = {{"seed_distance", a.seed_distance * mm},
+                              {"touch_tolerance", a.touch_tolerance * mm},
+                              {"link_distance", a.link_distance * mm},
+                              {"radial_min_length", a.radial_min_length * mm}};
   return j;
 }
 

@@ -19,8 +19,8 @@ std::vector<char> fragments_tied_to_zone(const BondState& bonds, const FragmentR
                                          const std::vector<uint8_t>& in_zone) {
   const size_t n = o.id.size();
   if (in_zone.size() != n)
-    throw std::runtime_error("fragments_tied_to_zone: " + std::to_string(in_zone.size()) + " zone flags for " +
-                             std::to_string(n) + " discs");
+    throw std::runtime_error("fragments_tied_to_zone: " + std::to_string(in_zone.size()) +
+                             " zone flags for " + std::to_string(n) + " discs");
   std::vector<uint32_t> parent(n);
   for (uint32_t i = 0; i < n; ++i) parent[i] = i;
   auto find = [&](uint32_t a) {
@@ -53,7 +53,9 @@ double mean_force(const ForceHistory& f, double lo, double hi) {
   return n ? s / n : std::numeric_limits<double>::quiet_NaN();
 }
 
-nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+nlohmann::json num(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
 
 }  // namespace
 
@@ -93,13 +95,13 @@ StageSample sample_stages(const ParticleState& p, const BondState& bonds,
 }
 
 std::vector<double> stage_row(const StageSample& s) {
-  return {s.penetration * 1e3, double(s.zone_discs), s.zone_area * 1e6, double(s.radial_cracks),
-          s.chip_length * 1e3, s.chip_area * 1e6};
+  return {s.penetration * 1e3,     double(s.zone_discs), s.zone_area * 1e6,
+          double(s.radial_cracks), s.chip_length * 1e3,  s.chip_area * 1e6};
 }
 
 std::vector<std::string> stage_row_names() {
-  return {"penetration_mm", "crushing_zone_discs", "crushing_zone_area_mm2", "radial_cracks",
-          "surface_chip_length_mm", "surface_chip_area_mm2"};
+  return {"penetration_mm", "crushing_zone_discs",    "crushing_zone_area_mm2",
+          "radial_cracks",  "surface_chip_length_mm", "surface_chip_area_mm2"};
 }
 
 namespace {
@@ -118,10 +120,12 @@ bool first_cracks_ahead(const std::vector<CrackEvent>& cracks, PickPoint tip_end
     ahead += c.x > tx && dist.back() <= near;
   }
   std::sort(dist.begin(), dist.end());
-  j["first_crack_mm"] = cracks.empty() ? nlohmann::json() : nlohmann::json(cracks.front().penetration * 1e3);
+  j["first_crack_mm"] =
+      cracks.empty() ? nlohmann::json() : nlohmann::json(cracks.front().penetration * 1e3);
   j["first_cracks_looked_at"] = seen;
   j["first_cracks_ahead_of_tip"] = ahead;
-  j["first_cracks_median_distance_mm"] = dist.empty() ? nlohmann::json() : nlohmann::json(dist[dist.size() / 2] * 1e3);
+  j["first_cracks_median_distance_mm"] =
+      dist.empty() ? nlohmann::json() : nlohmann::json(dist[dist.size() / 2] * 1e3);
   return seen > 0 && 2 * ahead > seen;
 }
 
@@ -161,16 +165,19 @@ nlohmann::json stages_summary(const std::vector<std::vector<double>>& rows,
   j["definitions"] = {
       {"near_tip_mm", near * 1e3},
       {"force_window_mm", sp.force_window * 1e3},
-      {"stage1", "most of the first " + std::to_string(sp.first_cracks) +
-                     " cracks lie ahead of the pick's tip point at their time: in front of it in the cutting "
-                     "direction and within near_tip_mm (half the cut depth) of it"},
+      {"stage1",
+       "most of the first " + std::to_string(sp.first_cracks) +
+           " cracks lie ahead of the pick's tip point at their time: in front of it in the cutting "
+           "direction and within near_tip_mm (half the cut depth) of it"},
       {"stage2", "a fragment check finds a crushing zone with at least one radial crack"},
-      {"stage3", "a fragment check finds an outlined fragment that reaches the top surface and is tied "
-                 "to the crushing zone through material cut off from the rock body (joined along every "
-                 "bond, broken or not): the main crack has run from the zone to the "
-                 "free surface and outlines the chip (surface_chip_length_mm in chip_history.csv)"},
-      {"force_drops_at_chip", "mean F_c over force_window_mm after stage 3 is below the mean over "
-                              "the window before it"}};
+      {"stage3",
+       "a fragment check finds an outlined fragment that reaches the top surface and is tied "
+       "to the crushing zone through material cut off from the rock body (joined along every "
+       "bond, broken or not): the main crack has run from the zone to the "
+       "free surface and outlines the chip (surface_chip_length_mm in chip_history.csv)"},
+      {"force_drops_at_chip",
+       "mean F_c over force_window_mm after stage 3 is below the mean over "
+       "the window before it"}};
   return j;
 }
 
@@ -178,20 +185,24 @@ std::string stages_line(const nlohmann::json& j, double pen_end) {
   auto at = [&](const char* key) { return j[key].is_null() ? -1.0 : j[key].get<double>(); };
   const double p2 = at("zone_with_radial_crack_mm"), p3 = at("main_crack_to_surface_mm");
   char s2[64], s3[256], buf[640];
-  if (p2 < 0) std::snprintf(s2, sizeof s2, "no");
-  else std::snprintf(s2, sizeof s2, "at %.2f mm", p2);
+  if (p2 < 0)
+    std::snprintf(s2, sizeof s2, "no");
+  else
+    std::snprintf(s2, sizeof s2, "at %.2f mm", p2);
   if (p3 < 0)
     std::snprintf(s3, sizeof s3, "not by %.2f mm", pen_end * 1e3);
   else
-    std::snprintf(s3, sizeof s3, "at %.2f mm (chip %.1f mm long at the end); F_c %s, %.0f -> %.0f kN/m", p3,
-                  j["surface_chip_length_mm_at_end"].get<double>(),
-                  j["force_drops_at_chip"].get<bool>() ? "falls" : "does not fall",
-                  j.value("force_before_chip_N", 0.0) * 1e-3, j.value("force_after_chip_N", 0.0) * 1e-3);
-  std::snprintf(buf, sizeof buf,
-                "stages: (1) first cracks ahead of the tip: %s (%d of the first %d); (2) crushing zone "
-                "with a radial crack: %s; (3) main crack from the zone to the free surface: %s",
-                j["stage1_first_cracks_at_tip"].get<bool>() ? "yes" : "no", j["first_cracks_ahead_of_tip"].get<int>(),
-                j["first_cracks_looked_at"].get<int>(), s2, s3);
+    std::snprintf(
+        s3, sizeof s3, "at %.2f mm (chip %.1f mm long at the end); F_c %s, %.0f -> %.0f kN/m", p3,
+        j["surface_chip_length_mm_at_end"].get<double>(),
+        j["force_drops_at_chip"].get<bool>() ? "falls" : "does not fall",
+        j.value("force_before_chip_N", 0.0) * 1e-3, j.value("force_after_chip_N", 0.0) * 1e-3);
+  std::snprintf(
+      buf, sizeof buf,
+      "stages: (1) first cracks ahead of the tip: %s (%d of the first %d); (2) crushing zone "
+      "with a radial crack: %s; (3) main crack from the zone to the free surface: %s",
+      j["stage1_first_cracks_at_tip"].get<bool>() ? "yes" : "no",
+      j["first_cracks_ahead_of_tip"].get<int>(), j["first_cracks_looked_at"].get<int>(), s2, s3);
   return buf;
 }
 

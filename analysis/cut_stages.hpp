@@ -6,15 +6,14 @@
 // held, or that it did not. Definitions in docs/cut-results.md.
 #pragma once
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "analysis/cut_analysis.hpp"
 #include "analysis/fragments.hpp"
-#include "setup/pick.hpp"
 #include "engine/state.hpp"
+#include "setup/pick.hpp"
 
 namespace rockcut {
 
@@ -22,7 +21,7 @@ namespace rockcut {
 struct StageSample {
   double penetration = 0;  // [m]
   int zone_discs = 0;
-  double zone_area = 0;    // crushing zone [m^2]
+  double zone_area = 0;  // crushing zone [m^2]
   int radial_cracks = 0;
   double chip_length = 0;  // Feret length of the largest outlined fragment that reaches from
                            // the crushing zone to the top surface [m]; 0: none yet
@@ -66,8 +65,7 @@ struct StageParams {
 // its depth is the cut depth h).
 nlohmann::json stages_summary(const std::vector<std::vector<double>>& rows,
                               const std::vector<CrackEvent>& cracks, const ForceHistory& force,
-                              PickPoint tip_end, double pen_end,
-                              const StageParams& sp = {});
+                              PickPoint tip_end, double pen_end, const StageParams& sp = {});
 
 // One line for the console: each stage and when it first held.
 std::string stages_line(const nlohmann::json& stages, double pen_end);

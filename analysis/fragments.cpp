@@ -28,19 +28,25 @@ struct DisjointSets {
   void unite(uint32_t a, uint32_t b) {
     a = find(a), b = find(b);
     if (a == b) return;
-    if (a < b) parent[b] = a; else parent[a] = b;
+    if (a < b)
+      parent[b] = a;
+    else
+      parent[a] = b;
   }
 };
 
-void check_inputs(const ParticleState& p, const BondState& bonds, const std::vector<uint8_t>& boundary,
-                  const std::vector<uint32_t>& initial_bonds, const FragmentParams& fp) {
+void check_inputs(const ParticleState& p, const BondState& bonds,
+                  const std::vector<uint8_t>& boundary, const std::vector<uint32_t>& initial_bonds,
+                  const FragmentParams& fp) {
   const size_t n = p.size();
   auto fail = [](const std::string& what) { throw std::runtime_error("find_fragments: " + what); };
   if (p.y.size() != n || p.r.size() != n) fail("particle arrays x, y, r differ in size");
   if (boundary.size() != n)
-    fail("boundary has " + std::to_string(boundary.size()) + " entries for " + std::to_string(n) + " discs");
+    fail("boundary has " + std::to_string(boundary.size()) + " entries for " + std::to_string(n) +
+         " discs");
   if (initial_bonds.size() != n)
-    fail("initial_bonds has " + std::to_string(initial_bonds.size()) + " entries for " + std::to_string(n) + " discs");
+    fail("initial_bonds has " + std::to_string(initial_bonds.size()) + " entries for " +
+         std::to_string(n) + " discs");
   if (bonds.j.size() != bonds.i.size() || bonds.intact.size() != bonds.i.size())
     fail("bond arrays i, j, intact differ in size");
   for (size_t b = 0; b < bonds.size(); ++b)
@@ -68,8 +74,10 @@ double wall_distance(const Wall& w, double px, double py) {
   double t = std::fmod(a - w.a0, 2.0 * kPi);
   if (t < 0) t += 2.0 * kPi;
   if (t <= w.a1 - w.a0) return std::abs(std::hypot(px - w.cx, py - w.cy) - w.rho);
-  const double d0 = std::hypot(px - w.cx - w.rho * std::cos(w.a0), py - w.cy - w.rho * std::sin(w.a0));
-  const double d1 = std::hypot(px - w.cx - w.rho * std::cos(w.a1), py - w.cy - w.rho * std::sin(w.a1));
+  const double d0 =
+      std::hypot(px - w.cx - w.rho * std::cos(w.a0), py - w.cy - w.rho * std::sin(w.a0));
+  const double d1 =
+      std::hypot(px - w.cx - w.rho * std::cos(w.a1), py - w.cy - w.rho * std::sin(w.a1));
   return std::min(d0, d1);
 }
 
@@ -85,12 +93,14 @@ std::vector<uint32_t> convex_hull(const std::vector<double>& x, const std::vecto
   std::vector<uint32_t> h(2 * idx.size());
   size_t k = 0;
   for (uint32_t i : idx) {  // lower hull
-    while (k >= 2 && cross(x[h[k - 2]], y[h[k - 2]], x[h[k - 1]], y[h[k - 1]], x[i], y[i]) <= 0) --k;
+    while (k >= 2 && cross(x[h[k - 2]], y[h[k - 2]], x[h[k - 1]], y[h[k - 1]], x[i], y[i]) <= 0)
+      --k;
     h[k++] = i;
   }
   for (size_t t = idx.size() - 1, lo = k + 1; t-- > 0;) {  // upper hull
     const uint32_t i = idx[t];
-    while (k >= lo && cross(x[h[k - 2]], y[h[k - 2]], x[h[k - 1]], y[h[k - 1]], x[i], y[i]) <= 0) --k;
+    while (k >= lo && cross(x[h[k - 2]], y[h[k - 2]], x[h[k - 1]], y[h[k - 1]], x[i], y[i]) <= 0)
+      --k;
     h[k++] = i;
   }
   h.resize(k - 1);
@@ -135,7 +145,10 @@ double feret_diameter(const std::vector<double>& x, const std::vector<double>& y
     std::vector<char> on_hull(n, 0);
     for (uint32_t k : hull) on_hull[k] = 1;
     for (uint32_t j = 0; j < n; ++j) {
-      if (on_hull[j]) { cand.push_back(j); continue; }
+      if (on_hull[j]) {
+        cand.push_back(j);
+        continue;
+      }
       double depth = std::numeric_limits<double>::infinity();
       for (size_t e = 0; e < hull.size(); ++e) {
         const uint32_t a = hull[e], b = hull[(e + 1) % hull.size()];
@@ -159,8 +172,8 @@ std::vector<uint32_t> bonds_per_disc(const BondState& bonds, size_t n_discs, boo
   for (size_t b = 0; b < bonds.size(); ++b) {
     if (intact_only && !bonds.intact[b]) continue;
     if (bonds.i[b] >= n_discs || bonds.j[b] >= n_discs)
-      throw std::runtime_error("bonds_per_disc: bond " + std::to_string(b) + " joins a disc index >= " +
-                               std::to_string(n_discs));
+      throw std::runtime_error("bonds_per_disc: bond " + std::to_string(b) +
+                               " joins a disc index >= " + std::to_string(n_discs));
     ++c[bonds.i[b]];
     ++c[bonds.j[b]];
   }
@@ -179,8 +192,9 @@ std::vector<uint8_t> discs_touching_walls(const ParticleState& p, const WallSet&
 }
 
 // Disc count, area, area-weighted centroid and Feret length of each chip.
-static std::vector<Fragment> chip_stats(const ParticleState& p, const std::vector<uint32_t>& chip_roots,
-                                         const std::vector<std::vector<uint32_t>>& members) {
+static std::vector<Fragment> chip_stats(const ParticleState& p,
+                                        const std::vector<uint32_t>& chip_roots,
+                                        const std::vector<std::vector<uint32_t>>& members) {
   std::vector<Fragment> chips(chip_roots.size());
   std::vector<double> cx, cy, cr;
   for (size_t k = 0; k < chips.size(); ++k) {
@@ -204,7 +218,8 @@ static std::vector<Fragment> chip_stats(const ParticleState& p, const std::vecto
 
 FragmentResult find_fragments(const ParticleState& p, const BondState& bonds,
                               const std::vector<uint8_t>& boundary,
-                              const std::vector<uint32_t>& initial_bonds, const FragmentParams& fp) {
+                              const std::vector<uint32_t>& initial_bonds,
+                              const FragmentParams& fp) {
   check_inputs(p, bonds, boundary, initial_bonds, fp);
   const size_t n = p.size();
   DisjointSets sets(n);

@@ -11,9 +11,9 @@
 namespace rockcut {
 
 // Per-disc fragment labels.
-constexpr int kRockBody = 0;    // a bonded cluster that holds a boundary disc
-constexpr int kCrushed = -1;    // lost every bond it had (or sits in a cluster below min_discs)
-constexpr int kUnbonded = -2;   // never had a bond and touches no boundary
+constexpr int kRockBody = 0;   // a bonded cluster that holds a boundary disc
+constexpr int kCrushed = -1;   // lost every bond it had (or sits in a cluster below min_discs)
+constexpr int kUnbonded = -2;  // never had a bond and touches no boundary
 
 struct FragmentParams {
   int min_discs = 2;  // smallest cluster counted as a fragment (chip)
@@ -21,10 +21,10 @@ struct FragmentParams {
 
 struct Fragment {
   int discs = 0;
-  double area = 0;           // sum of pi r^2 [m^2] (per unit thickness)
-  double feret = 0;          // largest distance between two points of the chip [m]
-  double cx = 0, cy = 0;     // area-weighted centroid [m]
-  uint32_t first_disc = 0;   // smallest disc index in the chip (tie-break key)
+  double area = 0;          // sum of pi r^2 [m^2] (per unit thickness)
+  double feret = 0;         // largest distance between two points of the chip [m]
+  double cx = 0, cy = 0;    // area-weighted centroid [m]
+  uint32_t first_disc = 0;  // smallest disc index in the chip (tie-break key)
 };
 
 struct FragmentResult {
@@ -34,7 +34,7 @@ struct FragmentResult {
   std::vector<Fragment> fragments;  // fragments[k - 1] describes id k
   int body_discs = 0;
   int crushed_discs = 0;
-  double crushed_area = 0;          // [m^2]
+  double crushed_area = 0;  // [m^2]
 };
 
 // Labels every disc. boundary[i] != 0 marks a disc touching the fixed

@@ -34,14 +34,16 @@ BondState sealed_bonds(const ParticleState& p, const BondState& bonds,
     contact_point(p, c.i, c.j, x, y);
     const uint32_t k = static_cast<uint32_t>(cx.size());
     cx.push_back(x), cy.push_back(y);
-    grid[cell_key(int64_t(std::floor(x / seal_radius)), int64_t(std::floor(y / seal_radius)))].push_back(k);
+    grid[cell_key(int64_t(std::floor(x / seal_radius)), int64_t(std::floor(y / seal_radius)))]
+        .push_back(k);
   }
   const double r2 = seal_radius * seal_radius;
   for (size_t b = 0; b < bonds.size(); ++b) {
     if (!bonds.intact[b]) continue;
     double x, y;
     contact_point(p, bonds.i[b], bonds.j[b], x, y);
-    const int64_t ix = int64_t(std::floor(x / seal_radius)), iy = int64_t(std::floor(y / seal_radius));
+    const int64_t ix = int64_t(std::floor(x / seal_radius)),
+                  iy = int64_t(std::floor(y / seal_radius));
     bool near = false;
     for (int64_t dx = -1; dx <= 1 && !near; ++dx)
       for (int64_t dy = -1; dy <= 1 && !near; ++dy) {

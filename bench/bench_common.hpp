@@ -6,19 +6,19 @@
 #include <string>
 #include <vector>
 
-#include "io/config.hpp"
 #include "drivers/scene.hpp"
 #include "drivers/scene_box.hpp"
+#include "io/config.hpp"
 
 namespace rockcut::bench {
 
 struct SpecimenSpec {
-  long discs = 20000;          // approximate number of discs
+  long discs = 20000;  // approximate number of discs
   double rmin_mm = 0.25, rmax_mm = 0.375;
   std::string bond = "contact";  // "contact", "parallel" or "none"
-  double top_speed = 0.5;      // [m/s] downward, slow against the ~2 km/s wave speed
+  double top_speed = 0.5;        // [m/s] downward, slow against the ~2 km/s wave speed
   std::string damping = "local";
-  double dt_s = 0.0;           // 0: automatic
+  double dt_s = 0.0;  // 0: automatic
   int relax_steps = 500;
 };
 
@@ -40,12 +40,17 @@ inline std::string num(double v) {
 inline Model make_specimen(const SpecimenSpec& s) {
   register_builtin_scenes();
   const double side = box_side_mm(s);
-  std::vector<std::string> o = {
-      "box.width_mm=" + num(side), "box.height_mm=" + num(side),
-      "box.rmin_mm=" + num(s.rmin_mm), "box.rmax_mm=" + num(s.rmax_mm),
-      "box.bond=" + s.bond, "box.top_speed_m_s=" + num(s.top_speed),
-      "box.relax_steps=" + std::to_string(s.relax_steps), "box.tn_N=2e3", "box.ts_N=4e3",
-      "sim.damping=" + s.damping, "sim.dt_s=" + num(s.dt_s)};
+  std::vector<std::string> o = {"box.width_mm=" + num(side),
+                                "box.height_mm=" + num(side),
+                                "box.rmin_mm=" + num(s.rmin_mm),
+                                "box.rmax_mm=" + num(s.rmax_mm),
+                                "box.bond=" + s.bond,
+                                "box.top_speed_m_s=" + num(s.top_speed),
+                                "box.relax_steps=" + std::to_string(s.relax_steps),
+                                "box.tn_N=2e3",
+                                "box.ts_N=4e3",
+                                "sim.damping=" + s.damping,
+                                "sim.dt_s=" + num(s.dt_s)};
   Config cfg = load_config_text("scene = \"box\"\n", "bench-specimen", o);
   return build_box_model(cfg);
 }

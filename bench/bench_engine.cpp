@@ -48,15 +48,24 @@ Options parse(int argc, char** argv) {
     const std::string k = argv[a];
     if (a + 1 >= argc) throw std::runtime_error("bench_engine: " + k + " needs a value");
     const std::string v = argv[++a];
-    if (k == "--discs") o.discs = std::stol(v);
-    else if (k == "--steps") o.steps = std::stol(v);
-    else if (k == "--repeats") o.repeats = std::stoi(v);
-    else if (k == "--csv") o.csv = v;
-    else if (k == "--rmin") o.rmin = std::stod(v);
-    else if (k == "--rmax") o.rmax = std::stod(v);
-    else if (k == "--damping") o.damping = v;
-    else if (k == "--dt") o.dt = std::stod(v);
-    else if (k == "--scenes") o.scenes = split(v);
+    if (k == "--discs")
+      o.discs = std::stol(v);
+    else if (k == "--steps")
+      o.steps = std::stol(v);
+    else if (k == "--repeats")
+      o.repeats = std::stoi(v);
+    else if (k == "--csv")
+      o.csv = v;
+    else if (k == "--rmin")
+      o.rmin = std::stod(v);
+    else if (k == "--rmax")
+      o.rmax = std::stod(v);
+    else if (k == "--damping")
+      o.damping = v;
+    else if (k == "--dt")
+      o.dt = std::stod(v);
+    else if (k == "--scenes")
+      o.scenes = split(v);
     else if (k == "--threads") {
       o.threads.clear();
       for (auto& t : split(v)) o.threads.push_back(std::stoi(t));
@@ -84,8 +93,17 @@ Row run_once(const Model& start, const std::string& scene, int threads, int rep,
   const double t0 = omp_get_wtime();
   e.run(steps);
   const double sec = omp_get_wtime() - t0;
-  Row r{scene, threads, rep, m.p.size(), m.contacts.size(), m.bonds.size(), m.cracks.size(),
-        e.memory_bytes(), sec, double(m.p.size()) * double(steps) / sec, e.times()};
+  Row r{scene,
+        threads,
+        rep,
+        m.p.size(),
+        m.contacts.size(),
+        m.bonds.size(),
+        m.cracks.size(),
+        e.memory_bytes(),
+        sec,
+        double(m.p.size()) * double(steps) / sec,
+        e.times()};
   return r;
 }
 
@@ -97,10 +115,11 @@ double median(std::vector<double> v) {
 
 void write_row(std::FILE* f, const Row& r, long steps) {
   const StageTimes& s = r.st;
-  std::fprintf(f, "%s,%zu,%zu,%zu,%d,%d,%ld,%.6f,%.6g,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.1f,%zu,%lld\n",
-               r.scene.c_str(), r.discs, r.contacts, r.bonds, r.threads, r.repeat, steps,
-               r.seconds, r.psps, s.neighbour, s.contacts, s.breaks, s.walls, s.integrate,
-               s.guard, double(r.bytes) / double(r.discs), r.cracks, (long long)s.rebuilds);
+  std::fprintf(f,
+               "%s,%zu,%zu,%zu,%d,%d,%ld,%.6f,%.6g,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.1f,%zu,%lld\n",
+               r.scene.c_str(), r.discs, r.contacts, r.bonds, r.threads, r.repeat, steps, r.seconds,
+               r.psps, s.neighbour, s.contacts, s.breaks, s.walls, s.integrate, s.guard,
+               double(r.bytes) / double(r.discs), r.cracks, (long long)s.rebuilds);
 }
 
 }  // namespace

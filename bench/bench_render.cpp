@@ -28,10 +28,12 @@ FrameData big_frame() {
       f.displacement.push_back(1e-3f * u(rng));
     }
   for (int k = 0; k < 2000; ++k)
-    f.cracks.push_back({0.05 + 0.03 * u(rng), 0.08 + 0.02 * u(rng), 3.14 * u(rng), 0.001, k % 4 == 0});
+    f.cracks.push_back(
+        {0.05 + 0.03 * u(rng), 0.08 + 0.02 * u(rng), 3.14 * u(rng), 0.001, k % 4 == 0});
   f.wall_group_names = {"pick"};
   WallOutline a, b, tip;
-  tip.is_arc = true, tip.cx = 0.05, tip.cy = 0.087, tip.rho = 0.002, tip.a0 = M_PI, tip.a1 = 2 * M_PI;
+  tip.is_arc = true, tip.cx = 0.05, tip.cy = 0.087, tip.rho = 0.002, tip.a0 = M_PI,
+  tip.a1 = 2 * M_PI;
   a.ax = 0.048, a.ay = 0.087, a.bx = 0.04, a.by = 0.11;
   b.ax = 0.052, b.ay = 0.087, b.bx = 0.06, b.by = 0.11;
   f.walls = {tip, a, b};
@@ -87,8 +89,8 @@ void BM_Png(benchmark::State& st) {
   for (auto _ : st) bytes = encode_png(img, int(st.range(0)), st.range(1) != 0).size();
   st.counters["KiB"] = double(bytes) / 1024.0;
 }
-BENCHMARK(BM_Png)->Args({1, 1})->Args({1, 0})->Args({-1, 0})->Args({-1, 1})
-    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Png)->Args({1, 1})->Args({1, 0})->Args({-1, 0})->Args({-1, 1})->Unit(
+    benchmark::kMillisecond);
 
 }  // namespace
 

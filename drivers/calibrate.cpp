@@ -2,13 +2,13 @@
 #include "drivers/calibrate.hpp"
 
 #include <omp.h>
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
-#include <sys/stat.h>
 
 namespace rockcut {
 
@@ -178,13 +178,13 @@ std::vector<Macro> run_seeds(Ctx& c, const Material& m) {
     c.r.lab_runs += 2;
     char buf[300];
     const Strengths sg = strengths_of(m);
-    std::snprintf(buf, sizeof buf,
-                  "seed %llu: kn %.4g kn/ks %.3f mu %.2f tn %.4g %s ts/tn %.3f cov %.3f -> UCS %.2f MPa "
-                  "sigma_t %.3f MPa E %.3f GPa nu %.4f (cracks %d+%d, %d+%d; %.1f + %.1f s)",
-                  (unsigned long long)c.o.seeds[i], m.kn, m.kn / m.ks, m.mu, sg.tn, sg.unit,
-                  sg.ts / sg.tn, sg.tn_std / sg.tn, u[i].ucs * 1e-6, b[i].sigma_t * 1e-6, u[i].E * 1e-9,
-                  u[i].nu, u[i].tensile, u[i].shear, b[i].tensile, b[i].shear, u[i].seconds,
-                  b[i].seconds);
+    std::snprintf(
+        buf, sizeof buf,
+        "seed %llu: kn %.4g kn/ks %.3f mu %.2f tn %.4g %s ts/tn %.3f cov %.3f -> UCS %.2f MPa "
+        "sigma_t %.3f MPa E %.3f GPa nu %.4f (cracks %d+%d, %d+%d; %.1f + %.1f s)",
+        (unsigned long long)c.o.seeds[i], m.kn, m.kn / m.ks, m.mu, sg.tn, sg.unit, sg.ts / sg.tn,
+        sg.tn_std / sg.tn, u[i].ucs * 1e-6, b[i].sigma_t * 1e-6, u[i].E * 1e-9, u[i].nu,
+        u[i].tensile, u[i].shear, b[i].tensile, b[i].shear, u[i].seconds, b[i].seconds);
     note(c, buf);
     out.push_back({u[i].ucs, b[i].sigma_t, u[i].E, u[i].nu});
   }
@@ -212,8 +212,9 @@ struct Iteration {
 // the model's reach, and the stiffness and compressive strength matter most to a cut),
 // then the rest by their worst error.
 double score_of(const CalibrationTarget& t, const Iteration& x) {
-  const double primary = std::max({std::fabs(x.ucs.mean / t.ucs - 1) / 0.05,
-                                   std::fabs(x.E.mean / t.E - 1) / 0.05, std::fabs(x.nu.mean - t.nu) / 0.03});
+  const double primary =
+      std::max({std::fabs(x.ucs.mean / t.ucs - 1) / 0.05, std::fabs(x.E.mean / t.E - 1) / 0.05,
+                std::fabs(x.nu.mean - t.nu) / 0.03});
   const double st = std::fabs(x.tensile.mean / t.tensile - 1) / 0.10;
   if (primary <= 1.0 && st <= 1.0) return std::max(primary, st);
   if (primary <= 1.0) return 1e3 + st;
@@ -241,7 +242,8 @@ double next_log_beta(const std::vector<double>& lb, const std::vector<double>& l
 Iteration strength_stage(Ctx& c, double kn, double ratio, double dnu) {
   const CalibrationTarget& t = c.t;
   const CalibrationOptions& o = c.o;
-  double tn = t.tensile * 5e-3 * (0.5 * (o.ucs_spec.rmin + o.ucs_spec.rmax) / 0.5e-3);  // sigma_t ~ 0.2 tn / (1 mm)
+  double tn = t.tensile * 5e-3 *
+              (0.5 * (o.ucs_spec.rmin + o.ucs_spec.rmax) / 0.5e-3);  // sigma_t ~ 0.2 tn / (1 mm)
   double beta = 2.0;
   std::vector<double> lb, lr;
   const double want = std::log(t.ucs / t.tensile);
@@ -353,10 +355,12 @@ void write_calibration_report(const CalibrationResult& r, const CalibrationTarge
   for (uint64_t s : o.seeds) f << " " << s;
   f << ". Mean ± spread (max − min) over the seeds.\n\n";
   f << "| property | target | achieved | error |\n|---|---|---|---|\n";
-  auto row = [&](const char* name, double tv, const Stat& s, double scale, const char* unit, bool abs) {
+  auto row = [&](const char* name, double tv, const Stat& s, double scale, const char* unit,
+                 bool abs) {
     const double err = abs ? s.mean - tv : 100.0 * (s.mean / tv - 1.0);
     std::snprintf(b, sizeof b, "| %s | %.4g %s | %.4g ± %.2g %s | %+.3g%s |\n", name, tv * scale,
-                  unit, s.mean * scale, s.spread * scale, unit, err * (abs ? 1 : 1), abs ? "" : " %");
+                  unit, s.mean * scale, s.spread * scale, unit, err * (abs ? 1 : 1),
+                  abs ? "" : " %");
     f << b;
   };
   row("UCS", t.ucs, r.ucs, 1e-6, "MPa", false);
@@ -366,8 +370,10 @@ void write_calibration_report(const CalibrationResult& r, const CalibrationTarge
   std::snprintf(b, sizeof b, "\nUCS / sigma_t: target %.2f, achieved %.2f.\n", t.ucs / t.tensile,
                 r.ucs.mean / r.tensile.mean);
   f << b;
-  f << (r.met ? "\nAll done-when tolerances met (E, UCS within 5 %, nu within 0.03, sigma_t within 10 %).\n"
-              : "\n**Not all done-when tolerances met** (E, UCS within 5 %, nu within 0.03, sigma_t within 10 %); see the log.\n");
+  f << (r.met ? "\nAll done-when tolerances met (E, UCS within 5 %, nu within 0.03, sigma_t within "
+                "10 %).\n"
+              : "\n**Not all done-when tolerances met** (E, UCS within 5 %, nu within 0.03, "
+                "sigma_t within 10 %); see the log.\n");
   const Material& m = r.material;
   const Strengths sg = strengths_of(m);
   const bool pb = m.bond == BondModel::kParallel;
@@ -375,8 +381,8 @@ void write_calibration_report(const CalibrationResult& r, const CalibrationTarge
                 "\n## Micro parameters\n\nkn = %.4g N/m, kn/ks = %.4g, friction = %.2f, %s bond "
                 "tn = %.4g ± %.3g %s, ts = %.4g %s (ts/tn = %.3f, deviation / mean = %.3f), "
                 "density %.0f kg/m³.\n",
-                m.kn, m.kn / m.ks, m.mu, pb ? "parallel" : "contact", sg.tn, sg.tn_std, sg.unit, sg.ts,
-                sg.unit, sg.ts / sg.tn, sg.tn_std / sg.tn, m.density);
+                m.kn, m.kn / m.ks, m.mu, pb ? "parallel" : "contact", sg.tn, sg.tn_std, sg.unit,
+                sg.ts, sg.unit, sg.ts / sg.tn, sg.tn_std / sg.tn, m.density);
   f << b;
   if (pb) {
     std::snprintf(b, sizeof b, "Parallel bond: lambda = %.3g, kn = %.4g Pa/m, ks = %.4g Pa/m.\n",
@@ -384,9 +390,11 @@ void write_calibration_report(const CalibrationResult& r, const CalibrationTarge
     f << b;
   }
   std::snprintf(b, sizeof b,
-                "\n## Cost\n\n%d lab runs (%d strength iterations; iteration %d kept), %.1f s wall on %d thread(s), "
+                "\n## Cost\n\n%d lab runs (%d strength iterations; iteration %d kept), %.1f s wall "
+                "on %d thread(s), "
                 "the seeds side by side (platen speed %.3g m/s each).\n\n## Specimens\n\n",
-                r.lab_runs, r.iterations, r.best_iteration, r.seconds, o.threads, o.lab.platen_speed);
+                r.lab_runs, r.iterations, r.best_iteration, r.seconds, o.threads,
+                o.lab.platen_speed);
   f << b;
   for (const auto& s : r.specimens) f << "- " << s << "\n";
   f << "\n## Run log\n\n```\n";

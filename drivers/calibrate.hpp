@@ -27,8 +27,8 @@ struct CalibrationTarget {
 
 struct CalibrationOptions {
   std::string name = "rock";
-  SpecimenSpec ucs_spec;                 // rectangle; see calibration_defaults()
-  SpecimenSpec brazilian_spec;           // circle
+  SpecimenSpec ucs_spec;        // rectangle; see calibration_defaults()
+  SpecimenSpec brazilian_spec;  // circle
   std::vector<uint64_t> seeds = {1, 2, 3};
   LabOptions lab;
   double density = 2700.0;               // [kg/m^3]
@@ -36,13 +36,14 @@ struct CalibrationOptions {
   double std_over_mean = 0.25;           // strength deviation / mean (Table 1)
   BondModel bond = BondModel::kContact;  // or kParallel (Potyondy & Cundall 2004)
   double pb_lambda = 1.0;                // parallel bond radius multiplier
-  double ratio_min = 0.5, ratio_max = 4.0;  // bounds on ts/tn (UCS/sigma_t saturates near 6.4 above ~1.7)
+  double ratio_min = 0.5,
+         ratio_max = 4.0;  // bounds on ts/tn (UCS/sigma_t saturates near 6.4 above ~1.7)
   double kn_over_ks_min = 0.5, kn_over_ks_max = 10.0;
   int max_elastic_runs = 5, max_strength_iterations = 8;
   double tol_E = 0.02, tol_nu = 0.01, tol_ucs = 0.03, tol_tensile = 0.05;  // stage exits
-  std::string specimen_dir;              // cache generated specimens here if not empty
-  bool verbose = true;                   // progress lines on stderr
-  int threads = 1;                       // lab runs side by side (one thread each)
+  std::string specimen_dir;  // cache generated specimens here if not empty
+  bool verbose = true;       // progress lines on stderr
+  int threads = 1;           // lab runs side by side (one thread each)
 };
 
 // The defaults the shipped materials use: 25 x 50 mm UCS and 40 mm Brazilian discs,
@@ -56,15 +57,15 @@ struct Stat {
 
 struct CalibrationResult {
   Material material;
-  SpecimenSpec spec;                     // the UCS spec; diameter = the Brazilian one
-  Stat ucs, tensile, E, nu;              // achieved [Pa], [Pa], [Pa], [-]
-  int lab_runs = 0, iterations = 0;      // all lab runs; strength-stage iterations
-  double elastic_E = 0.0;                // E of the last elastic-stage run [Pa]
-  int best_iteration = 0;                // the iteration kept (lowest score_of)
+  SpecimenSpec spec;                 // the UCS spec; diameter = the Brazilian one
+  Stat ucs, tensile, E, nu;          // achieved [Pa], [Pa], [Pa], [-]
+  int lab_runs = 0, iterations = 0;  // all lab runs; strength-stage iterations
+  double elastic_E = 0.0;            // E of the last elastic-stage run [Pa]
+  int best_iteration = 0;            // the iteration kept (lowest score_of)
   double seconds = 0.0;
-  bool met = false;                      // E, UCS within 5%, nu within 0.03, sigma_t within 10%
-  std::vector<std::string> log;          // one line per lab run
-  std::vector<std::string> specimens;    // specimen reports
+  bool met = false;                    // E, UCS within 5%, nu within 0.03, sigma_t within 10%
+  std::vector<std::string> log;        // one line per lab run
+  std::vector<std::string> specimens;  // specimen reports
 };
 
 CalibrationResult calibrate(const CalibrationTarget& target, const CalibrationOptions& opt);

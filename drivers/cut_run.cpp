@@ -1,5 +1,7 @@
 // rockcut: driving a cut: the pick advances, the force history, crack maps, movie
 // frames and HDF5 frames are taken at fixed penetrations, checkpoints on a clock.
+#include "drivers/cut_run.hpp"
+
 #include <omp.h>
 
 #include <chrono>
@@ -9,14 +11,12 @@
 #include <limits>
 #include <memory>
 
-#include "drivers/cut_run.hpp"
-
-#include "io/checkpoint.hpp"
+#include "analysis/cut_stages.hpp"
+#include "analysis/fragments.hpp"
 #include "drivers/cut_scene.hpp"
 #include "drivers/cut_summary.hpp"
-#include "analysis/cut_stages.hpp"
 #include "engine/engine.hpp"
-#include "analysis/fragments.hpp"
+#include "io/checkpoint.hpp"
 #include "io/progress.hpp"
 #include "io/provenance.hpp"
 #include "io/results_h5.hpp"
@@ -30,18 +30,18 @@ constexpr size_t kChipColumns = 7;  // penetration ... crushed discs in chip_his
 
 // The driver's own state, checkpointed beside the Model as JSON.
 struct CutState {
-  double work = 0;                  // integral of F_c along the travel [J]
+  double work = 0;  // integral of F_c along the travel [J]
   size_t next_map = 0;
   double next_movie = 0, next_hist = 0, next_frag = 0;
-  double acc_fc = 0, acc_fn = 0;    // sums since the last history row
+  double acc_fc = 0, acc_fn = 0;  // sums since the last history row
   int64_t acc_n = 0;
-  double x_entry = 0, tip_x = 0;    // the block's entry face, the pick's start
-  double wall_s = 0;                // run time before a resume [s]
+  double x_entry = 0, tip_x = 0;  // the block's entry face, the pick's start
+  double wall_s = 0;              // run time before a resume [s]
   int64_t steps = 0;
-  int settle_cracks = 0;            // of the block's settling before the cut
+  int settle_cracks = 0;  // of the block's settling before the cut
   int settle_loose = 0;
   int settle_thrown = 0;
-  double settle_kinetic = 0;        // [J]
+  double settle_kinetic = 0;  // [J]
   std::vector<std::vector<double>> hist;
   // Per disc, the penetration [mm] of the first fragment check that found it off the rock
   // body (-1: still on it); since bonds never heal, a chip's discs all share one value.
@@ -52,21 +52,41 @@ struct CutState {
   std::vector<uint8_t> zone_so_far;  // per disc: in the crushing zone at some check
 
   nlohmann::json to_json() const {
-    return {{"work", work}, {"next_map", next_map}, {"next_movie", next_movie},
-            {"next_hist", next_hist}, {"acc_fc", acc_fc}, {"acc_fn", acc_fn}, {"acc_n", acc_n},
-            {"x_entry", x_entry}, {"tip_x", tip_x}, {"wall_s", wall_s}, {"steps", steps},
-            {"settle_cracks", settle_cracks}, {"settle_loose", settle_loose},
+    return {{"work", work},
+            {"next_map", next_map},
+            {"next_movie", next_movie},
+            {"next_hist", next_hist},
+            {"acc_fc", acc_fc},
+            {"acc_fn", acc_fn},
+            {"acc_n", acc_n},
+            {"x_entry", x_entry},
+            {"tip_x", tip_x},
+            {"wall_s", wall_s},
+            {"steps", steps},
+            {"settle_cracks", settle_cracks},
+            {"settle_loose", settle_loose},
             {"settle_thrown", settle_thrown},
-            {"settle_kinetic", settle_kinetic}, {"hist", hist}, {"next_frag", next_frag},
-            {"left_body_at", left_body_at}, {"chip_hist", chip_hist},
+            {"settle_kinetic", settle_kinetic},
+            {"hist", hist},
+            {"next_frag", next_frag},
+            {"left_body_at", left_body_at},
+            {"chip_hist", chip_hist},
             {"zone_so_far", zone_so_far}};
   }
   void from_json(const nlohmann::json& j) {
-    work = j.at("work"); next_map = j.at("next_map"); next_movie = j.at("next_movie");
-    next_hist = j.at("next_hist"); acc_fc = j.at("acc_fc"); acc_fn = j.at("acc_fn");
-    acc_n = j.at("acc_n"); x_entry = j.at("x_entry"); tip_x = j.at("tip_x");
-    wall_s = j.at("wall_s"); steps = j.at("steps");
-    settle_cracks = j.at("settle_cracks"); settle_loose = j.at("settle_loose");
+    work = j.at("work");
+    next_map = j.at("next_map");
+    next_movie = j.at("next_movie");
+    next_hist = j.at("next_hist");
+    acc_fc = j.at("acc_fc");
+    acc_fn = j.at("acc_fn");
+    acc_n = j.at("acc_n");
+    x_entry = j.at("x_entry");
+    tip_x = j.at("tip_x");
+    wall_s = j.at("wall_s");
+    steps = j.at("steps");
+    settle_cracks = j.at("settle_cracks");
+    settle_loose = j.at("settle_loose");
     settle_thrown = j.value("settle_thrown", 0);
     settle_kinetic = j.at("settle_kinetic");
     hist = j.at("hist").get<std::vector<std::vector<double>>>();
@@ -127,10 +147,12 @@ struct CutRunner {
       if (opt.resume) {
         // Keeps the frames and cracks written before the checkpoint.
         std::string note;
-        h5 = ResultsWriter::resume(path, provenance(), cfg.to_toml(), cfg.integer("seed"), m, &note);
+        h5 =
+            ResultsWriter::resume(path, provenance(), cfg.to_toml(), cfg.integer("seed"), m, &note);
         if (!note.empty()) std::fprintf(stderr, "rockcut: %s\n", note.c_str());
       } else {
-        h5 = std::make_unique<ResultsWriter>(path, provenance(), cfg.to_toml(), cfg.integer("seed"));
+        h5 =
+            std::make_unique<ResultsWriter>(path, provenance(), cfg.to_toml(), cfg.integer("seed"));
         h5->write_static(m);
       }
     }
@@ -151,8 +173,9 @@ struct CutRunner {
     for (size_t i = 0; i < fr.id.size(); ++i)
       if (fr.id[i] != kRockBody && st.left_body_at[i] < 0) st.left_body_at[i] = pen * 1e3;
     const Fragment big = fr.fragments.empty() ? Fragment{} : fr.fragments.front();
-    std::vector<double> row = {pen * 1e3, double(m.step), double(fr.fragments.size()), double(big.discs),
-                               big.area * 1e6, big.feret * 1e3, double(fr.crushed_discs)};
+    std::vector<double> row = {
+        pen * 1e3,      double(m.step),  double(fr.fragments.size()), double(big.discs),
+        big.area * 1e6, big.feret * 1e3, double(fr.crushed_discs)};
     const StageSample ss = sample_stages(m.p, m.bonds, m.cracks, fr, initial_bonds, boundary,
                                          pick_tip_point(s.pick, travel()), pen, st.zone_so_far);
     const std::vector<double> sr = stage_row(ss);
@@ -178,8 +201,8 @@ struct CutRunner {
     req.fragment = ids;
     if (s.window_size > 0) {
       const PickPoint tip = pick_tip_point(s.pick, travel());
-      const double w = s.window_size,
-                   h = w * cfg.integer("output.image_height_px") / cfg.integer("output.image_width_px");
+      const double w = s.window_size, h = w * cfg.integer("output.image_height_px") /
+                                          cfg.integer("output.image_width_px");
       // The top surface just inside the upper edge, the tip a quarter in from the left.
       const double top = std::min(0.1 * h, 0.4 * h + s.pick.cut_depth);
       req.window[0] = tip.x - 0.25 * w;
@@ -243,7 +266,9 @@ struct CutRunner {
     const int64_t ck_steps = cfg.integer("output.checkpoint_every");
     const double ck_secs = cfg.num("output.checkpoint_every_s");
     const auto t0 = std::chrono::steady_clock::now();
-    auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+    auto elapsed = [&] {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    };
     double last_ck = 0;
     if (m.step == 0) observe(movie_on);
     while (!done() && !stop_requested()) {
@@ -260,12 +285,14 @@ struct CutRunner {
       st.acc_fn += fn;
       ++st.acc_n;
       observe(movie_on);
-      if ((ck_steps > 0 && m.step % ck_steps == 0) || (ck_secs > 0 && elapsed() - last_ck >= ck_secs)) {
+      if ((ck_steps > 0 && m.step % ck_steps == 0) ||
+          (ck_secs > 0 && elapsed() - last_ck >= ck_secs)) {
         checkpoint(elapsed());
         last_ck = elapsed();
       }
-      progress.update(m.step, penetration() * 1e3, m.cracks.size(),
-                      s.stop_travel > 0 ? travel() / s.stop_travel : penetration() / s.stop_penetration);
+      progress.update(
+          m.step, penetration() * 1e3, m.cracks.size(),
+          s.stop_travel > 0 ? travel() / s.stop_travel : penetration() / s.stop_penetration);
     }
     progress.finish(m.step, penetration() * 1e3, m.cracks.size());
     const double wall = elapsed();
@@ -304,7 +331,8 @@ struct CutRunner {
   int finish(double wall, bool interrupted) {
     const double total = st.wall_s + wall;
     // A last check on the final state, so that every chip in the summary has its time.
-    if (s.fragments_every > 0 && (st.chip_hist.empty() || st.chip_hist.back()[0] < penetration() * 1e3)) {
+    if (s.fragments_every > 0 &&
+        (st.chip_hist.empty() || st.chip_hist.back()[0] < penetration() * 1e3)) {
       const std::vector<uint8_t> boundary = boundary_now();
       fragment_check(penetration(), fragments_of(boundary), boundary);
     }
@@ -316,8 +344,13 @@ struct CutRunner {
     const std::vector<std::string> names = cut_history_names();
     write_csv(opt.out_dir, "history.csv", names, st.hist);
     if (s.fragments_every > 0) {
-      std::vector<std::string> cn = {"penetration_mm", "step", "fragments", "largest_fragment_discs",
-                                     "largest_fragment_area_mm2", "largest_fragment_feret_mm", "crushed_discs"};
+      std::vector<std::string> cn = {"penetration_mm",
+                                     "step",
+                                     "fragments",
+                                     "largest_fragment_discs",
+                                     "largest_fragment_area_mm2",
+                                     "largest_fragment_feret_mm",
+                                     "crushed_discs"};
       const std::vector<std::string> sn = stage_row_names();
       cn.insert(cn.end(), sn.begin() + 1, sn.end());
       write_csv(opt.out_dir, "chip_history.csv", cn, st.chip_hist);
@@ -334,15 +367,19 @@ struct CutRunner {
     write_cracks_csv();
     write_json(opt.out_dir, "summary.json", j);
     if (!opt.quiet)
-      std::printf("cut: %zu discs, %lld steps, %.1f s; peak F_c %.3g kN/m; %d tensile, %d shear cracks; "
-                  "main chip %.1f mm detached, %.1f mm outlined by the cracks (paper: 33 mm)\n",
-                  m.p.size(), static_cast<long long>(st.steps), total,
-                  j.value("peak_cutting_force_N", 0.0) * 1e-3, j["cracks"]["tensile"].get<int>(),
-                  j["cracks"]["shear"].get<int>(), j.value("main_chip_length_mm", 0.0),
-                  j.value("outlined_chip_length_mm", 0.0));
-    if (!opt.quiet && j.contains("stages")) std::printf("%s\n", stages_line(j["stages"], penetration()).c_str());
+      std::printf(
+          "cut: %zu discs, %lld steps, %.1f s; peak F_c %.3g kN/m; %d tensile, %d shear cracks; "
+          "main chip %.1f mm detached, %.1f mm outlined by the cracks (paper: 33 mm)\n",
+          m.p.size(), static_cast<long long>(st.steps), total,
+          j.value("peak_cutting_force_N", 0.0) * 1e-3, j["cracks"]["tensile"].get<int>(),
+          j["cracks"]["shear"].get<int>(), j.value("main_chip_length_mm", 0.0),
+          j.value("outlined_chip_length_mm", 0.0));
+    if (!opt.quiet && j.contains("stages"))
+      std::printf("%s\n", stages_line(j["stages"], penetration()).c_str());
     if (interrupted) {
-      std::fprintf(stderr, "rockcut: stopped by signal %d; checkpoint written, resume with --resume\n", stop_signal());
+      std::fprintf(stderr,
+                   "rockcut: stopped by signal %d; checkpoint written, resume with --resume\n",
+                   stop_signal());
       return 128 + stop_signal();
     }
     return 0;

@@ -5,45 +5,80 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "setup/bonds.hpp"
-#include "engine/engine.hpp"
 #include "analysis/fragments.hpp"
 #include "drivers/scene_specimen.hpp"
+#include "engine/engine.hpp"
+#include "setup/bonds.hpp"
 
 namespace rockcut {
 
 Schema cut_schema() {
   return {
-      {"material", KeyType::kString, "rock5", "", "material name (materials/NAME.toml) or path to a material file"},
+      {"material", KeyType::kString, "rock5", "",
+       "material name (materials/NAME.toml) or path to a material file"},
       {"block.width_mm", KeyType::kFloat, "90", "mm", "rock block width along the cut", 5, 2000},
-      {"block.height_mm", KeyType::kFloat, "52.5", "mm", "rock block height (must exceed the cut depth)", 2, 2000},
-      {"block.rmin_mm", KeyType::kFloat, "0", "mm", "smallest disc radius; 0 takes the material's", 0, 100},
-      {"block.rmax_mm", KeyType::kFloat, "0", "mm", "largest disc radius; 0 takes the material's", 0, 100},
-      {"block.porosity", KeyType::kFloat, "0", "", "target 2D porosity; 0 takes the material's", 0, 0.5},
-      {"block.specimen_file", KeyType::kString, "", "", "specimen cache: loaded if it exists, else generated and saved there"},
-      {"block.carve_from_width_mm", KeyType::kFloat, "0", "mm", "pack a wider block and carve this one out of it at the entry face; 0 for off", 0, 4000},
-      {"block.carve_from_height_mm", KeyType::kFloat, "0", "mm", "pack a deeper block and carve this one out of it at the top; 0 for off", 0, 4000},
-      {"pick.cone_angle_deg", KeyType::kFloat, "75", "deg", "included angle of the conical tip, theta", 10, 170},
-      {"pick.attack_angle_deg", KeyType::kFloat, "40", "deg", "pick axis against the cutting direction, phi", 5, 85},
-      {"pick.corner_radius_mm", KeyType::kFloat, "2", "mm", "tip corner radius; 0 for a sharp apex", 0, 10},
+      {"block.height_mm", KeyType::kFloat, "52.5", "mm",
+       "rock block height (must exceed the cut depth)", 2, 2000},
+      {"block.rmin_mm", KeyType::kFloat, "0", "mm", "smallest disc radius; 0 takes the material's",
+       0, 100},
+      {"block.rmax_mm", KeyType::kFloat, "0", "mm", "largest disc radius; 0 takes the material's",
+       0, 100},
+      {"block.porosity", KeyType::kFloat, "0", "", "target 2D porosity; 0 takes the material's", 0,
+       0.5},
+      {"block.specimen_file", KeyType::kString, "", "",
+       "specimen cache: loaded if it exists, else generated and saved there"},
+      {"block.carve_from_width_mm", KeyType::kFloat, "0", "mm",
+       "pack a wider block and carve this one out of it at the entry face; 0 for off", 0, 4000},
+      {"block.carve_from_height_mm", KeyType::kFloat, "0", "mm",
+       "pack a deeper block and carve this one out of it at the top; 0 for off", 0, 4000},
+      {"pick.cone_angle_deg", KeyType::kFloat, "75", "deg",
+       "included angle of the conical tip, theta", 10, 170},
+      {"pick.attack_angle_deg", KeyType::kFloat, "40", "deg",
+       "pick axis against the cutting direction, phi", 5, 85},
+      {"pick.corner_radius_mm", KeyType::kFloat, "2", "mm", "tip corner radius; 0 for a sharp apex",
+       0, 10},
       {"pick.shank_diameter_mm", KeyType::kFloat, "20", "mm", "shank diameter d", 1, 200},
-      {"pick.cut_depth_mm", KeyType::kFloat, "15", "mm", "cutting thickness h: the tip's depth below the top", 0.5, 500},
-      {"pick.speed_m_s", KeyType::kFloat, "0.5", "m/s", "pick speed along the cut (the paper: 1 m/min = 0.0167 m/s)", 1e-5, 100},
+      {"pick.cut_depth_mm", KeyType::kFloat, "15", "mm",
+       "cutting thickness h: the tip's depth below the top", 0.5, 500},
+      {"pick.speed_m_s", KeyType::kFloat, "0.5", "m/s",
+       "pick speed along the cut (the paper: 1 m/min = 0.0167 m/s)", 1e-5, 100},
       {"pick.friction", KeyType::kFloat, "0.5", "", "pick-rock friction coefficient", 0, 10},
-      {"pick.kn_N_per_m", KeyType::kFloat, "0", "N/m", "pick wall stiffness; 0 takes the material's particle kn", 0, 1e16},
-      {"pick.start_gap_mm", KeyType::kFloat, "0.05", "mm", "gap between the pick and the block at the start", 0, 100},
-      {"cut.stop_penetration_mm", KeyType::kFloat, "2", "mm", "stop at this penetration", 0.01, 1000},
-      {"cut.stop_travel_mm", KeyType::kFloat, "0", "mm", "stop after this pick travel instead; 0 for off", 0, 10000},
-      {"cut.settle_steps", KeyType::kInt, "2000", "", "cycles of the bonded block free of walls before the supports are placed; 0 keeps the generation walls' positions", 0, 10000000},
-      {"output.maps_at_mm", KeyType::kFloatList, "[0.5, 1.0, 1.5, 2.0]", "mm", "penetrations of the crack-map images (and HDF5 frames)", 0, 1e4},
-      {"output.movie_every_mm", KeyType::kFloat, "0.02", "mm", "penetration between movie frames; 0 for no movie", 0, 100},
-      {"output.history_every_mm", KeyType::kFloat, "0.01", "mm", "penetration between force-history rows", 1e-4, 100},
-      {"output.fragments_every_mm", KeyType::kFloat, "0.05", "mm", "penetration between fragment checks (when each chip came off, chip_history.csv); 0 for none", 0, 100},
-      {"output.window_mm", KeyType::kFloat, "45", "mm", "side of the image window around the tip; 0 for the whole block", 0, 1e4},
+      {"pick.kn_N_per_m", KeyType::kFloat, "0", "N/m",
+       "pick wall stiffness; 0 takes the material's particle kn", 0, 1e16},
+      {"pick.start_gap_mm", KeyType::kFloat, "0.05", "mm",
+       "gap between the pick and the block at the start", 0, 100},
+      {"cut.stop_penetration_mm", KeyType::kFloat, "2", "mm", "stop at this penetration", 0.01,
+       1000},
+      {"cut.stop_travel_mm", KeyType::kFloat, "0", "mm",
+       "stop after this pick travel instead; 0 for off", 0, 10000},
+      {"cut.settle_steps", KeyType::kInt, "2000", "",
+       "cycles of the bonded block free of walls before the supports are placed; 0 keeps the "
+       "generation walls' positions",
+       0, 10000000},
+      {"output.maps_at_mm", KeyType::kFloatList, "[0.5, 1.0, 1.5, 2.0]", "mm",
+       "penetrations of the crack-map images (and HDF5 frames)", 0, 1e4},
+      {"output.movie_every_mm", KeyType::kFloat, "0.02", "mm",
+       "penetration between movie frames; 0 for no movie", 0, 100},
+      {"output.history_every_mm", KeyType::kFloat, "0.01", "mm",
+       "penetration between force-history rows", 1e-4, 100},
+      {"output.fragments_every_mm", KeyType::kFloat, "0.05", "mm",
+       "penetration between fragment checks (when each chip came off, chip_history.csv); 0 for "
+       "none",
+       0, 100},
+      {"output.window_mm", KeyType::kFloat, "45", "mm",
+       "side of the image window around the tip; 0 for the whole block", 0, 1e4},
       {"output.image_width_px", KeyType::kInt, "1600", "px", "crack-map width", 64, 8192},
       {"output.image_height_px", KeyType::kInt, "1000", "px", "crack-map height", 64, 8192},
-      {"output.colour_mode", KeyType::kString, "plain", "", "disc colours of the crack maps", -1e308, 1e308, {"plain", "fragment", "broken_bonds", "displacement", "speed"}},
-      {"output.results_h5", KeyType::kBool, "true", "", "write results.h5 (H5MD) with frames at output.maps_at_mm"},
+      {"output.colour_mode",
+       KeyType::kString,
+       "plain",
+       "",
+       "disc colours of the crack maps",
+       -1e308,
+       1e308,
+       {"plain", "fragment", "broken_bonds", "displacement", "speed"}},
+      {"output.results_h5", KeyType::kBool, "true", "",
+       "write results.h5 (H5MD) with frames at output.maps_at_mm"},
   };
 }
 
@@ -114,7 +149,10 @@ namespace {
 
 Wall fixed_segment(double ax, double ay, double bx, double by, const Material& mat, int group) {
   Wall w;
-  w.ax = ax; w.ay = ay; w.bx = bx; w.by = by;
+  w.ax = ax;
+  w.ay = ay;
+  w.bx = bx;
+  w.by = by;
   w.kn = w.ks = mat.kn;
   w.mu = mat.mu;
   w.group = group;
@@ -123,8 +161,8 @@ Wall fixed_segment(double ax, double ay, double bx, double by, const Material& m
 
 // The bonds flagged in keep, their discs renumbered by to[]; bond_to[b] is the new
 // index of bond b, or -1.
-BondState kept_bonds(const BondState& in, const std::vector<char>& keep, const std::vector<uint32_t>& to,
-                     std::vector<int32_t>& bond_to) {
+BondState kept_bonds(const BondState& in, const std::vector<char>& keep,
+                     const std::vector<uint32_t>& to, std::vector<int32_t>& bond_to) {
   BondState out;
   out.model = in.model;
   bond_to.assign(in.size(), -1);
@@ -156,7 +194,8 @@ void remove_discs(Model& m, const std::vector<char>& keep) {
   if (next == n) return;
   m.p.compact(keep);
   std::vector<char> keep_bond(m.bonds.size());
-  for (size_t b = 0; b < m.bonds.size(); ++b) keep_bond[b] = keep[m.bonds.i[b]] && keep[m.bonds.j[b]];
+  for (size_t b = 0; b < m.bonds.size(); ++b)
+    keep_bond[b] = keep[m.bonds.i[b]] && keep[m.bonds.j[b]];
   std::vector<int32_t> bond_to;
   BondState kept = kept_bonds(m.bonds, keep_bond, to, bond_to);
   ContactList c;
@@ -190,8 +229,8 @@ void carve(Model& m, double xmax, double ymin) {
 // bonded cluster, the rock; returns how many discs.
 int drop_thrown_discs(Model& m) {
   const size_t n = m.p.size();
-  const FragmentResult fr = find_fragments(m.p, m.bonds, std::vector<uint8_t>(n, 0),
-                                           bonds_per_disc(m.bonds, n, false));
+  const FragmentResult fr =
+      find_fragments(m.p, m.bonds, std::vector<uint8_t>(n, 0), bonds_per_disc(m.bonds, n, false));
   if (fr.fragments.empty()) return 0;
   double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
   for (size_t k = 0; k < n; ++k) {
@@ -262,7 +301,8 @@ Model build_cut_model(const Config& cfg, CutSetup& s, const std::string& out_dir
   add_specimen_discs(m, sp, 0);
   double W = s.block_width, H = s.block_height;
   const uint64_t seed = static_cast<uint64_t>(cfg.integer("seed"));
-  install_bonds(m, s.mat, s.spec.gap_tol * 0.5 * (s.spec.rmin + s.spec.rmax), seed ^ 0x9e3779b97f4a7c15ull);
+  install_bonds(m, s.mat, s.spec.gap_tol * 0.5 * (s.spec.rmin + s.spec.rmax),
+                seed ^ 0x9e3779b97f4a7c15ull);
   if (s.spec.width > W || s.spec.height > H) carve(m, W, -H);
   settle_block(m, s);
   // The entry face is where the discs start; settled supports touch the block.
@@ -280,7 +320,7 @@ Model build_cut_model(const Config& cfg, CutSetup& s, const std::string& out_dir
   }
   const int body = m.walls.group("fixed");
   m.walls.walls.push_back(fixed_segment(-0.5 * W, -H, W, -H, s.mat, body));  // bottom
-  m.walls.walls.push_back(fixed_segment(W, -H, W, 0.5 * H, s.mat, body));   // far side
+  m.walls.walls.push_back(fixed_segment(W, -H, W, 0.5 * H, s.mat, body));    // far side
   const int pick = m.walls.group("pick");
   for (Wall w : make_pick(s.pick, pick)) {
     w.vx = s.speed;

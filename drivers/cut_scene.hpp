@@ -3,11 +3,11 @@
 #include <string>
 #include <vector>
 
+#include "drivers/scene.hpp"
+#include "engine/model.hpp"
 #include "io/config.hpp"
 #include "setup/material_io.hpp"
-#include "engine/model.hpp"
 #include "setup/pick.hpp"
-#include "drivers/scene.hpp"
 #include "setup/specimen.hpp"
 
 namespace rockcut {
@@ -15,10 +15,10 @@ namespace rockcut {
 // Everything a cut needs that follows from its scene keys (no state).
 struct CutSetup {
   Material mat;
-  SpecimenSpec spec;             // the packing (larger than the block when carved)
-  double block_width = 0;       // the block the pick cuts [m]
-  double block_height = 0;      // [m]
-  CalibrationRecord record;     // the material's calibrated macro properties
+  SpecimenSpec spec;         // the packing (larger than the block when carved)
+  double block_width = 0;    // the block the pick cuts [m]
+  double block_height = 0;   // [m]
+  CalibrationRecord record;  // the material's calibrated macro properties
   std::string material_path;
   PickParams pick;              // at the start of the cut
   double speed = 0;             // pick speed along +x [m/s]

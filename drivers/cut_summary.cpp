@@ -1,22 +1,22 @@
 // rockcut: the summary of a finished cut: the paper's results and their definitions
 // (docs/cut-results.md), beside the paper's own numbers.
+#include "drivers/cut_summary.hpp"
+
 #include <algorithm>
 #include <cmath>
 
-#include "drivers/cut_summary.hpp"
-
 #include "analysis/analytical.hpp"
-#include "io/checkpoint.hpp"
 #include "analysis/cut_analysis.hpp"
-#include "drivers/cut_scene.hpp"
 #include "analysis/cut_stages.hpp"
 #include "analysis/fragments.hpp"
+#include "drivers/cut_scene.hpp"
+#include "io/checkpoint.hpp"
 
 namespace rockcut {
 
 std::vector<std::string> cut_history_names() {
-  return {"penetration_mm", "travel_mm", "time_s", "Fc_N", "Fn_N", "tensile", "shear",
-          "kinetic_J", "work_J"};
+  return {"penetration_mm", "travel_mm", "time_s",    "Fc_N",  "Fn_N",
+          "tensile",        "shear",     "kinetic_J", "work_J"};
 }
 
 namespace {
@@ -33,11 +33,16 @@ nlohmann::json analytical_estimates(const CutSetup& s) {
   c.tool_friction = s.pick.mu;
   c.width = s.pick.shank_diameter;
   const ForceEstimates f = cutting_force_estimates(c);
-  return {{"evans_N", f.evans}, {"goktan_N", f.goktan}, {"nishimatsu_N", f.nishimatsu},
-          {"evans_N_per_m", f.evans_per_m}, {"goktan_N_per_m", f.goktan_per_m},
-          {"nishimatsu_N_per_m", f.nishimatsu_per_m}, {"width_assumed_m", c.width},
-          {"note", "3D estimates for a conical pick [N]; the *_per_m values divide by the width "
-                   "assumed (the shank diameter), to compare with the 2D force per metre of thickness"}};
+  return {{"evans_N", f.evans},
+          {"goktan_N", f.goktan},
+          {"nishimatsu_N", f.nishimatsu},
+          {"evans_N_per_m", f.evans_per_m},
+          {"goktan_N_per_m", f.goktan_per_m},
+          {"nishimatsu_N_per_m", f.nishimatsu_per_m},
+          {"width_assumed_m", c.width},
+          {"note",
+           "3D estimates for a conical pick [N]; the *_per_m values divide by the width "
+           "assumed (the shank diameter), to compare with the 2D force per metre of thickness"}};
 }
 
 // The stage samples of the fragment checks: each chip_hist row ends with stage_row
@@ -56,8 +61,8 @@ std::vector<std::vector<double>> stage_rows(const nlohmann::json& st) {
 
 }  // namespace
 
-nlohmann::json cut_summary(const Config& cfg, const CutSetup& s, Model& m,
-                           const nlohmann::json& st, double wall_s) {
+nlohmann::json cut_summary(const Config& cfg, const CutSetup& s, Model& m, const nlohmann::json& st,
+                           double wall_s) {
   nlohmann::json j = base_summary(cfg, m, wall_s, st.at("steps").get<int64_t>());
   const auto hist = st.at("hist").get<std::vector<std::vector<double>>>();
   ForceHistory fh;
@@ -98,9 +103,9 @@ nlohmann::json cut_summary(const Config& cfg, const CutSetup& s, Model& m,
   j["travel_mm"] = travel * 1e3;
   j["thickness_m"] = m.params.sim.thickness;
   j["force_unit"] = "N per thickness_m of disc thickness (2D)";
-  j["material"] = {{"name", s.mat.name}, {"file", s.material_path},
+  j["material"] = {{"name", s.mat.name},          {"file", s.material_path},
                    {"ucs_MPa", s.record.ucs_MPa}, {"tensile_MPa", s.record.tensile_MPa},
-                   {"E_GPa", s.record.E_GPa}, {"poisson", s.record.poisson},
+                   {"E_GPa", s.record.E_GPa},     {"poisson", s.record.poisson},
                    {"kn_N_per_m", s.mat.kn}};
   if (s.mat.bond == BondModel::kContact && s.mat.kn > 0 && s.mat.tn_mean > 0) {
     // The dimensionless groups of a contact-bonded rock: rocks equal in them cut alike
@@ -113,27 +118,35 @@ nlohmann::json cut_summary(const Config& cfg, const CutSetup& s, Model& m,
   j["pick"] = {{"corner_radius_mm", s.pick.corner_radius * 1e3},
                {"cone_angle_deg", s.pick.cone_angle * 180 / M_PI},
                {"attack_angle_deg", s.pick.attack_angle * 180 / M_PI},
-               {"cut_depth_mm", s.pick.cut_depth * 1e3}, {"speed_m_s", s.speed}};
+               {"cut_depth_mm", s.pick.cut_depth * 1e3},
+               {"speed_m_s", s.speed}};
   j["analytical"] = analytical_estimates(s);
   if (j["analytical"].contains("evans_N_per_m"))
-    j["analytical"]["peak_over_evans_per_m"] = peak / j["analytical"]["evans_N_per_m"].get<double>();
+    j["analytical"]["peak_over_evans_per_m"] =
+        peak / j["analytical"]["evans_N_per_m"].get<double>();
   j["paper"] = {{"main_chip_length_mm_simulation", 33}, {"main_chip_length_mm_experiment", 38}};
   j["main_chip_definitions"] = {
       {"main_chip_length_mm", "detached: clusters of intact bonds (MODEL.md)"},
-      {"outlined_chip_length_mm", "outlined by the crack network, gaps under the link distance closed "
-                                  "(docs/cut-results.md); the paper read its chip off the crack map"}};
+      {"outlined_chip_length_mm",
+       "outlined by the crack network, gaps under the link distance closed "
+       "(docs/cut-results.md); the paper read its chip off the crack map"}};
   j["quasi_static_speed_limit_m_s"] = kQuasiStaticSpeed;
   j["state_hash"] = model_hash(m);  // bit identity of a resumed run (io engineer)
-  j["settle"] = {{"steps", s.settle_steps}, {"cracks", st.at("settle_cracks")},
-                 {"loose_discs", st.at("settle_loose")}, {"thrown_discs", st.at("settle_thrown")},
+  j["settle"] = {{"steps", s.settle_steps},
+                 {"cracks", st.at("settle_cracks")},
+                 {"loose_discs", st.at("settle_loose")},
+                 {"thrown_discs", st.at("settle_thrown")},
                  {"kinetic_J_at_end", st.at("settle_kinetic")},
-                 {"note", "free cycles of the bonded block before the supports were placed, then "
-                          "velocities zeroed; the bonds it broke are dropped and not in the crack "
-                          "log; loose discs are those it left with no bond and carry most of the "
-                          "kinetic energy left at its end; thrown discs are those it threw outside "
-                          "the bonded block's extents, removed before the supports were placed"}};
-  j["specimen"] = {{"discs", m.p.size()}, {"rmin_mm", s.spec.rmin * 1e3},
-                   {"rmax_mm", s.spec.rmax * 1e3}, {"porosity", s.spec.porosity}};
+                 {"note",
+                  "free cycles of the bonded block before the supports were placed, then "
+                  "velocities zeroed; the bonds it broke are dropped and not in the crack "
+                  "log; loose discs are those it left with no bond and carry most of the "
+                  "kinetic energy left at its end; thrown discs are those it threw outside "
+                  "the bonded block's extents, removed before the supports were placed"}};
+  j["specimen"] = {{"discs", m.p.size()},
+                   {"rmin_mm", s.spec.rmin * 1e3},
+                   {"rmax_mm", s.spec.rmax * 1e3},
+                   {"porosity", s.spec.porosity}};
   return j;
 }
 

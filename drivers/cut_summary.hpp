@@ -1,10 +1,9 @@
 // rockcut: the summary of a finished cut: the paper's results and their definitions
 // (docs/cut-results.md), beside the paper's own numbers.
 #pragma once
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "drivers/cut_scene.hpp"
 

@@ -10,8 +10,8 @@
 #include <memory>
 #include <stdexcept>
 
-#include "setup/bonds.hpp"
 #include "engine/engine.hpp"
+#include "setup/bonds.hpp"
 
 namespace rockcut {
 
@@ -139,7 +139,8 @@ UcsResult run_ucs(const Specimen& s, const Material& mat, const LabOptions& o, u
   setup_model(m, s, mat, o, bond_seed);
   const SpecimenSpec& sp = s.spec;
   const double W = sp.width, H = sp.height, thick = m.params.sim.thickness;
-  const int top = add_platen(m, "top", sp.x0 - W, sp.x0 + 2 * W, sp.y0 + H, -o.platen_speed, mat, o);
+  const int top =
+      add_platen(m, "top", sp.x0 - W, sp.x0 + 2 * W, sp.y0 + H, -o.platen_speed, mat, o);
   const int bot = add_platen(m, "bottom", sp.x0 - W, sp.x0 + 2 * W, sp.y0, o.platen_speed, mat, o);
   // Side discs: those within half a mean radius of the removed side walls, away from
   // the platens (the middle 80 % of the height, as PFC's gauge discs).
@@ -201,8 +202,10 @@ BrazilianResult run_brazilian(const Specimen& s, const Material& mat, const LabO
   setup_model(m, s, mat, o, bond_seed);
   const SpecimenSpec& sp = s.spec;
   const double D = sp.diameter, thick = m.params.sim.thickness;
-  const int top = add_platen(m, "top", sp.x0 - D, sp.x0 + D, sp.y0 + 0.5 * D, -o.platen_speed, mat, o);
-  const int bot = add_platen(m, "bottom", sp.x0 - D, sp.x0 + D, sp.y0 - 0.5 * D, o.platen_speed, mat, o);
+  const int top =
+      add_platen(m, "top", sp.x0 - D, sp.x0 + D, sp.y0 + 0.5 * D, -o.platen_speed, mat, o);
+  const int bot =
+      add_platen(m, "bottom", sp.x0 - D, sp.x0 + D, sp.y0 - 0.5 * D, o.platen_speed, mat, o);
   Engine e(m);
   BrazilianResult r;
   r.discs = m.p.size();
@@ -257,8 +260,8 @@ void write_brazilian_csv(const BrazilianResult& r, const std::string& path) {
   f << "step,displacement_m,force_N,tensile_cracks,shear_cracks\n";
   char buf[200];
   for (const BrazilianRow& row : r.curve) {
-    std::snprintf(buf, sizeof buf, "%lld,%.9g,%.9g,%d,%d\n", (long long)row.step,
-                  row.displacement, row.force, row.tensile, row.shear);
+    std::snprintf(buf, sizeof buf, "%lld,%.9g,%.9g,%d,%d\n", (long long)row.step, row.displacement,
+                  row.force, row.tensile, row.shear);
     f << buf;
   }
   if (!f) throw std::runtime_error("labtests: write failed for " + path);

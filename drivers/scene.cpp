@@ -7,11 +7,11 @@
 #include <map>
 #include <sstream>
 
-#include "io/atomic_file.hpp"
-#include "io/provenance.hpp"
 #include "drivers/cut_run.hpp"
 #include "drivers/scene_box.hpp"
 #include "drivers/scene_lab.hpp"
+#include "io/atomic_file.hpp"
+#include "io/provenance.hpp"
 
 namespace rockcut {
 namespace {
@@ -25,21 +25,37 @@ Schema scene_common_schema() {
   return {
       {"scene", KeyType::kString, "box", "", "scene type (see the sections below)"},
       {"title", KeyType::kString, "", "", "free text shown in captions and summaries"},
-      {"seed", KeyType::kInt, "1", "", "seed of the specimen and the bond strengths", 0, 4294967295.0},
-      {"sim.thickness_m", KeyType::kFloat, "1.0", "m", "disc thickness t (PFC2D: 1 m; forces per metre)", 1e-6, 100},
-      {"sim.damping", KeyType::kString, "local", "", "local (PFC), viscous (contact dashpots) or none", -1e308, 1e308, {"local", "viscous", "none"}},
+      {"seed", KeyType::kInt, "1", "", "seed of the specimen and the bond strengths", 0,
+       4294967295.0},
+      {"sim.thickness_m", KeyType::kFloat, "1.0", "m",
+       "disc thickness t (PFC2D: 1 m; forces per metre)", 1e-6, 100},
+      {"sim.damping",
+       KeyType::kString,
+       "local",
+       "",
+       "local (PFC), viscous (contact dashpots) or none",
+       -1e308,
+       1e308,
+       {"local", "viscous", "none"}},
       {"sim.local_damping", KeyType::kFloat, "0.7", "", "local damping coefficient alpha", 0, 0.99},
-      {"sim.viscous_beta", KeyType::kFloat, "0.0", "", "viscous damping, fraction of critical", 0, 1},
+      {"sim.viscous_beta", KeyType::kFloat, "0.0", "", "viscous damping, fraction of critical", 0,
+       1},
       {"sim.gravity_m_s2", KeyType::kFloatList, "[0, 0]", "m/s^2", "gravity (gx, gy)", -1e4, 1e4},
-      {"sim.dt_safety", KeyType::kFloat, "0.8", "", "fraction of the critical timestep estimate", 0.01, 1.0},
-      {"sim.dt_s", KeyType::kFloat, "0", "s", "fixed timestep; 0 for automatic (a step above the estimate warns)", 0, 1},
+      {"sim.dt_safety", KeyType::kFloat, "0.8", "", "fraction of the critical timestep estimate",
+       0.01, 1.0},
+      {"sim.dt_s", KeyType::kFloat, "0", "s",
+       "fixed timestep; 0 for automatic (a step above the estimate warns)", 0, 1},
       {"sim.dt_every", KeyType::kInt, "50", "steps", "steps between timestep re-estimates", 1, 1e6},
-      {"sim.skin_fraction", KeyType::kFloat, "0.2", "", "neighbour skin, fraction of the largest radius", 0.01, 5},
+      {"sim.skin_fraction", KeyType::kFloat, "0.2", "",
+       "neighbour skin, fraction of the largest radius", 0.01, 5},
       {"sim.guard_every", KeyType::kInt, "100", "steps", "steps between stability checks", 1, 1e9},
-      {"sim.guard_overlap", KeyType::kFloat, "0.5", "", "largest overlap allowed, fraction of the smaller radius", 0.01, 2},
+      {"sim.guard_overlap", KeyType::kFloat, "0.5", "",
+       "largest overlap allowed, fraction of the smaller radius", 0.01, 2},
       {"output.history_every", KeyType::kInt, "100", "steps", "steps between history rows", 1, 1e9},
-      {"output.checkpoint_every", KeyType::kInt, "0", "steps", "steps between checkpoints; 0 for none but the last", 0, 1e12},
-      {"output.checkpoint_every_s", KeyType::kFloat, "60", "s", "wall-clock seconds between checkpoints; 0 for none", 0, 1e9},
+      {"output.checkpoint_every", KeyType::kInt, "0", "steps",
+       "steps between checkpoints; 0 for none but the last", 0, 1e12},
+      {"output.checkpoint_every_s", KeyType::kFloat, "60", "s",
+       "wall-clock seconds between checkpoints; 0 for none", 0, 1e9},
   };
 }
 
@@ -48,7 +64,9 @@ Schema scene_common_schema() {
 void apply_sim_keys(const Config& cfg, SimParams& sim) {
   sim.thickness = cfg.num("sim.thickness_m");
   const std::string& d = cfg.str("sim.damping");
-  sim.damping = d == "local" ? DampingKind::kLocal : d == "viscous" ? DampingKind::kViscous : DampingKind::kNone;
+  sim.damping = d == "local"     ? DampingKind::kLocal
+                : d == "viscous" ? DampingKind::kViscous
+                                 : DampingKind::kNone;
   sim.local_damping = cfg.num("sim.local_damping");
   sim.viscous_beta = cfg.num("sim.viscous_beta");
   const auto& g = cfg.list("sim.gravity_m_s2");

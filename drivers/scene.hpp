@@ -2,22 +2,21 @@
 // function that builds the model from a Config, drives it and writes its outputs.
 #pragma once
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 
-#include <nlohmann/json.hpp>
-
+#include "engine/model.hpp"
 #include "io/config.hpp"
 #include "io/frame_sink.hpp"
-#include "engine/model.hpp"
 
 namespace rockcut {
 
 struct RunOptions {
   std::string out_dir;
-  std::string scene_path;   // as given on the command line
-  int threads = 0;          // 0: OpenMP default
+  std::string scene_path;  // as given on the command line
+  int threads = 0;         // 0: OpenMP default
   bool quiet = false;
-  bool resume = false;      // continue from out_dir's last checkpoint
+  bool resume = false;        // continue from out_dir's last checkpoint
   FrameSink* sink = nullptr;  // pictures; nullptr draws nothing
 };
 

@@ -1,15 +1,16 @@
 // rockcut: the "box" scene: discs on a jittered triangular lattice in a walled box,
 // optionally bonded and compressed by the top wall. It exercises every engine stage
 // without a calibrated rock, and is the engine's benchmark scene.
+#include "drivers/scene_box.hpp"
+
 #include <omp.h>
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 
-#include "engine/engine.hpp"
 #include "drivers/scene.hpp"
-#include "drivers/scene_box.hpp"
+#include "engine/engine.hpp"
 #include "kernels/contact_laws.hpp"
 
 namespace rockcut {
@@ -21,22 +22,35 @@ Schema box_schema() {
       {"box.height_mm", KeyType::kFloat, "40", "mm", "box height", 0.01, 1e5},
       {"box.rmin_mm", KeyType::kFloat, "0.25", "mm", "smallest disc radius", 1e-4, 1e3},
       {"box.rmax_mm", KeyType::kFloat, "0.375", "mm", "largest disc radius", 1e-4, 1e3},
-      {"box.area_fraction", KeyType::kFloat, "0.85", "", "target area fraction of the lattice", 0.1, 0.95},
+      {"box.area_fraction", KeyType::kFloat, "0.85", "", "target area fraction of the lattice", 0.1,
+       0.95},
       {"box.walls", KeyType::kBool, "true", "", "enclose the discs in four walls"},
-      {"box.top_speed_m_s", KeyType::kFloat, "0", "m/s", "downward speed of the top wall (compression)", 0, 100},
+      {"box.top_speed_m_s", KeyType::kFloat, "0", "m/s",
+       "downward speed of the top wall (compression)", 0, 100},
       {"box.speed_m_s", KeyType::kFloat, "0", "m/s", "random initial disc speed", 0, 1e3},
       {"box.steps", KeyType::kInt, "2000", "steps", "steps to run", 0, 1e10},
-      {"box.relax_steps", KeyType::kInt, "500", "steps", "damped steps before bonding, to remove lattice overlaps", 0, 1e9},
-      {"box.bond", KeyType::kString, "none", "", "bond model installed after relaxing", -1e308, 1e308, {"none", "contact", "parallel"}},
+      {"box.relax_steps", KeyType::kInt, "500", "steps",
+       "damped steps before bonding, to remove lattice overlaps", 0, 1e9},
+      {"box.bond",
+       KeyType::kString,
+       "none",
+       "",
+       "bond model installed after relaxing",
+       -1e308,
+       1e308,
+       {"none", "contact", "parallel"}},
       {"box.density_kg_m3", KeyType::kFloat, "2700", "kg/m^3", "disc density", 1, 1e5},
       {"box.kn_N_per_m", KeyType::kFloat, "1e9", "N/m", "particle normal stiffness", 1, 1e16},
       {"box.kn_over_ks", KeyType::kFloat, "2.5", "", "particle stiffness ratio kn/ks", 0.1, 100},
       {"box.friction", KeyType::kFloat, "0.5", "", "friction coefficient", 0, 100},
-      {"box.tn_N", KeyType::kFloat, "1e4", "N", "mean bond normal strength (force; stress in Pa for parallel bonds)", 0, 1e20},
-      {"box.ts_N", KeyType::kFloat, "1e4", "N", "mean bond shear strength (force; stress in Pa for parallel bonds)", 0, 1e20},
+      {"box.tn_N", KeyType::kFloat, "1e4", "N",
+       "mean bond normal strength (force; stress in Pa for parallel bonds)", 0, 1e20},
+      {"box.ts_N", KeyType::kFloat, "1e4", "N",
+       "mean bond shear strength (force; stress in Pa for parallel bonds)", 0, 1e20},
       {"box.strength_cov", KeyType::kFloat, "0.25", "", "bond strength deviation / mean", 0, 10},
       {"box.pb_lambda", KeyType::kFloat, "1.0", "", "parallel bond radius multiplier", 0.01, 1},
-      {"box.wall_kn_N_per_m", KeyType::kFloat, "1e9", "N/m", "wall stiffness (normal and shear)", 1, 1e16},
+      {"box.wall_kn_N_per_m", KeyType::kFloat, "1e9", "N/m", "wall stiffness (normal and shear)", 1,
+       1e16},
   };
 }
 
@@ -53,7 +67,10 @@ double draw_positive(std::mt19937_64& rng, double mean, double sd) {
 
 Wall make_segment(double ax, double ay, double bx, double by, double k, int group) {
   Wall w;
-  w.ax = ax; w.ay = ay; w.bx = bx; w.by = by;
+  w.ax = ax;
+  w.ay = ay;
+  w.bx = bx;
+  w.by = by;
   w.kn = w.ks = k;
   w.group = group;
   return w;
@@ -79,8 +96,8 @@ void build_box(const Config& cfg, Model& m) {
   int row = 0;
   for (double y = rmax; y <= H - rmax; y += s * 0.8660254037844386, ++row)
     for (double x = rmax + (row % 2) * 0.5 * s; x <= W - rmax; x += s) {
-      const size_t k = m.p.add(x + uj(m.rng), y + uj(m.rng), ur(m.rng), mat.density,
-                               m.params.sim.thickness, 0);
+      const size_t k =
+          m.p.add(x + uj(m.rng), y + uj(m.rng), ur(m.rng), mat.density, m.params.sim.thickness, 0);
       const double a = ua(m.rng);
       m.p.vx[k] = speed * std::cos(a);
       m.p.vy[k] = speed * std::sin(a);
@@ -174,11 +191,12 @@ int run_box(const Config& cfg, const RunOptions& opt) {
                       double(m.cracks.size() - tens)});
     }
   }
-  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   nlohmann::json j = base_summary(cfg, m, wall_s, steps);
   const StageTimes& st = e.times();
   j["stage_seconds"] = {{"neighbour", st.neighbour}, {"contacts_and_bonds", st.contacts},
-                        {"bond_breaks", st.breaks}, {"walls", st.walls},
+                        {"bond_breaks", st.breaks},  {"walls", st.walls},
                         {"integrate", st.integrate}, {"guard", st.guard}};
   j["kinetic_energy_J"] = kinetic_energy(m.p);
   j["strain_energy_J"] = strain_energy(m);
@@ -196,7 +214,8 @@ int run_box(const Config& cfg, const RunOptions& opt) {
 }  // namespace
 
 void register_box_scene() {
-  register_scene_type({"box", "discs in a walled box; optionally bonded and compressed", box_schema(), run_box});
+  register_scene_type(
+      {"box", "discs in a walled box; optionally bonded and compressed", box_schema(), run_box});
 }
 
 }  // namespace rockcut

@@ -1,7 +1,7 @@
 // rockcut: the "box" scene's model, for benchmarks and the peer comparison.
 #pragma once
-#include "io/config.hpp"
 #include "engine/model.hpp"
+#include "io/config.hpp"
 
 namespace rockcut {
 

@@ -1,16 +1,16 @@
 // rockcut: the laboratory scenes "ucs" and "brazilian" (MODEL.md "Laboratory tests"):
 // a calibrated material's specimen loaded by two platens; the curve and the macro
 // properties in summary.json (ucs_MPa, E_GPa, poisson; tensile_MPa).
+#include "drivers/scene_lab.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 
-#include "drivers/scene_lab.hpp"
-
 #include "drivers/labtests.hpp"
-#include "setup/material_io.hpp"
 #include "drivers/scene.hpp"
 #include "drivers/scene_specimen.hpp"
+#include "setup/material_io.hpp"
 #include "setup/specimen.hpp"
 
 namespace rockcut {
@@ -18,21 +18,36 @@ namespace {
 
 Schema lab_schema(bool ucs) {
   Schema s = {
-      {"material", KeyType::kString, "rock5", "", "material name (materials/NAME.toml) or path to a material file"},
-      {"specimen.rmin_mm", KeyType::kFloat, "0", "mm", "smallest disc radius; 0 takes the material's", 0, 100},
-      {"specimen.rmax_mm", KeyType::kFloat, "0", "mm", "largest disc radius; 0 takes the material's", 0, 100},
-      {"specimen.porosity", KeyType::kFloat, "0", "", "target 2D porosity; 0 takes the material's", 0, 0.5},
-      {"specimen.file", KeyType::kString, "", "", "specimen cache: loaded if it exists, else generated and saved there"},
-      {"lab.platen_speed_m_s", KeyType::kFloat, "0.1", "m/s", "speed of each platen toward the other (halving it changes UCS by 1.4%, docs/calibration.md)", 1e-6, 100},
+      {"material", KeyType::kString, "rock5", "",
+       "material name (materials/NAME.toml) or path to a material file"},
+      {"specimen.rmin_mm", KeyType::kFloat, "0", "mm",
+       "smallest disc radius; 0 takes the material's", 0, 100},
+      {"specimen.rmax_mm", KeyType::kFloat, "0", "mm",
+       "largest disc radius; 0 takes the material's", 0, 100},
+      {"specimen.porosity", KeyType::kFloat, "0", "", "target 2D porosity; 0 takes the material's",
+       0, 0.5},
+      {"specimen.file", KeyType::kString, "", "",
+       "specimen cache: loaded if it exists, else generated and saved there"},
+      {"lab.platen_speed_m_s", KeyType::kFloat, "0.1", "m/s",
+       "speed of each platen toward the other (halving it changes UCS by 1.4%, "
+       "docs/calibration.md)",
+       1e-6, 100},
       {"lab.platen_friction", KeyType::kFloat, "0", "", "platen-rock friction coefficient", 0, 10},
-      {"lab.stop_fraction", KeyType::kFloat, "0.7", "", "stop when the post-peak load falls below this fraction of the peak", 0.05, 0.99},
-      {"lab.max_strain", KeyType::kFloat, "0.03", "", "hard stop on the axial strain (platen travel / size)", 1e-4, 0.5},
+      {"lab.stop_fraction", KeyType::kFloat, "0.7", "",
+       "stop when the post-peak load falls below this fraction of the peak", 0.05, 0.99},
+      {"lab.max_strain", KeyType::kFloat, "0.03", "",
+       "hard stop on the axial strain (platen travel / size)", 1e-4, 0.5},
   };
   if (ucs) {
-    s.push_back({"specimen.width_mm", KeyType::kFloat, "0", "mm", "specimen width; 0 takes the material's calibration specimen (25 mm for the shipped rocks)", 0, 1e4});
-    s.push_back({"specimen.height_mm", KeyType::kFloat, "0", "mm", "specimen height (loading direction); 0 takes the material's (50 mm)", 0, 1e4});
+    s.push_back({"specimen.width_mm", KeyType::kFloat, "0", "mm",
+                 "specimen width; 0 takes the material's calibration specimen (25 mm for the "
+                 "shipped rocks)",
+                 0, 1e4});
+    s.push_back({"specimen.height_mm", KeyType::kFloat, "0", "mm",
+                 "specimen height (loading direction); 0 takes the material's (50 mm)", 0, 1e4});
   } else {
-    s.push_back({"specimen.diameter_mm", KeyType::kFloat, "0", "mm", "disc diameter; 0 takes the material's (40 mm)", 0, 1e4});
+    s.push_back({"specimen.diameter_mm", KeyType::kFloat, "0", "mm",
+                 "disc diameter; 0 takes the material's (40 mm)", 0, 1e4});
   }
   return s;
 }
@@ -62,7 +77,8 @@ LabSetup lab_setup(const Config& cfg, bool ucs) {
   } else {
     ls.spec.shape = SpecimenShape::kCircle;
     ls.spec.x0 = ls.spec.y0 = 0.0;
-    if (cfg.num("specimen.diameter_mm") > 0) ls.spec.diameter = cfg.num("specimen.diameter_mm") * 1e-3;
+    if (cfg.num("specimen.diameter_mm") > 0)
+      ls.spec.diameter = cfg.num("specimen.diameter_mm") * 1e-3;
   }
   ls.lab.platen_speed = cfg.num("lab.platen_speed_m_s");
   ls.lab.platen_mu = cfg.num("lab.platen_friction");
@@ -83,12 +99,18 @@ nlohmann::json lab_base(const Config& cfg, const LabSetup& ls, const Specimen& s
   j["particle_steps_per_s"] = seconds > 0 ? double(discs) * double(steps) / seconds : 0.0;
   j["material"] = ls.mat.name;
   const SpecimenReport& rep = sp.report;
-  j["specimen"] = {{"discs", rep.discs}, {"porosity", rep.porosity}, {"coordination", rep.coordination},
-                   {"residual_stress_MPa", rep.residual_stress * 1e-6}, {"rmin_mm", rep.rmin * 1e3},
-                   {"rmax_mm", rep.rmax * 1e3}, {"generation_seconds", rep.seconds}};
+  j["specimen"] = {{"discs", rep.discs},
+                   {"porosity", rep.porosity},
+                   {"coordination", rep.coordination},
+                   {"residual_stress_MPa", rep.residual_stress * 1e-6},
+                   {"rmin_mm", rep.rmin * 1e3},
+                   {"rmax_mm", rep.rmax * 1e3},
+                   {"generation_seconds", rep.seconds}};
   if (ls.record.present)
-    j["material_calibration"] = {{"ucs_MPa", ls.record.ucs_MPa}, {"tensile_MPa", ls.record.tensile_MPa},
-                                 {"E_GPa", ls.record.E_GPa}, {"poisson", ls.record.poisson}};
+    j["material_calibration"] = {{"ucs_MPa", ls.record.ucs_MPa},
+                                 {"tensile_MPa", ls.record.tensile_MPa},
+                                 {"E_GPa", ls.record.E_GPa},
+                                 {"poisson", ls.record.poisson}};
   j["platen_speed_m_s"] = ls.lab.platen_speed;
   return j;
 }
@@ -102,7 +124,8 @@ int run_ucs_scene(const Config& cfg, const RunOptions& opt) {
   const Specimen sp = scene_specimen(cfg, "specimen.file", ls.spec, opt.out_dir);
   const UcsResult r = run_ucs(sp, ls.mat, ls.lab, lab_bond_seed(cfg));
   write_ucs_csv(r, opt.out_dir + "/stress_strain.csv");
-  nlohmann::json j = lab_base(cfg, ls, sp, r.seconds, r.steps, r.discs, r.bonds, r.tensile, r.shear);
+  nlohmann::json j =
+      lab_base(cfg, ls, sp, r.seconds, r.steps, r.discs, r.bonds, r.tensile, r.shear);
   j["ucs_MPa"] = r.ucs * 1e-6;
   j["E_GPa"] = r.E * 1e-9;
   j["poisson"] = r.nu;
@@ -127,18 +150,18 @@ int run_ucs_scene(const Config& cfg, const RunOptions& opt) {
   }
   write_json(opt.out_dir, "summary.json", j);
   if (!opt.quiet)
-    std::printf("ucs: %zu discs: UCS %.1f MPa, E %.1f GPa, nu %.3f (%.1f s)\n", r.discs, r.ucs * 1e-6,
-                r.E * 1e-9, r.nu, r.seconds);
+    std::printf("ucs: %zu discs: UCS %.1f MPa, E %.1f GPa, nu %.3f (%.1f s)\n", r.discs,
+                r.ucs * 1e-6, r.E * 1e-9, r.nu, r.seconds);
   return 0;
 }
 
 int run_brazilian_scene(const Config& cfg, const RunOptions& opt) {
   const LabSetup ls = lab_setup(cfg, false);
   const Specimen sp = scene_specimen(cfg, "specimen.file", ls.spec, opt.out_dir);
-  const BrazilianResult r =
-      run_brazilian(sp, ls.mat, ls.lab, lab_bond_seed(cfg));
+  const BrazilianResult r = run_brazilian(sp, ls.mat, ls.lab, lab_bond_seed(cfg));
   write_brazilian_csv(r, opt.out_dir + "/force_displacement.csv");
-  nlohmann::json j = lab_base(cfg, ls, sp, r.seconds, r.steps, r.discs, r.bonds, r.tensile, r.shear);
+  nlohmann::json j =
+      lab_base(cfg, ls, sp, r.seconds, r.steps, r.discs, r.bonds, r.tensile, r.shear);
   j["tensile_MPa"] = r.sigma_t * 1e-6;
   j["peak_force_N"] = r.f_max;
   if (opt.sink) {
@@ -159,16 +182,18 @@ int run_brazilian_scene(const Config& cfg, const RunOptions& opt) {
   }
   write_json(opt.out_dir, "summary.json", j);
   if (!opt.quiet)
-    std::printf("brazilian: %zu discs: tensile strength %.2f MPa (%.1f s)\n", r.discs, r.sigma_t * 1e-6,
-                r.seconds);
+    std::printf("brazilian: %zu discs: tensile strength %.2f MPa (%.1f s)\n", r.discs,
+                r.sigma_t * 1e-6, r.seconds);
   return 0;
 }
 
 }  // namespace
 
 void register_lab_scenes() {
-  register_scene_type({"ucs", "uniaxial compression of a rectangular specimen", lab_schema(true), run_ucs_scene});
-  register_scene_type({"brazilian", "Brazilian test of a disc specimen", lab_schema(false), run_brazilian_scene});
+  register_scene_type(
+      {"ucs", "uniaxial compression of a rectangular specimen", lab_schema(true), run_ucs_scene});
+  register_scene_type(
+      {"brazilian", "Brazilian test of a disc specimen", lab_schema(false), run_brazilian_scene});
 }
 
 }  // namespace rockcut

@@ -1,8 +1,8 @@
 // rockcut: the specimen of a scene, from its cache file when one is named.
+#include "drivers/scene_specimen.hpp"
+
 #include <cmath>
 #include <filesystem>
-
-#include "drivers/scene_specimen.hpp"
 
 #include "drivers/scene.hpp"
 
@@ -12,14 +12,18 @@ Specimen scene_specimen(const Config& cfg, const std::string& cache_key, const S
                         const std::string& out_dir) {
   const std::string& cache = cfg.str(cache_key);
   const uint64_t seed = static_cast<uint64_t>(cfg.integer("seed"));
-  auto same = [](double a, double b) { return std::fabs(a - b) <= 1e-9 * std::max(1.0, std::fabs(a)); };
+  auto same = [](double a, double b) {
+    return std::fabs(a - b) <= 1e-9 * std::max(1.0, std::fabs(a));
+  };
   if (!cache.empty() && std::filesystem::exists(cache)) {
     Specimen sp = load_specimen(cache);
     if (sp.seed != seed || sp.spec.shape != spec.shape || !same(sp.spec.width, spec.width) ||
         !same(sp.spec.height, spec.height) || !same(sp.spec.diameter, spec.diameter) ||
         !same(sp.spec.rmin, spec.rmin) || !same(sp.spec.rmax, spec.rmax) ||
         !same(sp.spec.porosity, spec.porosity) || !same(sp.spec.kn, spec.kn))
-      cfg.fail(cache_key, "the cached specimen was made with another seed, size, radii, porosity or generation stiffness");
+      cfg.fail(cache_key,
+               "the cached specimen was made with another seed, size, radii, porosity or "
+               "generation stiffness");
     return sp;
   }
   Specimen sp = make_specimen(spec, seed);

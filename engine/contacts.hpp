@@ -10,13 +10,13 @@ namespace rockcut {
 // shear force history fs lives here and is carried across rebuilds by key.
 struct ContactList {
   std::vector<uint32_t> i, j;
-  std::vector<double> fn;         // normal force, compression positive [N]
-  std::vector<double> fs;         // shear force along t = (-n_y, n_x) [N]
-  std::vector<int32_t> bond;      // index into BondState, -1 if none
+  std::vector<double> fn;     // normal force, compression positive [N]
+  std::vector<double> fs;     // shear force along t = (-n_y, n_x) [N]
+  std::vector<int32_t> bond;  // index into BondState, -1 if none
   // Per-step scratch written by the contact kernel and read by the gather.
-  std::vector<double> fx, fy;     // force on j (on i it is minus this) [N]
-  std::vector<double> ti, tj;     // torques on i and j [N m]
-  std::vector<double> kn;         // series normal stiffness of an active contact, else 0 [N/m]
+  std::vector<double> fx, fy;  // force on j (on i it is minus this) [N]
+  std::vector<double> ti, tj;  // torques on i and j [N m]
+  std::vector<double> kn;      // series normal stiffness of an active contact, else 0 [N/m]
   // CSR adjacency built at each rebuild: the contacts of disc p are
   // adj_idx[adj_start[p] .. adj_start[p+1]); sign is +1 where p is j, -1 where p is i.
   std::vector<uint32_t> adj_start, adj_idx;
@@ -29,7 +29,7 @@ struct ContactList {
 // Disc-wall pairs within the cutoff, sorted by (disc, wall).
 struct WallContactList {
   std::vector<uint32_t> p, w;
-  std::vector<double> fn, fs;     // [N]
+  std::vector<double> fn, fs;  // [N]
   size_t size() const { return p.size(); }
 };
 

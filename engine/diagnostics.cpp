@@ -1,9 +1,10 @@
 // rockcut: stability guard, energies and the state hash.
+#include "engine/diagnostics.hpp"
+
 #include <cmath>
 #include <cstring>
 #include <sstream>
 
-#include "engine/diagnostics.hpp"
 #include "engine/forces.hpp"
 #include "kernels/contact_laws.hpp"
 
@@ -28,8 +29,8 @@ void check_stability(const Model& m_) {
   auto fail = [&](const std::string& what, double) {
     std::ostringstream o;
     const double suggest = m_.dt > dt_ok * (1.0 + 1e-9) ? dt_ok : 0.5 * m_.dt;
-    o << "unstable at step " << m_.step << " (t = " << m_.time << " s): " << what
-      << "; timestep " << m_.dt << " s, critical estimate " << m_.dt_critical
+    o << "unstable at step " << m_.step << " (t = " << m_.time << " s): " << what << "; timestep "
+      << m_.dt << " s, critical estimate " << m_.dt_critical
       << " s; a stable timestep would be at most " << suggest << " s";
     throw Unstable(o.str());
   };
@@ -111,8 +112,13 @@ uint64_t state_hash(const Model& m) {
       }
     }
   };
-  mix(m.p.x); mix(m.p.y); mix(m.p.vx); mix(m.p.vy); mix(m.p.w);
-  mix(m.contacts.fn); mix(m.contacts.fs);
+  mix(m.p.x);
+  mix(m.p.y);
+  mix(m.p.vx);
+  mix(m.p.vy);
+  mix(m.p.w);
+  mix(m.contacts.fn);
+  mix(m.contacts.fs);
   return h;
 }
 

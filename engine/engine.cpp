@@ -87,7 +87,10 @@ double Engine::estimate_critical_dt() {
   // Translation: sqrt(m / sum k_n); rotation: sqrt(I / (r^2 sum k_s)) (PFC's estimate).
   // A disc with no contact is rated by its own stiffness, so its first contact is safe.
   double v2max = 0.0;
-#pragma omp parallel for schedule(static) reduction(min : dt) reduction(max : v2max) if (n > kParallelMinDiscs)
+#pragma omp parallel for schedule(static) reduction(min   \
+                                                    : dt) \
+    reduction(max                                         \
+              : v2max) if (n > kParallelMinDiscs)
   for (long q = 0; q < n; ++q) {
     double kn_sum = wall_k[q], ks_sum = wall_k[q];
     for (uint32_t a = c.adj_start[q]; a < c.adj_start[q + 1]; ++a) {
@@ -268,7 +271,9 @@ void Engine::step() {
 
 namespace {
 template <class T>
-size_t cap(const std::vector<T>& v) { return v.capacity() * sizeof(T); }
+size_t cap(const std::vector<T>& v) {
+  return v.capacity() * sizeof(T);
+}
 }  // namespace
 
 size_t Engine::memory_bytes() const {

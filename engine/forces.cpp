@@ -88,8 +88,8 @@ void contact_kernel(Model& m, Scratch& s, const MaterialTable& mt) {
       double fbn = 0.0, fbs = 0.0, mb = 0.0, kstiff = kn;
       if (kBond == int(BondModel::kContact) && bonded) {
         double fnb, fsb;
-        const int kind = kernels::contact_bond(kn, ks, mu, b.tn[bi], b.ts[bi], overlap, dus, fn,
-                                               fs, fnb, fsb);
+        const int kind =
+            kernels::contact_bond(kn, ks, mu, b.tn[bi], b.ts[bi], overlap, dus, fn, fs, fnb, fsb);
         if (kind != kernels::kIntact)
           brk.push_back({uint32_t(k), kind, kernels::spring_energy(kn, ks, fnb, fsb)});
       } else {
@@ -109,8 +109,8 @@ void contact_kernel(Model& m, Scratch& s, const MaterialTable& mt) {
                                                   (p.w[j] - p.w[i]) * dt, fbn, fbs, mb);
           kstiff += kbn * g.area;
           if (kind != kernels::kIntact) {
-            brk.push_back({uint32_t(k), kind,
-                           kernels::parallel_bond_energy(g, kbn, kbs, fbn, fbs, mb)});
+            brk.push_back(
+                {uint32_t(k), kind, kernels::parallel_bond_energy(g, kbn, kbs, fbn, fbs, mb)});
             fbn = fbs = mb = 0.0;
           }
           b.pb_fn[bi] = fbn;
@@ -139,9 +139,11 @@ template <int kBond>
 void contact_dispatch_viscous(Model& m, Scratch& s, const MaterialTable& mt, bool viscous) {
   const bool one = mt.count == 1;
   if (viscous)
-    one ? contact_kernel<kBond, true, true>(m, s, mt) : contact_kernel<kBond, true, false>(m, s, mt);
+    one ? contact_kernel<kBond, true, true>(m, s, mt)
+        : contact_kernel<kBond, true, false>(m, s, mt);
   else
-    one ? contact_kernel<kBond, false, true>(m, s, mt) : contact_kernel<kBond, false, false>(m, s, mt);
+    one ? contact_kernel<kBond, false, true>(m, s, mt)
+        : contact_kernel<kBond, false, false>(m, s, mt);
 }
 
 }  // namespace
@@ -149,9 +151,15 @@ void contact_dispatch_viscous(Model& m, Scratch& s, const MaterialTable& mt, boo
 void contact_forces(Model& m, Scratch& s, const StepPlan& plan, const MaterialTable& mt) {
   const bool visc = plan.damping == DampingKind::kViscous && m.params.sim.viscous_beta > 0.0;
   switch (plan.bonds) {
-    case BondModel::kNone: contact_dispatch_viscous<0>(m, s, mt, visc); break;
-    case BondModel::kContact: contact_dispatch_viscous<1>(m, s, mt, visc); break;
-    case BondModel::kParallel: contact_dispatch_viscous<2>(m, s, mt, visc); break;
+    case BondModel::kNone:
+      contact_dispatch_viscous<0>(m, s, mt, visc);
+      break;
+    case BondModel::kContact:
+      contact_dispatch_viscous<1>(m, s, mt, visc);
+      break;
+    case BondModel::kParallel:
+      contact_dispatch_viscous<2>(m, s, mt, visc);
+      break;
   }
 }
 
@@ -204,7 +212,8 @@ void wall_forces(Model& m, Scratch& s, const MaterialTable& mt) {
       continue;
     }
     const double d = std::sqrt(cl.d2);
-    const double nx = d > 0.0 ? (p.x[k] - cl.qx) / d : 0.0, ny = d > 0.0 ? (p.y[k] - cl.qy) / d : 1.0;
+    const double nx = d > 0.0 ? (p.x[k] - cl.qx) / d : 0.0,
+                 ny = d > 0.0 ? (p.y[k] - cl.qy) / d : 1.0;
     const double tx = -ny, ty = nx, overlap = p.r[k] - d, a = p.r[k] - 0.5 * overlap;
     const double cx = p.x[k] - a * nx, cy = p.y[k] - a * ny;
     const double wvx = wl.vx - wl.omega * (cy - wl.py), wvy = wl.vy + wl.omega * (cx - wl.px);

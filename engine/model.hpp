@@ -21,13 +21,13 @@ struct Model {
   WallContactList wall_contacts;
   std::vector<CrackEvent> cracks;
   int64_t step = 0;
-  double time = 0.0;          // [s]
-  double dt = 0.0;            // current step [s]
-  double dt_critical = 0.0;   // latest critical estimate, before the safety factor [s]
+  double time = 0.0;         // [s]
+  double dt = 0.0;           // current step [s]
+  double dt_critical = 0.0;  // latest critical estimate, before the safety factor [s]
   // Positions at the last pair-list rebuild, for the skin criterion.
   std::vector<double> x_ref, y_ref;
-  double wall_travel = 0.0;   // largest wall displacement since the last rebuild [m]
-  double skin = 0.0;          // [m]
+  double wall_travel = 0.0;  // largest wall displacement since the last rebuild [m]
+  double skin = 0.0;         // [m]
   bool need_rebuild = true;
   std::mt19937_64 rng;
 };

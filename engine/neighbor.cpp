@@ -159,10 +159,15 @@ void rebuild_wall_contacts(Model& m) {
 
 void end_points(const Wall& w, double& ax, double& ay, double& bx, double& by) {
   if (w.shape == WallShape::kSegment) {
-    ax = w.ax; ay = w.ay; bx = w.bx; by = w.by;
+    ax = w.ax;
+    ay = w.ay;
+    bx = w.bx;
+    by = w.by;
   } else {
-    ax = w.cx + w.rho * std::cos(w.a0); ay = w.cy + w.rho * std::sin(w.a0);
-    bx = w.cx + w.rho * std::cos(w.a1); by = w.cy + w.rho * std::sin(w.a1);
+    ax = w.cx + w.rho * std::cos(w.a0);
+    ay = w.cy + w.rho * std::sin(w.a0);
+    bx = w.cx + w.rho * std::cos(w.a1);
+    by = w.cy + w.rho * std::sin(w.a1);
   }
 }
 

@@ -9,8 +9,8 @@ namespace rockcut {
 // A bond break found by the contact kernel, turned into a CrackEvent after it.
 struct BreakEvent {
   uint32_t contact;
-  int kind;          // kernels::BreakKind
-  double energy;     // [J]
+  int kind;       // kernels::BreakKind
+  double energy;  // [J]
 };
 
 struct Scratch {

@@ -1,14 +1,14 @@
 // rockcut: bookkeeping methods of the state containers.
+#include "engine/state.hpp"
+
 #include <algorithm>
 #include <cmath>
-
-#include "engine/state.hpp"
 
 namespace rockcut {
 
 void ParticleState::resize(size_t n) {
-  for (auto* v : {&x, &y, &vx, &vy, &w, &theta, &fx, &fy, &t, &r, &inv_m, &inv_i, &m, &inertia,
-                  &x0, &y0})
+  for (auto* v :
+       {&x, &y, &vx, &vy, &w, &theta, &fx, &fy, &t, &r, &inv_m, &inv_i, &m, &inertia, &x0, &y0})
     v->resize(n, 0.0);
   mat.resize(n, 0);
   fix.resize(n, kFree);
@@ -36,8 +36,8 @@ void ParticleState::compact(const std::vector<char>& keep) {
   size_t out = 0;
   for (size_t k = 0; k < size(); ++k) {
     if (!keep[k]) continue;
-    for (auto* v : {&x, &y, &vx, &vy, &w, &theta, &fx, &fy, &t, &r, &inv_m, &inv_i, &m, &inertia,
-                    &x0, &y0})
+    for (auto* v :
+         {&x, &y, &vx, &vy, &w, &theta, &fx, &fy, &t, &r, &inv_m, &inv_i, &m, &inertia, &x0, &y0})
       (*v)[out] = (*v)[k];
     mat[out] = mat[k];
     fix[out] = fix[k];

@@ -30,10 +30,14 @@ void WallSet::advance(double dt) {
       wl.a0 += wl.omega * dt;
       wl.a1 += wl.omega * dt;
     }
-    wl.ax += dx; wl.ay += dy;
-    wl.bx += dx; wl.by += dy;
-    wl.cx += dx; wl.cy += dy;
-    wl.px += dx; wl.py += dy;
+    wl.ax += dx;
+    wl.ay += dy;
+    wl.bx += dx;
+    wl.by += dy;
+    wl.cx += dx;
+    wl.cy += dy;
+    wl.px += dx;
+    wl.py += dy;
   }
   for (size_t g = 0; g < group_names.size(); ++g) {
     // The group's reference point follows its first wall's translation.

@@ -17,9 +17,9 @@ struct Wall {
   double ax = 0, ay = 0, bx = 0, by = 0;
   double cx = 0, cy = 0, rho = 0, a0 = 0, a1 = 0;
   double vx = 0, vy = 0, omega = 0, px = 0, py = 0;
-  double kn = 0, ks = 0;   // wall stiffness [N/m], combined in series with the disc's
-  double mu = 0;           // friction coefficient
-  int group = 0;           // index into WallSet::group_names
+  double kn = 0, ks = 0;  // wall stiffness [N/m], combined in series with the disc's
+  double mu = 0;          // friction coefficient
+  int group = 0;          // index into WallSet::group_names
 };
 
 // All walls of a scene, and the force and moment summed per group each step.

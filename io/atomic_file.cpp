@@ -87,7 +87,8 @@ void AtomicFile::abandon() {
 }
 
 void AtomicFile::commit() {
-  if (committed_) throw std::runtime_error("atomic file '" + path_ + "': committed twice or abandoned");
+  if (committed_)
+    throw std::runtime_error("atomic file '" + path_ + "': committed twice or abandoned");
   fsync_path(temp_);
   if (std::rename(temp_.c_str(), path_.c_str()) != 0)
     throw std::runtime_error("cannot rename '" + temp_ + "' to '" + path_ + "': " + errno_text());

@@ -41,11 +41,13 @@ constexpr uint32_t kByteOrder = 0x01020304;
 // Appends plain values and arrays to a byte string.
 struct Out {
   std::string b;
-  template <class T> void pod(const T& v) {
+  template <class T>
+  void pod(const T& v) {
     static_assert(std::is_trivially_copyable_v<T>);
     b.append(reinterpret_cast<const char*>(&v), sizeof(T));
   }
-  template <class T> void vec(const std::vector<T>& v) {
+  template <class T>
+  void vec(const std::vector<T>& v) {
     pod<uint64_t>(v.size());
     if (!v.empty()) b.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
   }
@@ -66,15 +68,18 @@ struct In {
   void need(uint64_t n) const {
     if (n > static_cast<uint64_t>(end - p)) fail("truncated");
   }
-  template <class T> void pod(T& v) {
+  template <class T>
+  void pod(T& v) {
     need(sizeof(T));
     std::memcpy(&v, p, sizeof(T));
     p += sizeof(T);
   }
-  template <class T> void vec(std::vector<T>& v) {
+  template <class T>
+  void vec(std::vector<T>& v) {
     uint64_t n = 0;
     pod(n);
-    if (n > static_cast<uint64_t>(end - p) / sizeof(T)) fail("array length " + std::to_string(n) + " too large");
+    if (n > static_cast<uint64_t>(end - p) / sizeof(T))
+      fail("array length " + std::to_string(n) + " too large");
     v.resize(n);
     if (n) std::memcpy(v.data(), p, n * sizeof(T));
     p += n * sizeof(T);
@@ -89,11 +94,22 @@ struct In {
 };
 
 // The same field list serves writing and reading, so the two cannot drift apart.
-template <class IO, class M> void io_params(IO& io, M& prm) {
+template <class IO, class M>
+void io_params(IO& io, M& prm) {
   auto& s = prm.sim;
-  io.pod(s.thickness); io.pod(s.damping); io.pod(s.local_damping); io.pod(s.viscous_beta);
-  io.pod(s.gx); io.pod(s.gy); io.pod(s.dt_safety); io.pod(s.dt_user); io.pod(s.dt_every);
-  io.pod(s.skin_fraction); io.pod(s.guard_every); io.pod(s.guard_overlap); io.pod(s.threads);
+  io.pod(s.thickness);
+  io.pod(s.damping);
+  io.pod(s.local_damping);
+  io.pod(s.viscous_beta);
+  io.pod(s.gx);
+  io.pod(s.gy);
+  io.pod(s.dt_safety);
+  io.pod(s.dt_user);
+  io.pod(s.dt_every);
+  io.pod(s.skin_fraction);
+  io.pod(s.guard_every);
+  io.pod(s.guard_overlap);
+  io.pod(s.threads);
   uint64_t n = prm.materials.size();
   io.pod(n);
   if constexpr (std::is_same_v<IO, In>) {
@@ -102,34 +118,70 @@ template <class IO, class M> void io_params(IO& io, M& prm) {
   }
   for (auto& m : prm.materials) {
     io.str(m.name);
-    io.pod(m.density); io.pod(m.kn); io.pod(m.ks); io.pod(m.mu); io.pod(m.bond);
-    io.pod(m.tn_mean); io.pod(m.tn_std); io.pod(m.ts_mean); io.pod(m.ts_std);
-    io.pod(m.pb_lambda); io.pod(m.pb_kn); io.pod(m.pb_ks);
-    io.pod(m.pb_tn_mean); io.pod(m.pb_tn_std); io.pod(m.pb_ts_mean); io.pod(m.pb_ts_std);
+    io.pod(m.density);
+    io.pod(m.kn);
+    io.pod(m.ks);
+    io.pod(m.mu);
+    io.pod(m.bond);
+    io.pod(m.tn_mean);
+    io.pod(m.tn_std);
+    io.pod(m.ts_mean);
+    io.pod(m.ts_std);
+    io.pod(m.pb_lambda);
+    io.pod(m.pb_kn);
+    io.pod(m.pb_ks);
+    io.pod(m.pb_tn_mean);
+    io.pod(m.pb_tn_std);
+    io.pod(m.pb_ts_mean);
+    io.pod(m.pb_ts_std);
   }
 }
 
-template <class IO, class P> void io_particles(IO& io, P& p) {
+template <class IO, class P>
+void io_particles(IO& io, P& p) {
   for (auto* v : {&p.x, &p.y, &p.vx, &p.vy, &p.w, &p.theta, &p.fx, &p.fy, &p.t, &p.r, &p.inv_m,
                   &p.inv_i, &p.m, &p.inertia, &p.x0, &p.y0})
     io.vec(*v);
-  io.vec(p.mat); io.vec(p.fix); io.vec(p.id);
+  io.vec(p.mat);
+  io.vec(p.fix);
+  io.vec(p.id);
 }
 
-template <class IO, class B> void io_bonds(IO& io, B& b) {
-  io.vec(b.i); io.vec(b.j); io.vec(b.tn); io.vec(b.ts); io.vec(b.intact); io.vec(b.break_step);
-  io.vec(b.pb_fn); io.vec(b.pb_fs); io.vec(b.pb_m); io.pod(b.model);
+template <class IO, class B>
+void io_bonds(IO& io, B& b) {
+  io.vec(b.i);
+  io.vec(b.j);
+  io.vec(b.tn);
+  io.vec(b.ts);
+  io.vec(b.intact);
+  io.vec(b.break_step);
+  io.vec(b.pb_fn);
+  io.vec(b.pb_fs);
+  io.vec(b.pb_m);
+  io.pod(b.model);
 }
 
-template <class IO, class C> void io_contacts(IO& io, C& c) {
-  io.vec(c.i); io.vec(c.j); io.vec(c.fn); io.vec(c.fs); io.vec(c.bond);
+template <class IO, class C>
+void io_contacts(IO& io, C& c) {
+  io.vec(c.i);
+  io.vec(c.j);
+  io.vec(c.fn);
+  io.vec(c.fs);
+  io.vec(c.bond);
   // Per-step scratch and adjacency too: harmless, and bit-identity cannot depend on
   // whether the engine happens to read them before writing.
-  io.vec(c.fx); io.vec(c.fy); io.vec(c.ti); io.vec(c.tj); io.vec(c.kn);
-  io.vec(c.adj_start); io.vec(c.adj_idx); io.vec(c.adj_sign);
+  io.vec(c.fx);
+  io.vec(c.fy);
+  io.vec(c.ti);
+  io.vec(c.tj);
+  io.vec(c.kn);
+  io.vec(c.adj_start);
+  io.vec(c.adj_idx);
+  io.vec(c.adj_sign);
 }
 
-template <class IO, class W> void io_walls(IO& io, W& ws) {
+template <class IO, class W>
+void io_walls(IO& io, W& ws) {
   uint64_t n = ws.walls.size();
   io.pod(n);
   if constexpr (std::is_same_v<IO, In>) {
@@ -150,13 +202,19 @@ template <class IO, class W> void io_walls(IO& io, W& ws) {
     ws.group_names.resize(g);
   }
   for (auto& s : ws.group_names) io.str(s);
-  io.vec(ws.group_fx); io.vec(ws.group_fy); io.vec(ws.group_m);
-  io.vec(ws.group_refx); io.vec(ws.group_refy);
+  io.vec(ws.group_fx);
+  io.vec(ws.group_fy);
+  io.vec(ws.group_m);
+  io.vec(ws.group_refx);
+  io.vec(ws.group_refy);
 }
 
-template <class IO, class M> void io_run(IO& io, M& m) {
-  io.vec(m.wall_contacts.p); io.vec(m.wall_contacts.w);
-  io.vec(m.wall_contacts.fn); io.vec(m.wall_contacts.fs);
+template <class IO, class M>
+void io_run(IO& io, M& m) {
+  io.vec(m.wall_contacts.p);
+  io.vec(m.wall_contacts.w);
+  io.vec(m.wall_contacts.fn);
+  io.vec(m.wall_contacts.fs);
   uint64_t n = m.cracks.size();
   io.pod(n);
   if constexpr (std::is_same_v<IO, In>) {
@@ -164,21 +222,37 @@ template <class IO, class M> void io_run(IO& io, M& m) {
     m.cracks.resize(n);
   }
   for (auto& c : m.cracks) {
-    io.pod(c.step); io.pod(c.time); io.pod(c.x); io.pod(c.y); io.pod(c.angle); io.pod(c.length);
-    io.pod(c.type); io.pod(c.i); io.pod(c.j); io.pod(c.energy); io.pod(c.penetration);
+    io.pod(c.step);
+    io.pod(c.time);
+    io.pod(c.x);
+    io.pod(c.y);
+    io.pod(c.angle);
+    io.pod(c.length);
+    io.pod(c.type);
+    io.pod(c.i);
+    io.pod(c.j);
+    io.pod(c.energy);
+    io.pod(c.penetration);
   }
-  io.pod(m.step); io.pod(m.time); io.pod(m.dt); io.pod(m.dt_critical);
-  io.vec(m.x_ref); io.vec(m.y_ref);
-  io.pod(m.wall_travel); io.pod(m.skin); io.pod(m.need_rebuild);
+  io.pod(m.step);
+  io.pod(m.time);
+  io.pod(m.dt);
+  io.pod(m.dt_critical);
+  io.vec(m.x_ref);
+  io.vec(m.y_ref);
+  io.pod(m.wall_travel);
+  io.pod(m.skin);
+  io.pod(m.need_rebuild);
 }
 
 // Sections in file order; the tag is the index, the name appears in error messages.
-const char* const kSections[] = {"params", "particles", "bonds", "contacts", "walls",
+const char* const kSections[] = {"params", "particles", "bonds",  "contacts", "walls",
                                  "run",    "rng",       "driver", "scene"};
 constexpr uint32_t kSectionCount = 9;
 
 // Writes tag, a size placeholder, the body, then patches the size: no copy of the body.
-template <class Fill> void section(Out& o, uint32_t tag, Fill&& fill) {
+template <class Fill>
+void section(Out& o, uint32_t tag, Fill&& fill) {
   o.pod(tag);
   size_t at = o.b.size();
   o.pod(uint64_t{0});
@@ -245,7 +319,8 @@ uint64_t model_hash(const Model& m) {
   return checksum64(o.b.data(), o.b.size());
 }
 
-std::string checkpoint_bytes(const Model& m, const nlohmann::json& driver, const std::string& scene) {
+std::string checkpoint_bytes(const Model& m, const nlohmann::json& driver,
+                             const std::string& scene) {
   Out o;
   o.b.reserve(size_hint(m) + scene.size());
   o.b.append(kMagic, 8);
@@ -273,7 +348,8 @@ void parse_checkpoint(const std::string& bytes, const std::string& what, Model& 
   in.pod(order);
   if (order != kByteOrder) in.fail("written on a machine of other byte order");
   if (version != kVersion)
-    in.fail("format version " + std::to_string(version) + ", this build reads " + std::to_string(kVersion));
+    in.fail("format version " + std::to_string(version) + ", this build reads " +
+            std::to_string(kVersion));
   if (checksum64(bytes.data(), bytes.size() - 8) != stored)
     in.fail("checksum mismatch: the file is truncated or corrupted");
   in.end -= 8;
@@ -289,12 +365,24 @@ void parse_checkpoint(const std::string& bytes, const std::string& what, Model& 
     in.need(size);
     In s{in.p, in.p + size, what, kSections[tag]};
     switch (tag) {
-      case 0: io_params(s, m.params); break;
-      case 1: io_particles(s, m.p); break;
-      case 2: io_bonds(s, m.bonds); break;
-      case 3: io_contacts(s, m.contacts); break;
-      case 4: io_walls(s, m.walls); break;
-      case 5: io_run(s, m); break;
+      case 0:
+        io_params(s, m.params);
+        break;
+      case 1:
+        io_particles(s, m.p);
+        break;
+      case 2:
+        io_bonds(s, m.bonds);
+        break;
+      case 3:
+        io_contacts(s, m.contacts);
+        break;
+      case 4:
+        io_walls(s, m.walls);
+        break;
+      case 5:
+        io_run(s, m);
+        break;
       case 6: {
         std::string state;
         s.str(state);
@@ -303,8 +391,12 @@ void parse_checkpoint(const std::string& bytes, const std::string& what, Model& 
         if (is.fail()) s.fail("bad random generator state");
         break;
       }
-      case 7: s.str(driver_text); break;
-      case 8: s.str(scene); break;
+      case 7:
+        s.str(driver_text);
+        break;
+      case 8:
+        s.str(scene);
+        break;
     }
     if (s.p != s.end) s.fail("section size mismatch");
     in.p += size;
@@ -322,7 +414,8 @@ void parse_checkpoint(const std::string& bytes, const std::string& what, Model& 
 void save_checkpoint(const std::string& dir, const Model& m, const nlohmann::json& driver,
                      const std::string& scene) {
   if (::mkdir(dir.c_str(), 0755) != 0 && errno != EEXIST)
-    throw std::runtime_error("checkpoint folder '" + dir + "': cannot create: " + std::strerror(errno));
+    throw std::runtime_error("checkpoint folder '" + dir +
+                             "': cannot create: " + std::strerror(errno));
   const std::string cur = dir + "/" + kCheckpointFile, prev = dir + "/" + kCheckpointPrev,
                     tmp = dir + "/" + kCheckpointTemp;
   write_file_synced(tmp, checkpoint_bytes(m, driver, scene));
@@ -333,10 +426,12 @@ void save_checkpoint(const std::string& dir, const Model& m, const nlohmann::jso
     if (file_exists(prev) && std::remove(prev.c_str()) != 0)
       throw std::runtime_error("cannot remove '" + prev + "': " + std::strerror(errno));
     if (::link(cur.c_str(), prev.c_str()) != 0 && std::rename(cur.c_str(), prev.c_str()) != 0)
-      throw std::runtime_error("cannot keep '" + cur + "' as '" + prev + "': " + std::strerror(errno));
+      throw std::runtime_error("cannot keep '" + cur + "' as '" + prev +
+                               "': " + std::strerror(errno));
   }
   if (std::rename(tmp.c_str(), cur.c_str()) != 0)
-    throw std::runtime_error("cannot rename '" + tmp + "' to '" + cur + "': " + std::strerror(errno));
+    throw std::runtime_error("cannot rename '" + tmp + "' to '" + cur +
+                             "': " + std::strerror(errno));
   fsync_parent_dir(cur);
 }
 
@@ -352,7 +447,8 @@ bool load_checkpoint(const std::string& dir, Model& m, nlohmann::json& driver, s
     try {
       parse_checkpoint(read_all(path), path, m, driver, scene);
       if (!errors.empty()) {
-        std::string msg = "warning: " + errors + "resumed from the previous checkpoint '" + path + "'";
+        std::string msg =
+            "warning: " + errors + "resumed from the previous checkpoint '" + path + "'";
         std::cerr << msg << "\n";
         if (note) *note = msg;
       }
@@ -362,7 +458,8 @@ bool load_checkpoint(const std::string& dir, Model& m, nlohmann::json& driver, s
     }
   }
   if (errors.empty()) return false;
-  throw std::runtime_error("no usable checkpoint in '" + dir + "': " + errors.substr(0, errors.size() - 2));
+  throw std::runtime_error("no usable checkpoint in '" + dir +
+                           "': " + errors.substr(0, errors.size() - 2));
 }
 
 }  // namespace rockcut

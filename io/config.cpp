@@ -1,12 +1,12 @@
 // rockcut: scene files (TOML) checked against a schema of documented keys.
 #include "io/config.hpp"
 
+#include <toml++/toml.h>
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
-
-#include <toml++/toml.h>
 
 namespace rockcut {
 namespace {
@@ -18,11 +18,16 @@ std::map<std::string, Schema>& registry() {
 
 const char* type_name(KeyType t) {
   switch (t) {
-    case KeyType::kFloat: return "number";
-    case KeyType::kInt: return "integer";
-    case KeyType::kBool: return "boolean";
-    case KeyType::kString: return "string";
-    case KeyType::kFloatList: return "list of numbers";
+    case KeyType::kFloat:
+      return "number";
+    case KeyType::kInt:
+      return "integer";
+    case KeyType::kBool:
+      return "boolean";
+    case KeyType::kString:
+      return "string";
+    case KeyType::kFloatList:
+      return "list of numbers";
   }
   return "?";
 }
@@ -82,22 +87,29 @@ Value value_from_text(const std::string& file, const KeySpec& ks, const std::str
   switch (ks.type) {
     case KeyType::kFloat:
     case KeyType::kInt:
-      if (!parse_double(text, v.num)) fail_at(file, ks.key, quote(text), std::string("expected a ") + type_name(ks.type));
+      if (!parse_double(text, v.num))
+        fail_at(file, ks.key, quote(text), std::string("expected a ") + type_name(ks.type));
       check_number(file, ks, v.num, text);
       break;
     case KeyType::kBool:
-      if (text != "true" && text != "false") fail_at(file, ks.key, quote(text), "expected true or false");
+      if (text != "true" && text != "false")
+        fail_at(file, ks.key, quote(text), "expected true or false");
       v.flag = text == "true";
       break;
-    case KeyType::kString: v.str = text; break;
+    case KeyType::kString:
+      v.str = text;
+      break;
     case KeyType::kFloatList: {
       std::string t = text;
-      t.erase(std::remove_if(t.begin(), t.end(), [](char c) { return c == '[' || c == ']' || c == ' '; }), t.end());
+      t.erase(std::remove_if(t.begin(), t.end(),
+                             [](char c) { return c == '[' || c == ']' || c == ' '; }),
+              t.end());
       std::stringstream ss(t);
       std::string item;
       while (std::getline(ss, item, ',')) {
         double d;
-        if (!parse_double(item, d)) fail_at(file, ks.key, quote(text), "expected a list of numbers");
+        if (!parse_double(item, d))
+          fail_at(file, ks.key, quote(text), "expected a list of numbers");
         check_number(file, ks, d, item);
         v.list.push_back(d);
       }
@@ -116,13 +128,18 @@ Value value_from_text(const std::string& file, const KeySpec& ks, const std::str
 // Converts one TOML node to a Value of the spec's type.
 Value value_from_node(const std::string& file, const KeySpec& ks, const toml::node& node) {
   const std::string text = node_text(node);
-  auto wrong = [&]() { fail_at(file, ks.key, text, std::string("expected a ") + type_name(ks.type)); };
+  auto wrong = [&]() {
+    fail_at(file, ks.key, text, std::string("expected a ") + type_name(ks.type));
+  };
   Value v;
   v.type = ks.type;
   if (ks.type == KeyType::kFloat || ks.type == KeyType::kInt) {
-    if (auto d = node.value_exact<double>()) v.num = *d;
-    else if (auto i = node.value_exact<int64_t>()) v.num = double(*i);
-    else wrong();
+    if (auto d = node.value_exact<double>())
+      v.num = *d;
+    else if (auto i = node.value_exact<int64_t>())
+      v.num = double(*i);
+    else
+      wrong();
     check_number(file, ks, v.num, text);
   } else if (ks.type == KeyType::kBool) {
     auto b = node.value_exact<bool>();
@@ -137,9 +154,12 @@ Value value_from_node(const std::string& file, const KeySpec& ks, const toml::no
     if (!arr) wrong();
     for (const toml::node& item : *arr) {
       double d;
-      if (auto x = item.value_exact<double>()) d = *x;
-      else if (auto i = item.value_exact<int64_t>()) d = double(*i);
-      else wrong();
+      if (auto x = item.value_exact<double>())
+        d = *x;
+      else if (auto i = item.value_exact<int64_t>())
+        d = double(*i);
+      else
+        wrong();
       check_number(file, ks, d, text);
       v.list.push_back(d);
     }
@@ -151,15 +171,19 @@ Value value_from_node(const std::string& file, const KeySpec& ks, const toml::no
 void flatten(const toml::table& t, const std::string& prefix,
              std::vector<std::pair<std::string, const toml::node*>>& out) {
   for (auto&& [k, node] : t) {
-    const std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
-    if (const toml::table* sub = node.as_table()) flatten(*sub, key, out);
-    else out.emplace_back(key, &node);
+    const std::string key =
+        prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+    if (const toml::table* sub = node.as_table())
+      flatten(*sub, key, out);
+    else
+      out.emplace_back(key, &node);
   }
 }
 
 // Rejects input that has no business in a scene file before the parser sees it.
 void guard_text(const std::string& text, const std::string& name) {
-  if (text.size() > (1u << 20)) throw ConfigError(name + ": file larger than 1 MiB; not a scene file");
+  if (text.size() > (1u << 20))
+    throw ConfigError(name + ": file larger than 1 MiB; not a scene file");
   int depth = 0, max_depth = 0;
   bool in_str = false;
   for (size_t k = 0; k < text.size(); ++k) {
@@ -170,7 +194,9 @@ void guard_text(const std::string& text, const std::string& name) {
         << "); not a scene file";
       throw ConfigError(o.str());
     }
-    if (c >= 0x80) throw ConfigError(name + ": byte " + std::to_string(k) + " is not ASCII; scene files are plain ASCII");
+    if (c >= 0x80)
+      throw ConfigError(name + ": byte " + std::to_string(k) +
+                        " is not ASCII; scene files are plain ASCII");
     if (c == '"' || c == '\'') in_str = !in_str;
     if (in_str) continue;
     if (c == '[' || c == '{') max_depth = std::max(max_depth, ++depth);
@@ -245,10 +271,13 @@ Config load_config_text(const std::string& text, const std::string& name,
   const Schema& common = common_schema();
   const Schema& own = schema_for(cfg.scene, name);
   for (const Schema* s : {&common, &own})
-    for (const KeySpec& ks : *s) cfg.values[ks.key] = value_from_text("default of " + name, ks, ks.def);
+    for (const KeySpec& ks : *s)
+      cfg.values[ks.key] = value_from_text("default of " + name, ks, ks.def);
   for (auto& [k, node] : items) {
     const KeySpec* ks = find_key(common, own, k);
-    if (!ks) fail_at(name, k, node_text(*node), "unknown key for scene type " + quote(cfg.scene) + " (see rockcut scene-help)");
+    if (!ks)
+      fail_at(name, k, node_text(*node),
+              "unknown key for scene type " + quote(cfg.scene) + " (see rockcut scene-help)");
     cfg.values[k] = value_from_node(name, *ks, *node);
     cfg.given.push_back(k);
   }
@@ -299,10 +328,14 @@ void Config::fail(const std::string& key, const std::string& why) const {
   auto it = values.find(key);
   if (it != values.end()) {
     const Value& v = it->second;
-    if (v.type == KeyType::kString) shown << quote(v.str);
-    else if (v.type == KeyType::kBool) shown << (v.flag ? "true" : "false");
-    else if (v.type == KeyType::kFloatList) shown << "[" << v.list.size() << " numbers]";
-    else shown << v.num;
+    if (v.type == KeyType::kString)
+      shown << quote(v.str);
+    else if (v.type == KeyType::kBool)
+      shown << (v.flag ? "true" : "false");
+    else if (v.type == KeyType::kFloatList)
+      shown << "[" << v.list.size() << " numbers]";
+    else
+      shown << v.num;
   }
   fail_at(file, key, shown.str(), why);
 }
@@ -311,11 +344,21 @@ nlohmann::json Config::to_json() const {
   nlohmann::json j;
   for (auto& [k, v] : values) {
     switch (v.type) {
-      case KeyType::kFloat: j[k] = v.num; break;
-      case KeyType::kInt: j[k] = static_cast<long long>(v.num); break;
-      case KeyType::kBool: j[k] = v.flag; break;
-      case KeyType::kString: j[k] = v.str; break;
-      case KeyType::kFloatList: j[k] = v.list; break;
+      case KeyType::kFloat:
+        j[k] = v.num;
+        break;
+      case KeyType::kInt:
+        j[k] = static_cast<long long>(v.num);
+        break;
+      case KeyType::kBool:
+        j[k] = v.flag;
+        break;
+      case KeyType::kString:
+        j[k] = v.str;
+        break;
+      case KeyType::kFloatList:
+        j[k] = v.list;
+        break;
     }
   }
   j["scene"] = scene;
@@ -331,10 +374,18 @@ std::string Config::to_toml() const {
     // Dotted keys are valid TOML at the top level.
     o << k << " = ";
     switch (v.type) {
-      case KeyType::kFloat: o << v.num; break;
-      case KeyType::kInt: o << static_cast<long long>(v.num); break;
-      case KeyType::kBool: o << (v.flag ? "true" : "false"); break;
-      case KeyType::kString: o << '"' << v.str << '"'; break;
+      case KeyType::kFloat:
+        o << v.num;
+        break;
+      case KeyType::kInt:
+        o << static_cast<long long>(v.num);
+        break;
+      case KeyType::kBool:
+        o << (v.flag ? "true" : "false");
+        break;
+      case KeyType::kString:
+        o << '"' << v.str << '"';
+        break;
       case KeyType::kFloatList: {
         o << "[";
         for (size_t q = 0; q < v.list.size(); ++q) o << (q ? ", " : "") << v.list[q];
@@ -352,10 +403,12 @@ std::string scene_help_markdown() {
   auto table = [&](const Schema& s) {
     o << "| key | type | unit | default | range | meaning |\n|---|---|---|---|---|---|\n";
     for (const KeySpec& ks : s) {
-      o << "| `" << ks.key << "` | " << type_name(ks.type) << " | " << ks.unit << " | `" << ks.def << "` | ";
+      o << "| `" << ks.key << "` | " << type_name(ks.type) << " | " << ks.unit << " | `" << ks.def
+        << "` | ";
       if (!ks.choices.empty()) {
         for (size_t q = 0; q < ks.choices.size(); ++q) o << (q ? ", " : "") << ks.choices[q];
-      } else if (ks.type == KeyType::kFloat || ks.type == KeyType::kInt || ks.type == KeyType::kFloatList) {
+      } else if (ks.type == KeyType::kFloat || ks.type == KeyType::kInt ||
+                 ks.type == KeyType::kFloatList) {
         o << "[" << ks.lo << ", " << ks.hi << "]";
       }
       o << " | " << ks.doc << " |\n";

@@ -3,23 +3,22 @@
 // meaning; the parser accepts nothing else, and `rockcut scene-help` prints them.
 #pragma once
 #include <map>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace rockcut {
 
 enum class KeyType { kFloat, kInt, kBool, kString, kFloatList };
 
 struct KeySpec {
-  std::string key;    // dotted path, e.g. "pick.corner_radius_mm"
+  std::string key;  // dotted path, e.g. "pick.corner_radius_mm"
   KeyType type;
-  std::string def;    // default, written as in a scene file
+  std::string def;  // default, written as in a scene file
   std::string unit;
   std::string doc;
-  double lo = -1e308, hi = 1e308;  // inclusive range for numbers (each list item too)
+  double lo = -1e308, hi = 1e308;    // inclusive range for numbers (each list item too)
   std::vector<std::string> choices;  // allowed strings, if restricted
 };
 using Schema = std::vector<KeySpec>;
@@ -39,8 +38,8 @@ struct Value {
 // A resolved scene: every schema key with its value (given or default).
 class Config {
  public:
-  std::string file;        // where it came from, for error messages
-  std::string scene;       // the scene type
+  std::string file;   // where it came from, for error messages
+  std::string scene;  // the scene type
   std::map<std::string, Value> values;
   std::vector<std::string> given;  // keys set by the file or --set
 
@@ -52,7 +51,7 @@ class Config {
   // Throws a ConfigError naming the file, the key and its value.
   [[noreturn]] void fail(const std::string& key, const std::string& why) const;
 
-  std::string to_toml() const;       // the resolved scene, re-loadable
+  std::string to_toml() const;  // the resolved scene, re-loadable
   nlohmann::json to_json() const;
 };
 

@@ -2,21 +2,20 @@
 // what it wants drawn to an observer that tools/ supplies (render/scene_sink.* implements it).
 #pragma once
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "engine/model.hpp"
 
 namespace rockcut {
 
 struct FrameRequest {
-  std::string file;            // output path of the image ("" for a movie frame only)
-  bool movie = false;          // also (or only) a movie frame
+  std::string file;    // output path of the image ("" for a movie frame only)
+  bool movie = false;  // also (or only) a movie frame
   std::string caption;
-  std::vector<int32_t> fragment;   // per disc, for the fragment colour mode; may be empty
+  std::vector<int32_t> fragment;    // per disc, for the fragment colour mode; may be empty
   double window[4] = {0, 0, 0, 0};  // world window x0, y0, x1, y1 [m]; all 0 = whole scene
 };
 struct PlotRequest {

@@ -1,5 +1,6 @@
 // rockcut: a small checked RAII layer over the HDF5 C API.
-// Every call's return code is checked; failures throw std::runtime_error naming the file and object.
+// Every call's return code is checked; failures throw std::runtime_error naming the file and
+// object.
 #include "io/h5file.hpp"
 
 #include <algorithm>
@@ -14,14 +15,29 @@ namespace {
 // Closes any identifier with the close call of its kind.
 void close_any(hid_t id) {
   switch (H5Iget_type(id)) {
-    case H5I_FILE: H5Fclose(id); break;
-    case H5I_GROUP: H5Gclose(id); break;
-    case H5I_DATASET: H5Dclose(id); break;
-    case H5I_DATASPACE: H5Sclose(id); break;
-    case H5I_DATATYPE: H5Tclose(id); break;
-    case H5I_ATTR: H5Aclose(id); break;
-    case H5I_GENPROP_LST: H5Pclose(id); break;
-    default: break;
+    case H5I_FILE:
+      H5Fclose(id);
+      break;
+    case H5I_GROUP:
+      H5Gclose(id);
+      break;
+    case H5I_DATASET:
+      H5Dclose(id);
+      break;
+    case H5I_DATASPACE:
+      H5Sclose(id);
+      break;
+    case H5I_DATATYPE:
+      H5Tclose(id);
+      break;
+    case H5I_ATTR:
+      H5Aclose(id);
+      break;
+    case H5I_GENPROP_LST:
+      H5Pclose(id);
+      break;
+    default:
+      break;
   }
 }
 
@@ -80,8 +96,8 @@ bool is_hdf5(const std::string& path) {
 }
 
 void File::fail(const std::string& obj, const std::string& what) const {
-  throw std::runtime_error("HDF5 file '" + path_ + "'" + (obj.empty() ? "" : ", object '" + obj + "'") +
-                           ": " + what);
+  throw std::runtime_error("HDF5 file '" + path_ + "'" +
+                           (obj.empty() ? "" : ", object '" + obj + "'") + ": " + what);
 }
 
 File File::create(const std::string& path) {
@@ -93,12 +109,14 @@ File File::create(const std::string& path) {
 
 File File::open_read(const std::string& path) {
   silence_hdf5_errors();
-  if (!std::ifstream(path)) throw std::runtime_error("HDF5 file '" + path + "': cannot open (missing?)");
+  if (!std::ifstream(path))
+    throw std::runtime_error("HDF5 file '" + path + "': cannot open (missing?)");
   if (!is_hdf5(path)) throw std::runtime_error("HDF5 file '" + path + "': not an HDF5 file");
   hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (id < 0) {
     std::string why = last_error();
-    throw std::runtime_error("HDF5 file '" + path + "': cannot open (truncated or damaged HDF5 file" +
+    throw std::runtime_error("HDF5 file '" + path +
+                             "': cannot open (truncated or damaged HDF5 file" +
                              (why.empty() ? "" : ": " + why) + ")");
   }
   return File(id, path);
@@ -204,7 +222,8 @@ void File::set_attr(const std::string& obj, const std::string& name, double valu
              [&](hid_t a) { return H5Awrite(a, H5T_NATIVE_DOUBLE, &value); });
 }
 
-void File::set_attr(const std::string& obj, const std::string& name, const std::vector<int32_t>& v) {
+void File::set_attr(const std::string& obj, const std::string& name,
+                    const std::vector<int32_t>& v) {
   hsize_t n = v.size();
   Hid s(H5Screate_simple(1, &n, nullptr));
   attr_write(obj, name, H5T_NATIVE_INT32, s,
@@ -233,7 +252,8 @@ std::string File::attr_string(const std::string& obj, const std::string& name) c
   if (!a.valid() || !t.valid() || H5Tget_class(t) != H5T_STRING)
     fail(obj, "attribute '" + name + "' is not a string");
   Hid s(H5Aget_space(a));
-  if (H5Sget_simple_extent_npoints(s) != 1) fail(obj, "attribute '" + name + "' is not a scalar string");
+  if (H5Sget_simple_extent_npoints(s) != 1)
+    fail(obj, "attribute '" + name + "' is not a scalar string");
   if (H5Tis_variable_str(t) > 0) {
     Hid mt = vlen_string_type();
     char* p = nullptr;
@@ -324,7 +344,8 @@ void File::create_series_raw(const std::string& obj, hid_t type, const Dims& fra
   for (hsize_t d : frame_dims) chunk.push_back(std::max<hsize_t>(d, 1));
   Hid s(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), maxd.data()));
   Hid dcpl(H5Pcreate(H5P_DATASET_CREATE));
-  if (!s.valid() || !dcpl.valid() || H5Pset_chunk(dcpl, static_cast<int>(chunk.size()), chunk.data()) < 0)
+  if (!s.valid() || !dcpl.valid() ||
+      H5Pset_chunk(dcpl, static_cast<int>(chunk.size()), chunk.data()) < 0)
     fail(obj, "cannot set up chunked dataset");
   Hid d(H5Dcreate2(file_, obj.c_str(), type, s, H5P_DEFAULT, dcpl, H5P_DEFAULT));
   if (!d.valid()) fail(obj, "cannot create dataset");
@@ -356,7 +377,8 @@ void File::append_raw(const std::string& obj, hid_t type, const void* data, size
   if (!fs.valid() || !ms.valid() ||
       H5Sselect_hyperslab(fs, H5S_SELECT_SET, start.data(), nullptr, one.data(), nullptr) < 0)
     fail(obj, "cannot select frame");
-  if (count > 0 && H5Dwrite(d, type, ms, fs, H5P_DEFAULT, data) < 0) fail(obj, "cannot write frame");
+  if (count > 0 && H5Dwrite(d, type, ms, fs, H5P_DEFAULT, data) < 0)
+    fail(obj, "cannot write frame");
 }
 
 void File::resize_series(const std::string& obj, hsize_t n) {
@@ -375,7 +397,8 @@ Dims File::shape(const std::string& obj) const {
   int rank = H5Sget_simple_extent_ndims(s);
   if (!d.valid() || rank < 0) fail(obj, "cannot read shape");
   Dims dims(rank);
-  if (rank > 0 && H5Sget_simple_extent_dims(s, dims.data(), nullptr) < 0) fail(obj, "cannot read shape");
+  if (rank > 0 && H5Sget_simple_extent_dims(s, dims.data(), nullptr) < 0)
+    fail(obj, "cannot read shape");
   return dims;
 }
 
@@ -399,7 +422,8 @@ void File::read_raw(const std::string& obj, hid_t type, void* out, size_t count,
   Dims dims(rank);
   H5Sget_simple_extent_dims(fs, dims.data(), nullptr);
   if (*frame >= dims[0])
-    fail(obj, "frame " + std::to_string(*frame) + " out of range (" + std::to_string(dims[0]) + " frames)");
+    fail(obj, "frame " + std::to_string(*frame) + " out of range (" + std::to_string(dims[0]) +
+                  " frames)");
   Dims start(rank, 0), one = dims;
   start[0] = *frame;
   one[0] = 1;

@@ -1,5 +1,6 @@
 // rockcut: a small checked RAII layer over the HDF5 C API.
-// Every call's return code is checked; failures throw std::runtime_error naming the file and object.
+// Every call's return code is checked; failures throw std::runtime_error naming the file and
+// object.
 #pragma once
 #include <hdf5.h>
 
@@ -31,12 +32,28 @@ class Hid {
 };
 
 // Maps C++ element types to HDF5 native types.
-template <class T> hid_t native();
-template <> inline hid_t native<double>() { return H5T_NATIVE_DOUBLE; }
-template <> inline hid_t native<int64_t>() { return H5T_NATIVE_INT64; }
-template <> inline hid_t native<int32_t>() { return H5T_NATIVE_INT32; }
-template <> inline hid_t native<uint32_t>() { return H5T_NATIVE_UINT32; }
-template <> inline hid_t native<uint8_t>() { return H5T_NATIVE_UINT8; }
+template <class T>
+hid_t native();
+template <>
+inline hid_t native<double>() {
+  return H5T_NATIVE_DOUBLE;
+}
+template <>
+inline hid_t native<int64_t>() {
+  return H5T_NATIVE_INT64;
+}
+template <>
+inline hid_t native<int32_t>() {
+  return H5T_NATIVE_INT32;
+}
+template <>
+inline hid_t native<uint32_t>() {
+  return H5T_NATIVE_UINT32;
+}
+template <>
+inline hid_t native<uint8_t>() {
+  return H5T_NATIVE_UINT8;
+}
 
 // Shape of a dataset as read back.
 using Dims = std::vector<hsize_t>;
@@ -63,8 +80,7 @@ class File {
   void set_attr(const std::string& obj, const std::string& name, int64_t value);
   void set_attr(const std::string& obj, const std::string& name, double value);
   void set_attr(const std::string& obj, const std::string& name, const std::vector<int32_t>& v);
-  void set_attr(const std::string& obj, const std::string& name,
-                const std::vector<std::string>& v);
+  void set_attr(const std::string& obj, const std::string& name, const std::vector<std::string>& v);
   bool has_attr(const std::string& obj, const std::string& name) const;
   std::string attr_string(const std::string& obj, const std::string& name) const;
   std::vector<std::string> attr_strings(const std::string& obj, const std::string& name) const;
@@ -128,8 +144,9 @@ class File {
                 const hsize_t* frame) const;
   Hid open_object(const std::string& obj) const;
   void ensure_parent(const std::string& obj);
-  template <class Fn> void attr_write(const std::string& obj, const std::string& name,
-                                      hid_t type, hid_t space, Fn&& write);
+  template <class Fn>
+  void attr_write(const std::string& obj, const std::string& name, hid_t type, hid_t space,
+                  Fn&& write);
 
   Hid file_;
   std::string path_;

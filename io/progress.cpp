@@ -24,7 +24,8 @@ std::string format_duration(double s) {
 Progress::Progress(std::string label, std::string unit, ProgressOptions opt)
     : label_(std::move(label)), unit_(std::move(unit)), opt_(std::move(opt)) {
   if (opt_.mode == ProgressMode::kAuto)
-    opt_.mode = (opt_.out && isatty(fileno(opt_.out))) ? ProgressMode::kTerminal : ProgressMode::kPlain;
+    opt_.mode =
+        (opt_.out && isatty(fileno(opt_.out))) ? ProgressMode::kTerminal : ProgressMode::kPlain;
   if (!opt_.out) opt_.mode = ProgressMode::kQuiet;
   if (opt_.check_every < 1) opt_.check_every = 1;
 }
@@ -57,7 +58,7 @@ void Progress::print(int64_t step, double value, size_t cracks, double f, double
   double df = f - f_start_;
   double eta = df > 0 ? (t - t_start_) * (1.0 - f) / df : -1.0;
   char buf[256];
-  int n = std::snprintf(buf, sizeof buf, "step %lld  %s %.4g %s  cracks %zu  %.0f steps/s", 
+  int n = std::snprintf(buf, sizeof buf, "step %lld  %s %.4g %s  cracks %zu  %.0f steps/s",
                         static_cast<long long>(step), label_.c_str(), value, unit_.c_str(), cracks,
                         rate);
   std::string line(buf, n > 0 ? static_cast<size_t>(n) : 0);

@@ -37,7 +37,8 @@ class Progress {
 
  private:
   void tick(int64_t step, double value, size_t cracks, double fraction_done);
-  void print(int64_t step, double value, size_t cracks, double fraction_done, double now, bool final);
+  void print(int64_t step, double value, size_t cracks, double fraction_done, double now,
+             bool final);
   double now() const;
 
   std::string label_, unit_;

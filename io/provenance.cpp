@@ -61,9 +61,9 @@ std::string utc_now_iso8601() {
 }
 
 nlohmann::json provenance(const std::string& program) {
-  return {{"program", program},         {"version", ROCKCUT_VERSION},
+  return {{"program", program},           {"version", ROCKCUT_VERSION},
           {"git_hash", ROCKCUT_GIT_HASH}, {"build_type", build_type()},
-          {"compiler", compiler()},     {"host", host()},
+          {"compiler", compiler()},       {"host", host()},
           {"date_utc", utc_now_iso8601()}};
 }
 

@@ -5,7 +5,9 @@
 
 namespace rockcut {
 
-namespace h5 { class File; }
+namespace h5 {
+class File;
+}
 
 // Keys: program, version, git_hash, build_type, compiler, host, date_utc (ISO 8601).
 // Extra command-line details may be added by the caller (e.g. "command").

@@ -16,8 +16,8 @@ namespace rockcut {
 namespace {
 
 const std::string kRock = "/particles/rock";
-const char* const kCrackCols[] = {"step", "time",   "x", "y", "angle",     "length",
-                                  "type", "i",      "j", "energy", "penetration"};
+const char* const kCrackCols[] = {"step", "time", "x", "y",      "angle",      "length",
+                                  "type", "i",    "j", "energy", "penetration"};
 const char* const kWallCols =
     "shape group ax ay bx by cx cy rho a0 a1";  // documented in walls/value's "columns"
 
@@ -51,7 +51,8 @@ void append_element(h5::File& f, const std::string& g, int64_t step, double time
 std::string xdmf_path_for(const std::string& h5_path) {
   size_t dot = h5_path.rfind('.');
   size_t slash = h5_path.rfind('/');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return h5_path + ".xdmf";
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
+    return h5_path + ".xdmf";
   return h5_path.substr(0, dot) + ".xdmf";
 }
 
@@ -84,9 +85,11 @@ std::unique_ptr<ResultsWriter> ResultsWriter::resume(const std::string& path,
                                                      const Model& m, std::string* note) {
   const std::string partial = path + ".partial";
   std::string why;
-  if (!std::ifstream(partial) && std::ifstream(path) && std::rename(path.c_str(), partial.c_str()) != 0)
+  if (!std::ifstream(partial) && std::ifstream(path) &&
+      std::rename(path.c_str(), partial.c_str()) != 0)
     why = "cannot rename '" + path + "' to '" + partial + "'";
-  if (why.empty() && !std::ifstream(partial)) why = "no '" + partial + "' or '" + path + "' to continue";
+  if (why.empty() && !std::ifstream(partial))
+    why = "no '" + partial + "' or '" + path + "' to continue";
   if (why.empty()) {
     try {
       std::unique_ptr<ResultsWriter> w(new ResultsWriter(Reopen{}, path));
@@ -119,15 +122,19 @@ void ResultsWriter::reopen(const std::string& scene_toml, uint64_t seed, const M
     if (!slot_.count(m.p.id.size() == m.p.size() ? m.p.id[k] : uint32_t(k)))
       throw std::runtime_error("'" + tmp + "' lacks disc id " + std::to_string(m.p.id[k]));
   walls_ = f.shape("/walls/value").at(1);
-  if (walls_ != m.walls.walls.size()) throw std::runtime_error("'" + tmp + "' has another wall count");
-  if (f.shape("/bonds/i").at(0) != m.bonds.size()) throw std::runtime_error("'" + tmp + "' has another bond table");
+  if (walls_ != m.walls.walls.size())
+    throw std::runtime_error("'" + tmp + "' has another wall count");
+  if (f.shape("/bonds/i").at(0) != m.bonds.size())
+    throw std::runtime_error("'" + tmp + "' has another bond table");
   // Frames up to the checkpoint's step stay (steps increase along the file).
   const std::vector<int64_t> steps = f.read<int64_t>(kRock + "/position/step");
   frames_ = 0;
   while (size_t(frames_) < steps.size() && steps[frames_] <= m.step) ++frames_;
   for (const char* g : {"position", "velocity", "angular_velocity", "speed", "fragment_id"})
-    for (const char* d : {"/step", "/time", "/value"}) f.resize_series(kRock + "/" + g + d, frames_);
-  for (const char* d : {"/step", "/time", "/value"}) f.resize_series(std::string("/walls") + d, frames_);
+    for (const char* d : {"/step", "/time", "/value"})
+      f.resize_series(kRock + "/" + g + d, frames_);
+  for (const char* d : {"/step", "/time", "/value"})
+    f.resize_series(std::string("/walls") + d, frames_);
   times_ = f.read<double>(kRock + "/position/time");
   // Cracks are written in log order: keep those of the checkpoint's log.
   const std::vector<int64_t> cs = f.read<int64_t>("/cracks/step");
@@ -184,9 +191,8 @@ void ResultsWriter::write_static(const Model& m) {
   walls_ = m.walls.walls.size();
   create_element<double>(f, "/walls", {walls_, static_cast<hsize_t>(kWallColumns)});
   f.set_attr("/walls/value", "columns", std::string(kWallCols));
-  f.set_attr("/walls", "group_names", m.walls.group_names.empty()
-                                          ? std::vector<std::string>{""}
-                                          : m.walls.group_names);
+  f.set_attr("/walls", "group_names",
+             m.walls.group_names.empty() ? std::vector<std::string>{""} : m.walls.group_names);
   const BondState& b = m.bonds;
   size_t nb = b.size();
   f.write("/bonds/i", {nb}, b.i);
@@ -210,20 +216,21 @@ void ResultsWriter::write_static(const Model& m) {
 void ResultsWriter::write_bond_state(const BondState& b) {
   size_t nb = b.i.size();
   std::vector<uint8_t> intact = b.intact.size() == nb ? b.intact : std::vector<uint8_t>(nb, 1);
-  std::vector<int64_t> brk = b.break_step.size() == nb ? b.break_step : std::vector<int64_t>(nb, -1);
+  std::vector<int64_t> brk =
+      b.break_step.size() == nb ? b.break_step : std::vector<int64_t>(nb, -1);
   file_->write("/bonds/intact", {nb}, intact);
   file_->write("/bonds/break_step", {nb}, brk);
 }
 
 void ResultsWriter::write_walls(const Model& m) {
   if (m.walls.walls.size() != walls_)
-    throw std::runtime_error(path_ + ": wall count changed from " + std::to_string(walls_) + " to " +
-                             std::to_string(m.walls.walls.size()));
+    throw std::runtime_error(path_ + ": wall count changed from " + std::to_string(walls_) +
+                             " to " + std::to_string(m.walls.walls.size()));
   std::vector<double> v;
   v.reserve(walls_ * kWallColumns);
   for (const Wall& w : m.walls.walls)
-    for (double x : {double(w.shape), double(w.group), w.ax, w.ay, w.bx, w.by, w.cx, w.cy, w.rho,
-                     w.a0, w.a1})
+    for (double x :
+         {double(w.shape), double(w.group), w.ax, w.ay, w.bx, w.by, w.cx, w.cy, w.rho, w.a0, w.a1})
       v.push_back(x);
   append_element(*file_, "/walls", m.step, m.time, v);
 }
@@ -240,11 +247,15 @@ void ResultsWriter::append_frame(const Model& m, const std::vector<int32_t>& fra
   bool identity = np == n_;
   for (size_t k = 0; k < np; ++k) {
     uint32_t id = p.id.size() == np ? p.id[k] : static_cast<uint32_t>(k);
-    if (identity && ids_[k] == id) { slot[k] = k; continue; }
+    if (identity && ids_[k] == id) {
+      slot[k] = k;
+      continue;
+    }
     identity = false;
     auto it = slot_.find(id);
     if (it == slot_.end())
-      throw std::runtime_error(path_ + ": disc id " + std::to_string(id) + " was not in write_static");
+      throw std::runtime_error(path_ + ": disc id " + std::to_string(id) +
+                               " was not in write_static");
     slot[k] = it->second;
   }
   const double nan = std::nan("");
@@ -285,9 +296,17 @@ void ResultsWriter::write_cracks(const std::vector<CrackEvent>& c) {
   std::vector<double> t(n), x(n), y(n), angle(n), len(n), energy(n), pen(n);
   for (size_t k = 0; k < n; ++k) {
     const CrackEvent& e = c[cracks_written_ + k];
-    step[k] = e.step; type[k] = static_cast<int64_t>(e.type); i[k] = e.i; j[k] = e.j;
-    t[k] = e.time; x[k] = e.x; y[k] = e.y; angle[k] = e.angle; len[k] = e.length;
-    energy[k] = e.energy; pen[k] = e.penetration;
+    step[k] = e.step;
+    type[k] = static_cast<int64_t>(e.type);
+    i[k] = e.i;
+    j[k] = e.j;
+    t[k] = e.time;
+    x[k] = e.x;
+    y[k] = e.y;
+    angle[k] = e.angle;
+    len[k] = e.length;
+    energy[k] = e.energy;
+    pen[k] = e.penetration;
   }
   h5::File& f = *file_;
   f.append_rows("/cracks/step", step.data(), n);
@@ -309,8 +328,8 @@ void ResultsWriter::write_history(const std::vector<std::string>& names,
                                   const std::vector<std::vector<double>>& cols) {
   if (!static_done_) throw std::runtime_error(path_ + ": write_history before write_static");
   if (names.size() != cols.size())
-    throw std::runtime_error(path_ + ": history has " + std::to_string(names.size()) + " names and " +
-                             std::to_string(cols.size()) + " columns");
+    throw std::runtime_error(path_ + ": history has " + std::to_string(names.size()) +
+                             " names and " + std::to_string(cols.size()) + " columns");
   if (history_names_.empty()) {
     for (const auto& n : names) {
       if (n.empty() || n.find('/') != std::string::npos)
@@ -330,7 +349,8 @@ void ResultsWriter::write_history(const std::vector<std::string>& names,
   for (size_t c = 0; c < cols.size(); ++c)
     if (cols[c].size() != rows)
       throw std::runtime_error(path_ + ": history column '" + names[c] + "' has " +
-                               std::to_string(cols[c].size()) + " rows, expected " + std::to_string(rows));
+                               std::to_string(cols[c].size()) + " rows, expected " +
+                               std::to_string(rows));
   if (rows < history_rows_) throw std::runtime_error(path_ + ": history shrank");
   for (size_t c = 0; c < cols.size(); ++c)
     file_->append_rows("/observables/history/" + names[c], cols[c].data() + history_rows_,
@@ -351,7 +371,8 @@ std::string ResultsWriter::xdmf_text() const {
     std::ostringstream s;
     std::string fd = comps > 1 ? " " + std::to_string(comps) : "";
     std::string start = comps > 1 ? " 0" : "", stride = comps > 1 ? " 1" : "";
-    s << "     <DataItem ItemType=\"HyperSlab\" Dimensions=\"" << n_ << fd << "\" Type=\"HyperSlab\">\n"
+    s << "     <DataItem ItemType=\"HyperSlab\" Dimensions=\"" << n_ << fd
+      << "\" Type=\"HyperSlab\">\n"
       << "      <DataItem Dimensions=\"3 " << (comps > 1 ? 3 : 2) << "\" Format=\"XML\">" << k
       << " 0" << start << " 1 1" << stride << " 1 " << n_ << fd << "</DataItem>\n"
       << "      <DataItem Dimensions=\"" << frames_ << " " << n_ << fd << "\" NumberType=\"" << type
@@ -367,8 +388,9 @@ std::string ResultsWriter::xdmf_text() const {
       << "    <Geometry GeometryType=\"XY\">\n"
       << slab(kRock + "/position/value", k, 2, "Float", 8) << "    </Geometry>\n"
       << "    <Attribute Name=\"radius\" AttributeType=\"Scalar\" Center=\"Node\">\n"
-      << "     <DataItem Dimensions=\"" << n_ << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">"
-      << h5 << ":" << kRock << "/radius</DataItem>\n    </Attribute>\n"
+      << "     <DataItem Dimensions=\"" << n_
+      << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << h5 << ":" << kRock
+      << "/radius</DataItem>\n    </Attribute>\n"
       << "    <Attribute Name=\"fragment_id\" AttributeType=\"Scalar\" Center=\"Node\">\n"
       << slab(kRock + "/fragment_id/value", k, 1, "Int", 4) << "    </Attribute>\n"
       << "    <Attribute Name=\"speed\" AttributeType=\"Scalar\" Center=\"Node\">\n"
@@ -408,9 +430,11 @@ void ResultsReader::validate() {
   };
   if (!f.exists("/h5md/creator"))
     bad("no /h5md/creator group: not an H5MD file written by rockcut");
-  std::string creator = f.has_attr("/h5md/creator", "name") ? f.attr_string("/h5md/creator", "name") : "";
+  std::string creator =
+      f.has_attr("/h5md/creator", "name") ? f.attr_string("/h5md/creator", "name") : "";
   if (creator != "rockcut") bad("written by '" + creator + "', not by rockcut");
-  if (!f.has_attr("/h5md", "version") || f.attr_ints("/h5md", "version") != std::vector<int32_t>{1, 1})
+  if (!f.has_attr("/h5md", "version") ||
+      f.attr_ints("/h5md", "version") != std::vector<int32_t>{1, 1})
     bad("H5MD version attribute missing or not [1, 1]");
   auto need = [&](const std::string& ds) -> h5::Dims {
     if (!f.is_dataset(ds)) bad("dataset " + ds + " missing (incomplete file?)");
@@ -423,7 +447,10 @@ void ResultsReader::validate() {
   h5::Dims st = need(kRock + "/position/step");
   if (st.size() != 1) bad(kRock + "/position/step is not one-dimensional");
   const hsize_t nf = st[0];
-  struct Elem { std::string g; h5::Dims frame; };
+  struct Elem {
+    std::string g;
+    h5::Dims frame;
+  };
   const hsize_t nw = f.is_dataset("/walls/value") ? f.shape("/walls/value").at(1) : 0;
   for (const Elem& e : {Elem{kRock + "/position", {n_, 2}}, Elem{kRock + "/velocity", {n_, 2}},
                         Elem{kRock + "/angular_velocity", {n_}}, Elem{kRock + "/speed", {n_}},
@@ -438,11 +465,13 @@ void ResultsReader::validate() {
   }
   h5::Dims nb = need("/bonds/i");
   for (const char* c : {"j", "tn", "ts", "intact", "break_step"})
-    if (need(std::string("/bonds/") + c) != nb) bad(std::string("/bonds/") + c + " length differs from /bonds/i");
+    if (need(std::string("/bonds/") + c) != nb)
+      bad(std::string("/bonds/") + c + " length differs from /bonds/i");
   need("/bonds/model");
   h5::Dims nc = need("/cracks/step");
   for (const char* c : kCrackCols)
-    if (need(std::string("/cracks/") + c) != nc) bad(std::string("/cracks/") + c + " length differs");
+    if (need(std::string("/cracks/") + c) != nc)
+      bad(std::string("/cracks/") + c + " length differs");
   if (!f.has_attr("/parameters", "scene_toml") || !f.has_attr("/parameters", "seed"))
     bad("/parameters lacks the scene_toml or seed attribute");
   steps_ = f.read<int64_t>(kRock + "/position/step");
@@ -463,8 +492,17 @@ std::vector<CrackEvent> ResultsReader::cracks() const {
        e = dbl("energy"), p = dbl("penetration");
   std::vector<CrackEvent> out(step.size());
   for (size_t k = 0; k < out.size(); ++k)
-    out[k] = CrackEvent{step[k], t[k], x[k], y[k], a[k], l[k], static_cast<CrackType>(type[k]),
-                        static_cast<uint32_t>(i[k]), static_cast<uint32_t>(j[k]), e[k], p[k]};
+    out[k] = CrackEvent{step[k],
+                        t[k],
+                        x[k],
+                        y[k],
+                        a[k],
+                        l[k],
+                        static_cast<CrackType>(type[k]),
+                        static_cast<uint32_t>(i[k]),
+                        static_cast<uint32_t>(j[k]),
+                        e[k],
+                        p[k]};
   return out;
 }
 
@@ -494,10 +532,15 @@ ResultsFrame ResultsReader::frame(size_t k) const {
   fr.r = f.read<double>(kRock + "/radius");
   std::vector<double> pos = f.read_frame<double>(kRock + "/position/value", k);
   std::vector<double> vel = f.read_frame<double>(kRock + "/velocity/value", k);
-  fr.x.resize(n_); fr.y.resize(n_); fr.vx.resize(n_); fr.vy.resize(n_);
+  fr.x.resize(n_);
+  fr.y.resize(n_);
+  fr.vx.resize(n_);
+  fr.vy.resize(n_);
   for (size_t s = 0; s < n_; ++s) {
-    fr.x[s] = pos[2 * s]; fr.y[s] = pos[2 * s + 1];
-    fr.vx[s] = vel[2 * s]; fr.vy[s] = vel[2 * s + 1];
+    fr.x[s] = pos[2 * s];
+    fr.y[s] = pos[2 * s + 1];
+    fr.vx[s] = vel[2 * s];
+    fr.vy[s] = vel[2 * s + 1];
   }
   fr.w = f.read_frame<double>(kRock + "/angular_velocity/value", k);
   fr.fragment_id = f.read_frame<int32_t>(kRock + "/fragment_id/value", k);
@@ -507,8 +550,15 @@ ResultsFrame ResultsReader::frame(size_t k) const {
     Wall w;
     w.shape = static_cast<WallShape>(static_cast<int>(c[0]));
     w.group = static_cast<int>(c[1]);
-    w.ax = c[2]; w.ay = c[3]; w.bx = c[4]; w.by = c[5];
-    w.cx = c[6]; w.cy = c[7]; w.rho = c[8]; w.a0 = c[9]; w.a1 = c[10];
+    w.ax = c[2];
+    w.ay = c[3];
+    w.bx = c[4];
+    w.by = c[5];
+    w.cx = c[6];
+    w.cy = c[7];
+    w.rho = c[8];
+    w.a0 = c[9];
+    w.a1 = c[10];
     fr.walls.push_back(w);
   }
   for (const CrackEvent& e : cracks())
@@ -516,7 +566,8 @@ ResultsFrame ResultsReader::frame(size_t k) const {
   // A bond holds at this frame unless it broke at or before the frame's step.
   BondState b = bonds();
   fr.bond_intact.resize(b.size());
-  for (size_t q = 0; q < b.size(); ++q) fr.bond_intact[q] = b.break_step[q] < 0 || b.break_step[q] > fr.step;
+  for (size_t q = 0; q < b.size(); ++q)
+    fr.bond_intact[q] = b.break_step[q] < 0 || b.break_step[q] > fr.step;
   return fr;
 }
 
@@ -528,14 +579,17 @@ std::vector<double> ResultsReader::history(const std::string& name) const {
   return file_->read<double>("/observables/history/" + name);
 }
 
-std::string ResultsReader::scene_toml() const { return file_->attr_string("/parameters", "scene_toml"); }
+std::string ResultsReader::scene_toml() const {
+  return file_->attr_string("/parameters", "scene_toml");
+}
 
 uint64_t ResultsReader::seed() const {
   std::string s = file_->attr_string("/parameters", "seed");
   try {
     return std::stoull(s);
   } catch (const std::exception&) {
-    throw std::runtime_error("results file '" + file_->path() + "': seed '" + s + "' is not a number");
+    throw std::runtime_error("results file '" + file_->path() + "': seed '" + s +
+                             "' is not a number");
   }
 }
 
@@ -560,7 +614,8 @@ std::string scene_summary(const std::string& toml) {
     ++lines;
     size_t a = line.find_first_not_of(" \t");
     if (a == std::string::npos) continue;
-    if (line[a] == '[') tables += (tables.empty() ? "" : " ") + line.substr(a, line.find(']', a) - a + 1);
+    if (line[a] == '[')
+      tables += (tables.empty() ? "" : " ") + line.substr(a, line.find(']', a) - a + 1);
     if (name.empty() && (line.compare(a, 4, "name") == 0 || line.compare(a, 5, "title") == 0) &&
         line.find('=') != std::string::npos)
       name = line.substr(line.find('=') + 1);
@@ -581,11 +636,12 @@ std::string describe(const std::string& path) {
     << "  scene    " << scene_summary(r.scene_toml()) << "; seed " << r.seed() << "\n"
     << "  discs    " << r.discs() << "\n  frames   " << r.frames();
   if (r.frames() > 0)
-    o << " (steps " << r.steps().front() << " .. " << r.steps().back() << ", t = " << r.times().front()
-      << " .. " << r.times().back() << " s)";
+    o << " (steps " << r.steps().front() << " .. " << r.steps().back()
+      << ", t = " << r.times().front() << " .. " << r.times().back() << " s)";
   BondState b = r.bonds();
   size_t intact = b.intact_count();
-  o << "\n  bonds    " << b.size() << " (" << intact << " intact, " << b.size() - intact << " broken)\n";
+  o << "\n  bonds    " << b.size() << " (" << intact << " intact, " << b.size() - intact
+    << " broken)\n";
   size_t tensile = 0, shear = 0;
   std::vector<CrackEvent> c = r.cracks();
   for (const auto& e : c) (e.type == CrackType::kTensile ? tensile : shear)++;

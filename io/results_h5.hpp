@@ -8,12 +8,14 @@
 #include <unordered_map>
 #include <vector>
 
-#include "io/atomic_file.hpp"
 #include "engine/model.hpp"
+#include "io/atomic_file.hpp"
 
 namespace rockcut {
 
-namespace h5 { class File; }
+namespace h5 {
+class File;
+}
 
 // Columns of walls/value, one row per wall and frame.
 inline constexpr int kWallColumns = 11;  // shape group ax ay bx by cx cy rho a0 a1
@@ -70,15 +72,15 @@ class ResultsWriter {
   AtomicFile h5tmp_;
   std::unique_ptr<h5::File> file_;
   bool static_done_ = false;
-  size_t n_ = 0;                            // disc slots in the file
-  std::vector<uint32_t> ids_;               // slot -> disc id
+  size_t n_ = 0;               // disc slots in the file
+  std::vector<uint32_t> ids_;  // slot -> disc id
   std::unordered_map<uint32_t, size_t> slot_;
   size_t walls_ = 0, cracks_written_ = 0;
   std::vector<std::string> history_names_;
   size_t history_rows_ = 0;
   int64_t frames_ = 0;
   std::vector<double> times_;
-  std::vector<double> buf_;                 // scratch for frame assembly
+  std::vector<double> buf_;  // scratch for frame assembly
 };
 
 // One frame read back.

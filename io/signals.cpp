@@ -1,9 +1,9 @@
 // rockcut: SIGINT/SIGTERM set a flag so the driver can finish the step, checkpoint and exit.
 #include "io/signals.hpp"
 
-#include <atomic>
 #include <signal.h>
 
+#include <atomic>
 #include <csignal>
 
 namespace rockcut {

@@ -16,8 +16,8 @@ enum BreakKind : int { kIntact = 0, kTensileBreak = 1, kShearBreak = 2 };
 // Frictional linear contact (no bond): normal spring, incremental shear spring,
 // Coulomb slip. overlap > 0 in contact; dus the shear displacement increment of B
 // relative to A along t over the step. (FLOPS: ~6)
-inline void linear_contact(double kn, double ks, double mu, double overlap, double dus,
-                           double& fn, double& fs) {
+inline void linear_contact(double kn, double ks, double mu, double overlap, double dus, double& fn,
+                           double& fs) {
   fn = kn * overlap;
   fs -= ks * dus;
   const double lim = mu * fn;
@@ -31,8 +31,7 @@ inline void linear_contact(double kn, double ks, double mu, double overlap, doub
 // Returns the break kind; fn_break/fs_break are the forces at the break (for the
 // released energy).
 inline int contact_bond(double kn, double ks, double mu, double tn, double ts, double overlap,
-                        double dus, double& fn, double& fs, double& fn_break,
-                        double& fs_break) {
+                        double dus, double& fn, double& fs, double& fn_break, double& fs_break) {
   fn = kn * overlap;
   fs -= ks * dus;
   fn_break = fn;

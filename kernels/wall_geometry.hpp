@@ -20,8 +20,14 @@ inline Closest closest_on_segment(double px, double py, double ax, double ay, do
   const double len2 = ex * ex + ey * ey;
   double s = len2 > 0.0 ? ((px - ax) * ex + (py - ay) * ey) / len2 : 0.0;
   int part = kInterior;
-  if (s <= 0.0) { s = 0.0; part = kEndA; }
-  if (s >= 1.0) { s = 1.0; part = kEndB; }
+  if (s <= 0.0) {
+    s = 0.0;
+    part = kEndA;
+  }
+  if (s >= 1.0) {
+    s = 1.0;
+    part = kEndB;
+  }
   const double qx = ax + s * ex, qy = ay + s * ey;
   return {qx, qy, (px - qx) * (px - qx) + (py - qy) * (py - qy), part};
 }

@@ -83,8 +83,8 @@ void AsyncFrameWriter::process(Job& job, Renderer& r, std::unique_ptr<MovieWrite
     const Image img = r.draw(job.frame, job.options);
     if (!job.png.empty()) write_png(img, job.png, opt_.png_level, opt_.png_no_filter);
     if (!opt_.movie_path.empty()) {
-      if (!movie) movie = std::make_unique<MovieWriter>(opt_.movie_path, img.width, img.height,
-                                                        opt_.movie);
+      if (!movie)
+        movie = std::make_unique<MovieWriter>(opt_.movie_path, img.width, img.height, opt_.movie);
       movie->add(img);
     }
   } catch (const std::exception& e) {

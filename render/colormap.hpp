@@ -28,12 +28,24 @@ inline uint32_t fragment_colour(int id) {
   const float c = v * sat, x = c * (1.f - std::fabs(std::fmod(h, 2.f) - 1.f)), m = v - c;
   float r = 0, g = 0, b = 0;
   switch (int(h) % 6) {
-    case 0: r = c, g = x; break;
-    case 1: r = x, g = c; break;
-    case 2: g = c, b = x; break;
-    case 3: g = x, b = c; break;
-    case 4: r = x, b = c; break;
-    default: r = c, b = x; break;
+    case 0:
+      r = c, g = x;
+      break;
+    case 1:
+      r = x, g = c;
+      break;
+    case 2:
+      g = c, b = x;
+      break;
+    case 3:
+      g = x, b = c;
+      break;
+    case 4:
+      r = x, b = c;
+      break;
+    default:
+      r = c, b = x;
+      break;
   }
   auto q = [m](float u) { return uint32_t(std::lround((u + m) * 255.f)); };
   return (q(r) << 16) | (q(g) << 8) | q(b);

@@ -26,15 +26,15 @@ struct CrackMark {
 // A copyable snapshot of one frame, SI units (metres). Per-disc optional arrays
 // are either empty or as long as x.
 struct FrameData {
-  std::vector<float> x, y, r;             // disc centres and radii [m]
-  std::vector<int32_t> fragment;          // -1 crushed, 0 rock body, >0 fragment id
-  std::vector<float> broken_bonds;        // count of broken bonds per disc
-  std::vector<float> displacement;        // displacement magnitude [m]
-  std::vector<float> speed;               // velocity magnitude [m/s]
+  std::vector<float> x, y, r;       // disc centres and radii [m]
+  std::vector<int32_t> fragment;    // -1 crushed, 0 rock body, >0 fragment id
+  std::vector<float> broken_bonds;  // count of broken bonds per disc
+  std::vector<float> displacement;  // displacement magnitude [m]
+  std::vector<float> speed;         // velocity magnitude [m/s]
   std::vector<CrackMark> cracks;
-  std::vector<WallOutline> walls;         // the group named "pick" is drawn filled
+  std::vector<WallOutline> walls;  // the group named "pick" is drawn filled
   std::vector<std::string> wall_group_names;
-  std::string caption;                    // e.g. "rock5  r=2 mm  penetration 1.0 mm"
+  std::string caption;  // e.g. "rock5  r=2 mm  penetration 1.0 mm"
 
   size_t size() const { return x.size(); }
 };

@@ -16,12 +16,21 @@ struct GlContext::Impl {
 };
 
 GlContext::GlContext(int w, int h) : impl_(std::make_unique<Impl>()) {
-  const int attrs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0,
-                       OSMESA_STENCIL_BITS, 8, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-                       OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+  const int attrs[] = {OSMESA_FORMAT,
+                       OSMESA_RGBA,
+                       OSMESA_DEPTH_BITS,
+                       0,
+                       OSMESA_STENCIL_BITS,
+                       8,
+                       OSMESA_PROFILE,
+                       OSMESA_CORE_PROFILE,
+                       OSMESA_CONTEXT_MAJOR_VERSION,
+                       3,
+                       OSMESA_CONTEXT_MINOR_VERSION,
+                       3,
+                       0};
   impl_->ctx = OSMesaCreateContextAttribs(attrs, nullptr);
-  if (!impl_->ctx)
-    throw std::runtime_error("OSMesa: cannot create a GL 3.3 core-profile context");
+  if (!impl_->ctx) throw std::runtime_error("OSMesa: cannot create a GL 3.3 core-profile context");
   make_current(w, h);
 }
 

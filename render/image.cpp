@@ -13,8 +13,8 @@
 namespace rockcut::render {
 
 Image::Image(int w, int h, uint32_t fill_rgb) : width(w), height(h) {
-  if (w <= 0 || h <= 0) throw std::runtime_error("Image: bad size " + std::to_string(w) +
-                                                  "x" + std::to_string(h));
+  if (w <= 0 || h <= 0)
+    throw std::runtime_error("Image: bad size " + std::to_string(w) + "x" + std::to_string(h));
   rgba.resize(size_t(w) * h * 4);
   const uint8_t c[4] = {uint8_t(fill_rgb >> 16), uint8_t(fill_rgb >> 8), uint8_t(fill_rgb), 255};
   for (size_t i = 0; i < rgba.size(); i += 4) std::memcpy(&rgba[i], c, 4);
@@ -40,8 +40,8 @@ void png_append(png_structp png, png_bytep data, png_size_t n) {
 std::vector<uint8_t> encode_png(const Image& img, int zlib_level, bool no_filter) {
   if (img.empty()) throw std::runtime_error("encode_png: empty image");
   std::vector<uint8_t> out;
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, png_error_fn,
-                                            png_warn_fn);
+  png_structp png =
+      png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, png_error_fn, png_warn_fn);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!info) throw std::runtime_error("encode_png: libpng allocation failed");
   try {
@@ -53,8 +53,7 @@ std::vector<uint8_t> encode_png(const Image& img, int zlib_level, bool no_filter
                  PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     png_write_info(png, info);
     png_set_filler(png, 0, PNG_FILLER_AFTER);
-    for (int y = 0; y < img.height; ++y)
-      png_write_row(png, const_cast<png_bytep>(img.px(0, y)));
+    for (int y = 0; y < img.height; ++y) png_write_row(png, const_cast<png_bytep>(img.px(0, y)));
     png_write_end(png, nullptr);
   } catch (...) {
     png_destroy_write_struct(&png, &info);

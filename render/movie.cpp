@@ -76,15 +76,18 @@ bool write_all(int fd, const uint8_t* p, size_t n) {
 MovieWriter::MovieWriter(const std::string& path, int w, int h, const MovieOptions& o)
     : path_(path), tmp_(path + ".part"), log_(path + ".ffmpeg.log"), w_(w), h_(h), opt_(o) {
   if (w <= 0 || h <= 0) throw std::runtime_error("MovieWriter: bad frame size for '" + path + "'");
-  if (o.fps <= 0) throw std::runtime_error("MovieWriter: fps must be > 0, got " + std::to_string(o.fps));
+  if (o.fps <= 0)
+    throw std::runtime_error("MovieWriter: fps must be > 0, got " + std::to_string(o.fps));
   const std::string exe = find_executable(o.ffmpeg);
   if (exe.empty()) {
     const size_t dot = path.find_last_of('.'), slash = path.find_last_of('/');
     folder_ = (dot != std::string::npos && (slash == std::string::npos || dot > slash))
-                  ? path.substr(0, dot) + "_frames" : path + "_frames";
+                  ? path.substr(0, dot) + "_frames"
+                  : path + "_frames";
     if (mkdir(folder_.c_str(), 0755) != 0 && errno != EEXIST)
-      throw std::runtime_error("MovieWriter: ffmpeg '" + o.ffmpeg + "' not found and cannot create '" +
-                               folder_ + "': " + std::strerror(errno));
+      throw std::runtime_error("MovieWriter: ffmpeg '" + o.ffmpeg +
+                               "' not found and cannot create '" + folder_ +
+                               "': " + std::strerror(errno));
     status_.message = "ffmpeg executable '" + o.ffmpeg + "' not found; writing frames as PNG to " +
                       folder_ + "/frame_NNNNNN.png instead of " + path;
     std::cerr << "rockcut: " << status_.message << "\n";
@@ -95,10 +98,19 @@ MovieWriter::MovieWriter(const std::string& path, int w, int h, const MovieOptio
   const std::string size = std::to_string(w) + "x" + std::to_string(h);
   // Rows arrive top first (the renderer reads them so): no vflip. The pad makes
   // odd sizes even, which yuv420p needs.
-  std::vector<std::string> args = {exe, "-y", "-loglevel", "error", "-f", "rawvideo",
-      "-pix_fmt", "rgba", "-s", size, "-r", std::to_string(o.fps), "-i", "-",
-      "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264", "-pix_fmt", "yuv420p",
-      "-crf", std::to_string(o.crf), "-f", "mp4", tmp_};
+  std::vector<std::string> args = {exe,         "-y",
+                                   "-loglevel", "error",
+                                   "-f",        "rawvideo",
+                                   "-pix_fmt",  "rgba",
+                                   "-s",        size,
+                                   "-r",        std::to_string(o.fps),
+                                   "-i",        "-",
+                                   "-vf",       "pad=ceil(iw/2)*2:ceil(ih/2)*2",
+                                   "-c:v",      "libx264",
+                                   "-pix_fmt",  "yuv420p",
+                                   "-crf",      std::to_string(o.crf),
+                                   "-f",        "mp4",
+                                   tmp_};
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -134,8 +146,8 @@ void MovieWriter::add(const Image& img) {
     std::snprintf(name, sizeof name, "/frame_%06d.png", frames_);
     write_png(img, folder_ + name, opt_.png_level, true);
   } else if (!write_all(fd_, img.rgba.data(), img.rgba.size())) {
-    throw std::runtime_error("MovieWriter: ffmpeg stopped reading for '" + path_ + "': " +
-                             tail_of(log_));
+    throw std::runtime_error("MovieWriter: ffmpeg stopped reading for '" + path_ +
+                             "': " + tail_of(log_));
   }
   ++frames_;
 }
@@ -152,7 +164,8 @@ MovieStatus MovieWriter::finish() {
   }
   close(fd_);
   int ws = 0;
-  while (waitpid(pid_, &ws, 0) < 0 && errno == EINTR) {}
+  while (waitpid(pid_, &ws, 0) < 0 && errno == EINTR) {
+  }
   const bool ok = WIFEXITED(ws) && WEXITSTATUS(ws) == 0 && frames_ > 0;
   if (ok && std::rename(tmp_.c_str(), path_.c_str()) == 0) {
     std::remove(log_.c_str());

@@ -19,8 +19,8 @@ struct MovieStatus {
   bool ok = false;           // the movie (or the PNG folder) is complete
   bool used_ffmpeg = false;  // false: PNG frames were written instead
   int frames = 0;
-  std::string output;        // the movie file, or the PNG folder
-  std::string message;       // what happened, for the user
+  std::string output;   // the movie file, or the PNG folder
+  std::string message;  // what happened, for the user
 };
 
 class MovieWriter {

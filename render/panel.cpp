@@ -12,11 +12,11 @@ namespace rockcut::render {
 Image compose_panel(const std::vector<Image>& images, int columns,
                     const std::vector<std::string>& titles, uint32_t background) {
   if (images.empty()) throw std::runtime_error("compose_panel: no images");
-  if (columns < 1) throw std::runtime_error("compose_panel: columns must be >= 1, got " +
-                                            std::to_string(columns));
+  if (columns < 1)
+    throw std::runtime_error("compose_panel: columns must be >= 1, got " + std::to_string(columns));
   if (titles.size() > images.size())
-    throw std::runtime_error("compose_panel: " + std::to_string(titles.size()) +
-                             " titles for " + std::to_string(images.size()) + " images");
+    throw std::runtime_error("compose_panel: " + std::to_string(titles.size()) + " titles for " +
+                             std::to_string(images.size()) + " images");
   const int w = images[0].width, h = images[0].height;
   for (const Image& im : images)
     if (im.width != w || im.height != h)

@@ -89,8 +89,11 @@ void draw_legend(Image& img, const Axes& a, const std::vector<std::string>& name
   stroke_rect(img, x, y, x + bw, y + bh, 0x909090);
   for (size_t k = 0; k < names.size(); ++k) {
     const int base = y + lh * int(k + 1) - a.fs / 4;
-    if (boxes) fill_rect(img, x + a.fs / 2, base - a.fs + 2, x + a.fs * 3 / 2 + 4, base + 1, colours[k]);
-    else draw_line(img, x + a.fs / 2.f, base - a.fs / 3.f, x + 2.5f * a.fs, base - a.fs / 3.f, 3, colours[k]);
+    if (boxes)
+      fill_rect(img, x + a.fs / 2, base - a.fs + 2, x + a.fs * 3 / 2 + 4, base + 1, colours[k]);
+    else
+      draw_line(img, x + a.fs / 2.f, base - a.fs / 3.f, x + 2.5f * a.fs, base - a.fs / 3.f, 3,
+                colours[k]);
     font.draw(img, x + 3 * a.fs, base, names[k], a.fs, 0x000000);
   }
 }
@@ -98,7 +101,8 @@ void draw_legend(Image& img, const Axes& a, const std::vector<std::string>& name
 }  // namespace
 
 Image plot_lines(const PlotSpec& s) {
-  double xlo = 1e300, xhi = -1e300, ylo = s.y_from_zero ? 0 : 1e300, yhi = s.y_from_zero ? 0 : -1e300;
+  double xlo = 1e300, xhi = -1e300, ylo = s.y_from_zero ? 0 : 1e300,
+         yhi = s.y_from_zero ? 0 : -1e300;
   size_t points = 0;
   for (const Series& ser : s.series) {
     if (ser.x.size() != ser.y.size())
@@ -130,7 +134,8 @@ Image plot_lines(const PlotSpec& s) {
     const float lw = std::max(2.f, a.fs / 7.f);
     for (size_t i = 0; i < ser.x.size(); ++i) {
       const bool ok = std::isfinite(ser.x[i]) && std::isfinite(ser.y[i]);
-      if (ok && ser.markers) fill_circle(img, float(a.px(ser.x[i])), float(a.py(ser.y[i])), lw * 1.5f, c);
+      if (ok && ser.markers)
+        fill_circle(img, float(a.px(ser.x[i])), float(a.py(ser.y[i])), lw * 1.5f, c);
       if (!ok || i == 0 || !std::isfinite(ser.x[i - 1]) || !std::isfinite(ser.y[i - 1])) continue;
       draw_line(img, float(a.px(ser.x[i - 1])), float(a.py(ser.y[i - 1])), float(a.px(ser.x[i])),
                 float(a.py(ser.y[i])), lw, c);
@@ -169,7 +174,8 @@ Image plot_bars(const BarSpec& s) {
       const double v = s.groups[g].values[k];
       if (!std::isfinite(v)) continue;
       const int x0 = int(std::lround(a.x0 + k * slot + 0.1 * slot + g * bar));
-      const int y0 = int(std::lround(a.py(std::max(v, 0.0)))), y1 = int(std::lround(a.py(std::min(v, 0.0))));
+      const int y0 = int(std::lround(a.py(std::max(v, 0.0)))),
+                y1 = int(std::lround(a.py(std::min(v, 0.0))));
       fill_rect(img, x0 + 1, y0, int(std::lround(x0 + bar)) - 1, y1 + 1, c);
     }
     names.push_back(s.groups[g].name);

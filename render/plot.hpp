@@ -20,9 +20,9 @@ struct Series {
 struct PlotSpec {
   std::string title, xlabel, ylabel;  // labels carry their units, e.g. "penetration [mm]"
   std::vector<Series> series;
-  int width = 1200, height = 800;     // [px]
+  int width = 1200, height = 800;                     // [px]
   double x_min = 0, x_max = 0, y_min = 0, y_max = 0;  // max <= min: from the data
-  bool y_from_zero = true;            // include 0 in an automatic y range
+  bool y_from_zero = true;                            // include 0 in an automatic y range
 };
 
 // Throws if a series' x and y differ in length or there is nothing to plot.

@@ -116,8 +116,15 @@ GLuint program(const char* vs, const char* fs) {
   return p;
 }
 
-struct DiscInstance { float x, y, r; uint32_t rgba; };
-struct LineInstance { float ax, ay, bx, by; uint32_t rgba; float half; };
+struct DiscInstance {
+  float x, y, r;
+  uint32_t rgba;
+};
+struct LineInstance {
+  float ax, ay, bx, by;
+  uint32_t rgba;
+  float half;
+};
 
 // 0xRRGGBB -> bytes R, G, B, A in memory order (GL_UNSIGNED_BYTE attribute).
 uint32_t pack(uint32_t rgb) {
@@ -144,10 +151,14 @@ void colour_range(const std::vector<float>& v, const RenderOptions& o, float* lo
 
 const std::vector<float>* mode_scalar(const FrameData& f, ColourMode m) {
   switch (m) {
-    case ColourMode::kBrokenBonds: return &f.broken_bonds;
-    case ColourMode::kDisplacement: return &f.displacement;
-    case ColourMode::kSpeed: return &f.speed;
-    default: return nullptr;
+    case ColourMode::kBrokenBonds:
+      return &f.broken_bonds;
+    case ColourMode::kDisplacement:
+      return &f.displacement;
+    case ColourMode::kSpeed:
+      return &f.speed;
+    default:
+      return nullptr;
   }
 }
 
@@ -161,11 +172,16 @@ ColourMode parse_colour_mode(const std::string& name) {
 
 const char* colour_mode_name(ColourMode m) {
   switch (m) {
-    case ColourMode::kFragment: return "fragment";
-    case ColourMode::kBrokenBonds: return "broken_bonds";
-    case ColourMode::kDisplacement: return "displacement";
-    case ColourMode::kSpeed: return "speed";
-    default: return "plain";
+    case ColourMode::kFragment:
+      return "fragment";
+    case ColourMode::kBrokenBonds:
+      return "broken_bonds";
+    case ColourMode::kDisplacement:
+      return "displacement";
+    case ColourMode::kSpeed:
+      return "speed";
+    default:
+      return "plain";
   }
 }
 
@@ -219,16 +235,20 @@ void disc_instances(const FrameData& f, const RenderOptions& o, const ViewTransf
   const uint32_t rock = pack(o.rock_colour), crushed = pack(o.crushed_colour);
   for (size_t i = 0; i < n; ++i) {
     uint32_t c = rock;
-    if (scalar) c = pack(viridis(((*scalar)[i] - lo) * inv));
+    if (scalar)
+      c = pack(viridis(((*scalar)[i] - lo) * inv));
     else if (o.mode == ColourMode::kFragment)
-      c = f.fragment[i] < 0 ? crushed : f.fragment[i] == 0 ? rock : pack(fragment_colour(f.fragment[i]));
+      c = f.fragment[i] < 0    ? crushed
+          : f.fragment[i] == 0 ? rock
+                               : pack(fragment_colour(f.fragment[i]));
     out[i] = {float(f.x[i] - v.cx), float(f.y[i] - v.cy), f.r[i], c};
   }
 }
 
 void add_line(std::vector<LineInstance>& out, const ViewTransform& v, double ax, double ay,
               double bx, double by, uint32_t rgba, float half) {
-  out.push_back({float(ax - v.cx), float(ay - v.cy), float(bx - v.cx), float(by - v.cy), rgba, half});
+  out.push_back(
+      {float(ax - v.cx), float(ay - v.cy), float(bx - v.cx), float(by - v.cy), rgba, half});
 }
 
 // An arc as a polyline of about 3 px chords.
@@ -298,8 +318,9 @@ ViewTransform Renderer::render(const FrameData& f, const RenderOptions& o) {
       const float half = 0.5f * o.wall_width_px;
       if (!w.is_arc) {
         add_line(g.lines, v, w.ax, w.ay, w.bx, w.by, c, half);
-        if (is_pick) g.fill.insert(g.fill.end(), {float(w.ax - v.cx), float(w.ay - v.cy),
-                                                  float(w.bx - v.cx), float(w.by - v.cy)});
+        if (is_pick)
+          g.fill.insert(g.fill.end(), {float(w.ax - v.cx), float(w.ay - v.cy), float(w.bx - v.cx),
+                                       float(w.by - v.cy)});
         continue;
       }
       double px = 0, py = 0;
@@ -307,8 +328,9 @@ ViewTransform Renderer::render(const FrameData& f, const RenderOptions& o) {
       arc_points(w, v.s, [&](double x, double y) {
         if (!first) {
           add_line(g.lines, v, px, py, x, y, c, half);
-          if (is_pick) g.fill.insert(g.fill.end(), {float(px - v.cx), float(py - v.cy),
-                                                    float(x - v.cx), float(y - v.cy)});
+          if (is_pick)
+            g.fill.insert(g.fill.end(),
+                          {float(px - v.cx), float(py - v.cy), float(x - v.cx), float(y - v.cy)});
         }
         px = x, py = y, first = false;
       });
@@ -356,8 +378,10 @@ void close_outline(std::vector<float>& e) {
     auto it = std::find_if(ends.begin(), ends.end(), [&](auto& p) {
       return (p.first - x) * (p.first - x) + (p.second - y) * (p.second - y) < tol2;
     });
-    if (it != ends.end()) ends.erase(it);
-    else ends.push_back({x, y});
+    if (it != ends.end())
+      ends.erase(it);
+    else
+      ends.push_back({x, y});
   }
   for (size_t k = 0; k + 1 < ends.size(); k += 2)
     e.insert(e.end(), {ends[k].first, ends[k].second, ends[k + 1].first, ends[k + 1].second});
@@ -446,7 +470,8 @@ WorldRect auto_window(const FrameData& f, double margin) {
 // Bands: footer for caption and legend, right band for the colour bar.
 ViewTransform fit_view(const WorldRect& w, const RenderOptions& o) {
   ViewTransform v;
-  const bool bar = o.show_overlay && o.mode != ColourMode::kPlain && o.mode != ColourMode::kFragment;
+  const bool bar =
+      o.show_overlay && o.mode != ColourMode::kPlain && o.mode != ColourMode::kFragment;
   const int fs = std::clamp(o.height / 42, 11, 26);  // overlay font size, as in overlay.cpp
   const int footer = o.show_overlay ? 3 * fs + 8 : 0;
   const int right = bar ? std::max(90, o.width / 12) : 0;

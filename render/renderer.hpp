@@ -57,17 +57,17 @@ struct WorldRect {
 };
 
 struct RenderOptions {
-  int width = 1600, height = 1000;   // image size [px]
+  int width = 1600, height = 1000;  // image size [px]
   ColourMode mode = ColourMode::kPlain;
-  WorldRect window;                  // world window [m]; auto: discs and walls + margin
-  double margin = 0.04;              // auto-window margin, fraction of its size
+  WorldRect window;      // world window [m]; auto: discs and walls + margin
+  double margin = 0.04;  // auto-window margin, fraction of its size
   bool show_discs = true, show_cracks = true, show_walls = true;
-  bool show_overlay = true;          // caption, legend, scale bar, colour bar
-  float crack_width_px = 2.0f;       // crack line width [px]
-  float wall_width_px = 2.0f;        // wall line width [px]
+  bool show_overlay = true;              // caption, legend, scale bar, colour bar
+  float crack_width_px = 2.0f;           // crack line width [px]
+  float wall_width_px = 2.0f;            // wall line width [px]
   float scalar_min = 0, scalar_max = 0;  // colour bar range (SI); max <= min: 0..data max
-  uint32_t background = 0xFFFFFF;    // 0xRRGGBB
-  uint32_t rock_colour = 0xE3D6BC;   // light beige
+  uint32_t background = 0xFFFFFF;        // 0xRRGGBB
+  uint32_t rock_colour = 0xE3D6BC;       // light beige
   uint32_t crushed_colour = 0x8F8F8F;
   uint32_t tensile_colour = 0xD01C1C;  // red
   uint32_t shear_colour = 0x1A3FD0;    // blue

@@ -4,11 +4,11 @@
 #include <cmath>
 #include <filesystem>
 
-#include "studies/paper_reference.hpp"
 #include "render/image.hpp"
 #include "render/panel.hpp"
 #include "render/plot.hpp"
 #include "render/renderer.hpp"
+#include "studies/paper_reference.hpp"
 
 namespace rockcut::render {
 
@@ -50,9 +50,10 @@ bool draw_study_panel(const StudyStats& s, const std::string& png_path, int colu
   for (const CaseStats& c : s.cases) {
     const std::string h5 = c.seed1_dir + "/results.h5";
     if (!std::filesystem::exists(h5)) return false;
-    const std::string t = s.spec.kind == "corner-radius"
-                              ? "r = " + std::to_string(static_cast<int>(c.c.corner_radius_mm)) + " mm"
-                              : "rock " + std::to_string(c.c.rock);
+    const std::string t =
+        s.spec.kind == "corner-radius"
+            ? "r = " + std::to_string(static_cast<int>(c.c.corner_radius_mm)) + " mm"
+            : "rock " + std::to_string(c.c.rock);
     frames.push_back(last_frame(h5, t + ", seed 1, final frame"));
     titles.push_back(t);
   }
@@ -73,7 +74,8 @@ void draw_energy_bars(const StudyStats& s, const std::string& png_path) {
   BarGroup sim{"simulated (mean over seeds)", {}, 0}, pap{"paper, Table 3", {}, 0};
   const double base = stat(s.cases.front(), "specific_energy.crack_proxy_per_mm2").mean;
   for (size_t k = 0; k < s.cases.size() && k < paper::kTable3.size(); ++k) {
-    b.categories.push_back("r = " + std::to_string(static_cast<int>(s.cases[k].c.corner_radius_mm)) + " mm");
+    b.categories.push_back(
+        "r = " + std::to_string(static_cast<int>(s.cases[k].c.corner_radius_mm)) + " mm");
     const double v = stat(s.cases[k], "specific_energy.crack_proxy_per_mm2").mean;
     sim.values.push_back(base > 0 ? v / base : 0.0);
     pap.values.push_back(paper::kTable3[k].E_over_E0_per_mm2 / paper::kTable3[0].E_over_E0_per_mm2);

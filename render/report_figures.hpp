@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "studies/report_study.hpp"
 #include "io/results_h5.hpp"
 #include "render/frame_view.hpp"
+#include "studies/report_study.hpp"
 
 namespace rockcut::render {
 

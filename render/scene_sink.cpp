@@ -68,7 +68,10 @@ nlohmann::json RenderSink::finish() {
   for (const auto& e : mr.errors) notes_["errors"].push_back(e);
   if (movie_) {
     const AsyncWriterResult vr = movie_->finish();
-    notes_["movie"] = {{"frames", vr.frames}, {"ok", vr.movie.ok}, {"path", vr.movie.output}, {"used_ffmpeg", vr.movie.used_ffmpeg},
+    notes_["movie"] = {{"frames", vr.frames},
+                       {"ok", vr.movie.ok},
+                       {"path", vr.movie.output},
+                       {"used_ffmpeg", vr.movie.used_ffmpeg},
                        {"message", vr.movie.message}};
     for (const auto& e : vr.errors) notes_["errors"].push_back(e);
   }

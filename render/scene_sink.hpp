@@ -14,7 +14,7 @@ struct SinkOptions {
   int map_width = 1600, map_height = 1000;     // crack maps [px]
   int movie_width = 1280, movie_height = 800;  // movie frames [px]
   ColourMode mode = ColourMode::kPlain;
-  std::string movie_path;                      // "" for no movie
+  std::string movie_path;  // "" for no movie
   std::string ffmpeg = "ffmpeg";
 };
 

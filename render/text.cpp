@@ -35,9 +35,7 @@ void blend(uint8_t* p, uint32_t rgb, unsigned a) {
 
 }  // namespace
 
-std::string Font::default_font_path() {
-  return "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
-}
+std::string Font::default_font_path() { return "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"; }
 
 Font& Font::thread_default() {
   thread_local Font font;
@@ -94,8 +92,7 @@ int Font::text_width(const std::string& s, int px) {
   return w;
 }
 
-void Font::draw(Image& img, int x, int y, const std::string& s, int px, uint32_t rgb,
-                Align align) {
+void Font::draw(Image& img, int x, int y, const std::string& s, int px, uint32_t rgb, Align align) {
   if (align != Align::kLeft) x -= text_width(s, px) / (align == Align::kCentre ? 2 : 1);
   for (size_t i = 0; i < s.size();) {
     const Glyph& g = glyph(next_utf8(s, i), px);
@@ -112,8 +109,7 @@ void Font::draw(Image& img, int x, int y, const std::string& s, int px, uint32_t
   }
 }
 
-void Font::draw_vertical(Image& img, int x, int y, const std::string& s, int px,
-                         uint32_t rgb) {
+void Font::draw_vertical(Image& img, int x, int y, const std::string& s, int px, uint32_t rgb) {
   // Render horizontally into a white scratch image, then copy it rotated,
   // using darkness as coverage.
   const int w = text_width(s, px) + 2, h = px * 3 / 2;

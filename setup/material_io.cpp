@@ -1,6 +1,7 @@
 // rockcut: material files (TOML) with checked keys, types and ranges.
 #include "setup/material_io.hpp"
 
+#include <sys/stat.h>
 #include <toml++/toml.h>
 
 #include <cmath>
@@ -11,7 +12,6 @@
 #include <map>
 #include <sstream>
 #include <stdexcept>
-#include <sys/stat.h>
 
 namespace rockcut {
 namespace {
@@ -32,9 +32,12 @@ std::string show(const toml::node& n) {
 double number(const std::string& file, const std::string& key, const toml::node& n, double lo,
               double hi) {
   double v;
-  if (auto d = n.value_exact<double>()) v = *d;
-  else if (auto i = n.value_exact<int64_t>()) v = double(*i);
-  else fail(file, key, "expected a number, got " + show(n));
+  if (auto d = n.value_exact<double>())
+    v = *d;
+  else if (auto i = n.value_exact<int64_t>())
+    v = double(*i);
+  else
+    fail(file, key, "expected a number, got " + show(n));
   if (!std::isfinite(v) || v < lo || v > hi) {
     std::ostringstream o;
     o << "value " << show(n) << " out of range [" << lo << ", " << hi << "]";
@@ -61,7 +64,8 @@ void apply(const std::string& file, const std::string& prefix, const toml::table
 
 }  // namespace
 
-Material load_material(const std::string& path, SpecimenSpec* spec_out, CalibrationRecord* rec_out) {
+Material load_material(const std::string& path, SpecimenSpec* spec_out,
+                       CalibrationRecord* rec_out) {
   toml::table root;
   try {
     root = toml::parse_file(path);
@@ -78,7 +82,8 @@ Material load_material(const std::string& path, SpecimenSpec* spec_out, Calibrat
     return Setter([&, key, lo, hi](const toml::node& n) { dst = number(f, key, n, lo, hi); });
   };
   std::map<std::string, Setter> top = {
-      {"name", [&](const toml::node& n) {
+      {"name",
+       [&](const toml::node& n) {
          auto s = n.value_exact<std::string>();
          if (!s || s->empty()) fail(f, "name", "expected a non-empty string, got " + show(n));
          m.name = *s;
@@ -90,7 +95,8 @@ Material load_material(const std::string& path, SpecimenSpec* spec_out, Calibrat
        })},
       {"kn_over_ks", num("kn_over_ks", ratio, 0.1, 1e3)},
       {"friction", num("friction", m.mu, 0.0, 10.0)},
-      {"bond", [&](const toml::node& n) {
+      {"bond",
+       [&](const toml::node& n) {
          auto s = n.value_exact<std::string>();
          if (!s || (*s != "contact" && *s != "parallel" && *s != "none"))
            fail(f, "bond", "expected \"contact\", \"parallel\" or \"none\", got " + show(n));
@@ -147,13 +153,15 @@ Material load_material(const std::string& path, SpecimenSpec* spec_out, Calibrat
     double seeds = 0, iters = 0;
     std::map<std::string, Setter> cs = {
         {"target_ucs_MPa", num("calibration.target_ucs_MPa", rec.target_ucs_MPa, 0, 1e5)},
-        {"target_tensile_MPa", num("calibration.target_tensile_MPa", rec.target_tensile_MPa, 0, 1e5)},
+        {"target_tensile_MPa",
+         num("calibration.target_tensile_MPa", rec.target_tensile_MPa, 0, 1e5)},
         {"target_E_GPa", num("calibration.target_E_GPa", rec.target_E_GPa, 0, 1e5)},
         {"target_poisson", num("calibration.target_poisson", rec.target_poisson, -1, 0.5)},
         {"ucs_MPa", num("calibration.ucs_MPa", rec.ucs_MPa, 0, 1e5)},
         {"ucs_spread_MPa", num("calibration.ucs_spread_MPa", rec.ucs_spread_MPa, 0, 1e5)},
         {"tensile_MPa", num("calibration.tensile_MPa", rec.tensile_MPa, 0, 1e5)},
-        {"tensile_spread_MPa", num("calibration.tensile_spread_MPa", rec.tensile_spread_MPa, 0, 1e5)},
+        {"tensile_spread_MPa",
+         num("calibration.tensile_spread_MPa", rec.tensile_spread_MPa, 0, 1e5)},
         {"E_GPa", num("calibration.E_GPa", rec.E_GPa, 0, 1e5)},
         {"E_spread_GPa", num("calibration.E_spread_GPa", rec.E_spread_GPa, 0, 1e5)},
         {"poisson", num("calibration.poisson", rec.poisson, -1, 1)},
@@ -161,7 +169,8 @@ Material load_material(const std::string& path, SpecimenSpec* spec_out, Calibrat
         {"seeds", num("calibration.seeds", seeds, 0, 1e6)},
         {"iterations", num("calibration.iterations", iters, 0, 1e6)},
         {"seconds", num("calibration.seconds", rec.seconds, 0, 1e9)},
-        {"platen_speed_m_per_s", num("calibration.platen_speed_m_per_s", rec.platen_speed_m_per_s, 0, 1e3)},
+        {"platen_speed_m_per_s",
+         num("calibration.platen_speed_m_per_s", rec.platen_speed_m_per_s, 0, 1e3)},
     };
     apply(f, "calibration.", *t, cs, {});
     rec.seeds = int(seeds);
@@ -195,7 +204,9 @@ void save_material(const std::string& path, const Material& m, const SpecimenSpe
   kv("kn_over_ks", m.kn / m.ks, "particle normal / shear stiffness");
   kv("friction", m.mu, "");
   o << "bond = \""
-    << (m.bond == BondModel::kContact ? "contact" : m.bond == BondModel::kParallel ? "parallel" : "none")
+    << (m.bond == BondModel::kContact    ? "contact"
+        : m.bond == BondModel::kParallel ? "parallel"
+                                         : "none")
     << "\"\n";
   kv("tn_mean_N", m.tn_mean, "contact bond normal strength, per thickness t");
   kv("tn_std_N", m.tn_std, "");
@@ -242,7 +253,8 @@ void save_material(const std::string& path, const Material& m, const SpecimenSpe
 }
 
 std::string find_material(const std::string& name) {
-  const std::string file = name.size() > 5 && name.substr(name.size() - 5) == ".toml" ? name : name + ".toml";
+  const std::string file =
+      name.size() > 5 && name.substr(name.size() - 5) == ".toml" ? name : name + ".toml";
   std::vector<std::string> dirs = {"materials"};
   if (const char* env = std::getenv("ROCKCUT_MATERIALS")) dirs.push_back(env);
 #ifdef ROCKCUT_SOURCE_DIR

@@ -51,8 +51,11 @@ PickGeometry pick_geometry(const PickParams& pp) {
   const double th = pp.cone_angle, phi = pp.attack_angle, r = pp.corner_radius;
   if (!(th > 0.0 && th < kPi)) bad("cone_angle", th, "rad is outside (0, pi)");
   const double half = 0.5 * th;
-  if (!(phi - half >= 0.0)) bad("attack_angle", phi, "rad gives a negative clearance (needs attack_angle >= cone_angle/2)");
-  if (!(phi + half < kPi)) bad("attack_angle", phi, "rad turns the front flank downward (needs attack_angle + cone_angle/2 < pi)");
+  if (!(phi - half >= 0.0))
+    bad("attack_angle", phi, "rad gives a negative clearance (needs attack_angle >= cone_angle/2)");
+  if (!(phi + half < kPi))
+    bad("attack_angle", phi,
+        "rad turns the front flank downward (needs attack_angle + cone_angle/2 < pi)");
   if (!(pp.shank_diameter > 0.0)) bad("shank_diameter", pp.shank_diameter, "m must be > 0");
   if (!(pp.shank_length > 0.0)) bad("shank_length", pp.shank_length, "m must be > 0");
   if (!(pp.cut_depth > 0.0)) bad("cut_depth", pp.cut_depth, "m must be > 0");
@@ -64,11 +67,13 @@ PickGeometry pick_geometry(const PickParams& pp) {
   PickGeometry g;
   g.clearance = phi - half;
   g.rake = 0.5 * kPi - phi - half;
-  const double bx = -std::cos(phi), by = std::sin(phi);                          // axis, tip to shank
-  const double ulx = -std::cos(g.clearance), uly = std::sin(g.clearance);        // lower flank, apex to heel
-  const double ufx = -std::sin(g.rake), ufy = std::cos(g.rake);                  // front flank, apex to heel
-  const double nlx = -std::sin(g.clearance), nly = -std::cos(g.clearance);      // lower flank outward normal
-  const double nfx = std::cos(g.rake), nfy = std::sin(g.rake);                  // front flank outward normal
+  const double bx = -std::cos(phi), by = std::sin(phi);  // axis, tip to shank
+  const double ulx = -std::cos(g.clearance),
+               uly = std::sin(g.clearance);                      // lower flank, apex to heel
+  const double ufx = -std::sin(g.rake), ufy = std::cos(g.rake);  // front flank, apex to heel
+  const double nlx = -std::sin(g.clearance),
+               nly = -std::cos(g.clearance);                    // lower flank outward normal
+  const double nfx = std::cos(g.rake), nfy = std::sin(g.rake);  // front flank outward normal
 
   g.lowest = {pp.tip_x, -pp.cut_depth};
   g.centre = {pp.tip_x, -pp.cut_depth + r};

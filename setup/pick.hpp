@@ -29,19 +29,19 @@ struct PickPoint {
 
 // Key points of the outline, all in the frame above [m].
 struct PickGeometry {
-  double clearance = 0;     // lower flank against the cut surface, phi - theta/2 [rad]
-  double rake = 0;          // front flank against the cut normal, pi/2 - phi - theta/2 [rad]
-  PickPoint apex;           // where the two flank lines meet (virtual for r > 0)
-  PickPoint centre;         // tip arc centre (= apex for r = 0)
-  PickPoint lower_tangent;  // end of the arc on the lower flank
-  PickPoint front_tangent;  // end of the arc on the front flank
-  PickPoint lower_heel;     // lower flank end, where the width reaches d
-  PickPoint front_heel;     // front flank end
-  PickPoint lower_back;     // end of the lower shank side
-  PickPoint front_back;     // end of the front shank side
-  PickPoint lowest;         // lowest point of the outline: (tip_x, -h)
+  double clearance = 0;           // lower flank against the cut surface, phi - theta/2 [rad]
+  double rake = 0;                // front flank against the cut normal, pi/2 - phi - theta/2 [rad]
+  PickPoint apex;                 // where the two flank lines meet (virtual for r > 0)
+  PickPoint centre;               // tip arc centre (= apex for r = 0)
+  PickPoint lower_tangent;        // end of the arc on the lower flank
+  PickPoint front_tangent;        // end of the arc on the front flank
+  PickPoint lower_heel;           // lower flank end, where the width reaches d
+  PickPoint front_heel;           // front flank end
+  PickPoint lower_back;           // end of the lower shank side
+  PickPoint front_back;           // end of the front shank side
+  PickPoint lowest;               // lowest point of the outline: (tip_x, -h)
   double arc_a0 = 0, arc_a1 = 0;  // arc span, counter-clockwise from a0 to a1 [rad]
-  double flank_length = 0;  // along each flank from the apex to its heel [m]
+  double flank_length = 0;        // along each flank from the apex to its heel [m]
 };
 
 // Checks the parameters (throws std::runtime_error naming the bad value) and

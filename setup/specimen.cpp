@@ -133,10 +133,10 @@ int equilibrate(Engine& e, double tol, int max_cycles) {
 
 // Gap from disc k to wall w (distance minus radius) [m].
 double wall_gap(const Model& m, size_t k, const Wall& wl) {
-  const auto q = wl.shape == WallShape::kSegment
-                     ? kernels::closest_on_segment(m.p.x[k], m.p.y[k], wl.ax, wl.ay, wl.bx, wl.by)
-                     : kernels::closest_on_arc(m.p.x[k], m.p.y[k], wl.cx, wl.cy, wl.rho, wl.a0,
-                                               wl.a1);
+  const auto q =
+      wl.shape == WallShape::kSegment
+          ? kernels::closest_on_segment(m.p.x[k], m.p.y[k], wl.ax, wl.ay, wl.bx, wl.by)
+          : kernels::closest_on_arc(m.p.x[k], m.p.y[k], wl.cx, wl.cy, wl.rho, wl.a0, wl.a1);
   return std::sqrt(q.d2) - m.p.r[k];
 }
 
@@ -158,8 +158,7 @@ std::vector<int> contact_counts(const Model& m, double tol, bool walls) {
 
 // Grows each floater by its third-smallest gap so that it touches three bodies,
 // unless that would grow it by more than cap x its radius. Returns the number grown.
-int grow_floaters(Model& m, const std::vector<int>& counts, double rho, double extra,
-                  double cap) {
+int grow_floaters(Model& m, const std::vector<int>& counts, double rho, double extra, double cap) {
   int grown = 0;
   std::vector<double> gaps;
   for (size_t k = 0; k < m.p.size(); ++k) {
@@ -167,8 +166,7 @@ int grow_floaters(Model& m, const std::vector<int>& counts, double rho, double e
     gaps.clear();
     for (size_t j = 0; j < m.p.size(); ++j)
       if (j != k)
-        gaps.push_back(std::hypot(m.p.x[j] - m.p.x[k], m.p.y[j] - m.p.y[k]) - m.p.r[j] -
-                       m.p.r[k]);
+        gaps.push_back(std::hypot(m.p.x[j] - m.p.x[k], m.p.y[j] - m.p.y[k]) - m.p.r[j] - m.p.r[k]);
     for (const Wall& wl : m.walls.walls) gaps.push_back(wall_gap(m, k, wl));
     std::partial_sort(gaps.begin(), gaps.begin() + 3, gaps.end());
     if (gaps[2] > cap * m.p.r[k]) continue;
@@ -201,13 +199,11 @@ int relax_stress(Engine& e, const SpecimenSpec& s, double area, int budget) {
 }
 
 void validate_spec(const SpecimenSpec& s) {
-  auto bad = [](const std::string& what) {
-    throw std::runtime_error("specimen: " + what);
-  };
+  auto bad = [](const std::string& what) { throw std::runtime_error("specimen: " + what); };
   if (!(s.rmin > 0.0 && s.rmax >= s.rmin)) bad("need 0 < rmin <= rmax");
   if (!(s.porosity > 0.0 && s.porosity < 0.5)) bad("porosity must be in (0, 0.5)");
-  const double span = s.shape == SpecimenShape::kRectangle ? std::min(s.width, s.height)
-                                                           : s.diameter;
+  const double span =
+      s.shape == SpecimenShape::kRectangle ? std::min(s.width, s.height) : s.diameter;
   if (!(span > 8.0 * s.rmax)) bad("box must span at least 8 largest radii");
   if (!(s.kn > 0.0 && s.density > 0.0)) bad("kn and density must be positive");
 }
@@ -268,7 +264,8 @@ Specimen make_specimen(const SpecimenSpec& spec, uint64_t seed) {
     if (std::getenv("ROCKCUT_SPECIMEN_DEBUG")) {
       int f = 0, z = 0;
       for (int c : cnt0) f += c < 3, z += c == 0;
-      std::fprintf(stderr, "floater round %d: %d floaters (%d free) of %zu\n", round, f, z, cnt0.size());
+      std::fprintf(stderr, "floater round %d: %d floaters (%d free) of %zu\n", round, f, z,
+                   cnt0.size());
     }
     const int g = grow_floaters(m, cnt0, spec.density, 0.0, 0.3);
     if (g == 0) break;
@@ -279,7 +276,8 @@ Specimen make_specimen(const SpecimenSpec& spec, uint64_t seed) {
   }
   // Final pass without cycling: each remaining floater grows to touch its third
   // nearest body (so it is bonded at three points); one that would need more than
-  // 2% growth (a locked-in overlap too large for the bonds) is removed, and the neighbours that leaves short grow next pass.
+  // 2% growth (a locked-in overlap too large for the bonds) is removed, and the neighbours that
+  // leaves short grow next pass.
   Scratch scratch;
   for (int pass = 0; pass < 8; ++pass) {
     rebuild_neighbours(m, scratch);
@@ -365,14 +363,27 @@ void save_specimen(const Specimen& s, const std::string& path) {
   f << "rockcut-specimen 1\n";
   f << "shape " << (p.shape == SpecimenShape::kCircle ? "circle" : "rectangle") << "\n";
   f << "seed " << s.seed << "\n";
-  kv("x0", p.x0); kv("y0", p.y0); kv("width", p.width); kv("height", p.height);
-  kv("diameter", p.diameter); kv("rmin", p.rmin); kv("rmax", p.rmax);
-  kv("porosity_target", p.porosity); kv("density", p.density); kv("kn_generation", p.kn);
-  kv("stress_level", p.stress_level); kv("ubf_target", p.ubf_ratio); kv("gap_tol", p.gap_tol);
-  kv("porosity", r.porosity); kv("coordination", r.coordination);
-  kv("residual_stress", r.residual_stress); kv("ubf_ratio", r.ubf_ratio);
-  kv("cycles", r.cycles); kv("floaters_grown", r.floaters_grown);
-  kv("floaters_removed", r.floaters_removed); kv("seconds", r.seconds);
+  kv("x0", p.x0);
+  kv("y0", p.y0);
+  kv("width", p.width);
+  kv("height", p.height);
+  kv("diameter", p.diameter);
+  kv("rmin", p.rmin);
+  kv("rmax", p.rmax);
+  kv("porosity_target", p.porosity);
+  kv("density", p.density);
+  kv("kn_generation", p.kn);
+  kv("stress_level", p.stress_level);
+  kv("ubf_target", p.ubf_ratio);
+  kv("gap_tol", p.gap_tol);
+  kv("porosity", r.porosity);
+  kv("coordination", r.coordination);
+  kv("residual_stress", r.residual_stress);
+  kv("ubf_ratio", r.ubf_ratio);
+  kv("cycles", r.cycles);
+  kv("floaters_grown", r.floaters_grown);
+  kv("floaters_removed", r.floaters_removed);
+  kv("seconds", r.seconds);
   f << "discs " << s.size() << "\n";
   for (size_t k = 0; k < s.size(); ++k) {
     std::snprintf(buf, sizeof buf, "%.17g %.17g %.17g\n", s.x[k], s.y[k], s.r[k]);
@@ -404,22 +415,38 @@ void read_header_value(Specimen& s, const std::string& key, const std::string& v
     throw std::runtime_error(where + ": bad number '" + val + "' for " + key);
   SpecimenSpec& p = s.spec;
   SpecimenReport& r = s.report;
-  struct Slot { const char* key; double* d; int* i; };
-  const Slot slots[] = {
-      {"x0", &p.x0, nullptr}, {"y0", &p.y0, nullptr}, {"width", &p.width, nullptr},
-      {"height", &p.height, nullptr}, {"diameter", &p.diameter, nullptr},
-      {"rmin", &p.rmin, nullptr}, {"rmax", &p.rmax, nullptr},
-      {"porosity_target", &p.porosity, nullptr}, {"density", &p.density, nullptr},
-      {"kn_generation", &p.kn, nullptr}, {"stress_level", &p.stress_level, nullptr},
-      {"ubf_target", &p.ubf_ratio, nullptr}, {"gap_tol", &p.gap_tol, nullptr},
-      {"porosity", &r.porosity, nullptr}, {"coordination", &r.coordination, nullptr},
-      {"residual_stress", &r.residual_stress, nullptr}, {"ubf_ratio", &r.ubf_ratio, nullptr},
-      {"cycles", nullptr, &r.cycles}, {"floaters_grown", nullptr, &r.floaters_grown},
-      {"floaters_removed", nullptr, &r.floaters_removed}, {"seconds", &r.seconds, nullptr}};
+  struct Slot {
+    const char* key;
+    double* d;
+    int* i;
+  };
+  const Slot slots[] = {{"x0", &p.x0, nullptr},
+                        {"y0", &p.y0, nullptr},
+                        {"width", &p.width, nullptr},
+                        {"height", &p.height, nullptr},
+                        {"diameter", &p.diameter, nullptr},
+                        {"rmin", &p.rmin, nullptr},
+                        {"rmax", &p.rmax, nullptr},
+                        {"porosity_target", &p.porosity, nullptr},
+                        {"density", &p.density, nullptr},
+                        {"kn_generation", &p.kn, nullptr},
+                        {"stress_level", &p.stress_level, nullptr},
+                        {"ubf_target", &p.ubf_ratio, nullptr},
+                        {"gap_tol", &p.gap_tol, nullptr},
+                        {"porosity", &r.porosity, nullptr},
+                        {"coordination", &r.coordination, nullptr},
+                        {"residual_stress", &r.residual_stress, nullptr},
+                        {"ubf_ratio", &r.ubf_ratio, nullptr},
+                        {"cycles", nullptr, &r.cycles},
+                        {"floaters_grown", nullptr, &r.floaters_grown},
+                        {"floaters_removed", nullptr, &r.floaters_removed},
+                        {"seconds", &r.seconds, nullptr}};
   for (const Slot& sl : slots)
     if (key == sl.key) {
-      if (sl.d) *sl.d = v;
-      else *sl.i = int(v);
+      if (sl.d)
+        *sl.d = v;
+      else
+        *sl.i = int(v);
       return;
     }
   throw std::runtime_error(where + ": unknown key '" + key + "'");
@@ -460,10 +487,12 @@ Specimen load_specimen(const std::string& path) {
     ++ln;
     if (!(f >> s.x[k] >> s.y[k] >> s.r[k]) || !std::isfinite(s.x[k]) || !std::isfinite(s.y[k]) ||
         !(s.r[k] > 0.0))
-      throw std::runtime_error(path + ":" + std::to_string(ln) + ": bad disc line (want x y r, r > 0)");
+      throw std::runtime_error(path + ":" + std::to_string(ln) +
+                               ": bad disc line (want x y r, r > 0)");
   }
   std::string extra;
-  if (f >> extra) throw std::runtime_error(path + ": trailing data after " + std::to_string(n) + " discs");
+  if (f >> extra)
+    throw std::runtime_error(path + ": trailing data after " + std::to_string(n) + " discs");
   s.report.discs = n;
   double rsum = 0.0;
   s.report.rmin = 1e300;

@@ -22,26 +22,26 @@ inline constexpr double kGenerationKn = 4e10;  // [N/m]
 
 struct SpecimenSpec {
   SpecimenShape shape = SpecimenShape::kRectangle;
-  double x0 = 0.0, y0 = 0.0;          // lower-left corner (rectangle) or centre (circle) [m]
-  double width = 0.05, height = 0.1;  // rectangle [m]
-  double diameter = 0.05;             // circle [m]
+  double x0 = 0.0, y0 = 0.0;            // lower-left corner (rectangle) or centre (circle) [m]
+  double width = 0.05, height = 0.1;    // rectangle [m]
+  double diameter = 0.05;               // circle [m]
   double rmin = 0.4e-3, rmax = 0.6e-3;  // radii uniform in [rmin, rmax] [m]
-  double porosity = 0.16;             // target 2D porosity (void area / box area)
-  double density = 2700.0;            // [kg/m^3]
-  double kn = kGenerationKn;          // particle normal stiffness during generation [N/m]
-  double stress_level = 2.0e6;        // locked-in isotropic stress to relax below [Pa]
-  double ubf_ratio = 1e-3;            // mean unbalanced force / mean contact force to reach
-  double gap_tol = 1e-4;              // near-contact gap, fraction of the mean radius
-  int max_cycles = 12000;             // cap on all generation cycles together
+  double porosity = 0.16;               // target 2D porosity (void area / box area)
+  double density = 2700.0;              // [kg/m^3]
+  double kn = kGenerationKn;            // particle normal stiffness during generation [N/m]
+  double stress_level = 2.0e6;          // locked-in isotropic stress to relax below [Pa]
+  double ubf_ratio = 1e-3;              // mean unbalanced force / mean contact force to reach
+  double gap_tol = 1e-4;                // near-contact gap, fraction of the mean radius
+  int max_cycles = 12000;               // cap on all generation cycles together
 };
 
 // What was built, for the record.
 struct SpecimenReport {
   size_t discs = 0;
-  double porosity = 0.0;          // achieved, from the disc areas in the box
-  double coordination = 0.0;      // mean contacts per disc (disc-disc, gap below tolerance)
-  double residual_stress = 0.0;   // isotropic stress at the end [Pa]
-  double ubf_ratio = 0.0;         // mean unbalanced force ratio at the end
+  double porosity = 0.0;         // achieved, from the disc areas in the box
+  double coordination = 0.0;     // mean contacts per disc (disc-disc, gap below tolerance)
+  double residual_stress = 0.0;  // isotropic stress at the end [Pa]
+  double ubf_ratio = 0.0;        // mean unbalanced force ratio at the end
   double rmin = 0.0, rmax = 0.0, rmean = 0.0;  // radii of the final discs [m]
   int cycles = 0;
   int floaters_grown = 0, floaters_removed = 0;
@@ -51,7 +51,7 @@ struct SpecimenReport {
 struct Specimen {
   SpecimenSpec spec;
   uint64_t seed = 0;
-  std::vector<double> x, y, r;    // disc centres and radii [m]
+  std::vector<double> x, y, r;  // disc centres and radii [m]
   SpecimenReport report;
   size_t size() const { return x.size(); }
 };

@@ -14,22 +14,28 @@ std::string default_cut_scene() {
   return std::string(ROCKCUT_SOURCE_DIR) + "/scenes/cut.toml";
 }
 
-StudyRun run_named_study(const std::string& kind, const std::string& out_dir, const std::string& scene,
-                         int seeds, bool quick, const std::vector<std::string>& sets, SweepOptions o,
+StudyRun run_named_study(const std::string& kind, const std::string& out_dir,
+                         const std::string& scene, int seeds, bool quick,
+                         const std::vector<std::string>& sets, SweepOptions o,
                          const std::string& material_suffix) {
   const auto t0 = std::chrono::steady_clock::now();
   StudyRun run;
   const std::vector<std::string> mats = rock_materials(out_dir, &run.note, material_suffix);
   StudySpec spec;
-  if (kind == "corner-radius") spec = corner_radius_study(scene, mats[4], seeds, quick);
-  else if (kind == "rock-strength") spec = rock_strength_study(scene, mats, seeds, quick);
-  else throw std::runtime_error("unknown study \"" + kind + "\" (expected corner-radius or rock-strength)");
+  if (kind == "corner-radius")
+    spec = corner_radius_study(scene, mats[4], seeds, quick);
+  else if (kind == "rock-strength")
+    spec = rock_strength_study(scene, mats, seeds, quick);
+  else
+    throw std::runtime_error("unknown study \"" + kind +
+                             "\" (expected corner-radius or rock-strength)");
   spec.sets.insert(spec.sets.end(), sets.begin(), sets.end());
   o.out_dir = (fs::path(out_dir) / "runs").string();
   const SweepTable t = study_table(spec, out_dir);
   run.sweep = run_study(spec, t, o);
   run.stats = study_stats(spec, t, o);
-  run.trends = kind == "corner-radius" ? corner_radius_trends(run.stats) : rock_strength_trends(run.stats);
+  run.trends =
+      kind == "corner-radius" ? corner_radius_trends(run.stats) : rock_strength_trends(run.stats);
   write_study_tables(run.stats, run.trends, out_dir);
   write_sweep_csv(t, o);
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -15,12 +15,13 @@ struct StudyRun {
   StudyStats stats;
   std::vector<TrendCheck> trends;
   SweepResult sweep;
-  std::string note;      // e.g. provisional materials
-  double seconds = 0;    // wall time of the whole study
+  std::string note;    // e.g. provisional materials
+  double seconds = 0;  // wall time of the whole study
 };
 // material_suffix picks rockN<suffix> (e.g. "-fine"); those must all exist.
-StudyRun run_named_study(const std::string& kind, const std::string& out_dir, const std::string& scene,
-                         int seeds, bool quick, const std::vector<std::string>& sets, SweepOptions o,
+StudyRun run_named_study(const std::string& kind, const std::string& out_dir,
+                         const std::string& scene, int seeds, bool quick,
+                         const std::vector<std::string>& sets, SweepOptions o,
                          const std::string& material_suffix = "");
 
 // scenes/cut.toml of the working folder, else of the source tree.

@@ -57,13 +57,16 @@ inline constexpr double kRockStudyCornerRadius_mm = 2.0;
 inline constexpr double kFeedRate_m_per_min = 1.0;
 
 // The trends (paper.json "trends"), as the report names them.
-inline constexpr const char* kTrendCrushingGrowsWithR = "crushing zone ahead of the tip grows with r";
+inline constexpr const char* kTrendCrushingGrowsWithR =
+    "crushing zone ahead of the tip grows with r";
 inline constexpr const char* kTrendRadialGrowsWithR = "the number of radial cracks grows with r";
-inline constexpr const char* kTrendFragmentsGrowWithR = "the number of small fragments grows with r";
+inline constexpr const char* kTrendFragmentsGrowWithR =
+    "the number of small fragments grows with r";
 inline constexpr const char* kTrendChipShrinksWithR = "the main fragment shrinks as r grows";
 inline constexpr const char* kTrendEnergyGrowsWithR = "specific energy n/S grows with r (Table 3)";
 inline constexpr const char* kTrendSameMechanism =
-    "the fragmentation mechanism (crushing zone, radial cracks, main chip) is the same for r = 0..3 mm";
+    "the fragmentation mechanism (crushing zone, radial cracks, main chip) is the same for r = "
+    "0..3 mm";
 inline constexpr const char* kTrendSoftLessDamage =
     "damage (extent of cracking) is smaller in soft rock than in medium-hard and hard rock";
 inline constexpr const char* kTrendSoftLargerCrushing =

@@ -18,16 +18,16 @@ namespace fs = std::filesystem;
 namespace rockcut {
 
 std::vector<std::string> study_quick_sets() {
-  return {"block.width_mm=30", "block.height_mm=14", "pick.cut_depth_mm=6", "cut.stop_penetration_mm=1.0",
-          "output.maps_at_mm=[1.0]", "output.movie_every_mm=0"};
+  return {"block.width_mm=30",           "block.height_mm=14",      "pick.cut_depth_mm=6",
+          "cut.stop_penetration_mm=1.0", "output.maps_at_mm=[1.0]", "output.movie_every_mm=0"};
 }
 
 namespace {
 
 std::vector<std::string> base_sets(bool quick) {
   if (quick) return study_quick_sets();
-  return {"cut.stop_penetration_mm=" + std::to_string(paper::kStudyPenetration_mm), "output.maps_at_mm=[2.0]",
-          "output.movie_every_mm=0"};
+  return {"cut.stop_penetration_mm=" + std::to_string(paper::kStudyPenetration_mm),
+          "output.maps_at_mm=[2.0]", "output.movie_every_mm=0"};
 }
 
 std::string fmt(double v, int prec = 3) {
@@ -38,19 +38,20 @@ std::string fmt(double v, int prec = 3) {
 
 }  // namespace
 
-StudySpec corner_radius_study(const std::string& scene, const std::string& material, int seeds, bool quick) {
+StudySpec corner_radius_study(const std::string& scene, const std::string& material, int seeds,
+                              bool quick) {
   StudySpec s{"corner-radius", scene, {}, seeds, quick, base_sets(quick)};
-  for (double r : paper::kCornerRadii_mm)
-    s.cases.push_back({"r" + fmt(r), r, 5, material});
+  for (double r : paper::kCornerRadii_mm) s.cases.push_back({"r" + fmt(r), r, 5, material});
   return s;
 }
 
-StudySpec rock_strength_study(const std::string& scene, const std::vector<std::string>& materials, int seeds,
-                              bool quick) {
+StudySpec rock_strength_study(const std::string& scene, const std::vector<std::string>& materials,
+                              int seeds, bool quick) {
   if (materials.size() != 5) throw std::runtime_error("rock-strength study: expected 5 materials");
   StudySpec s{"rock-strength", scene, {}, seeds, quick, base_sets(quick)};
   for (int k = 0; k < 5; ++k)
-    s.cases.push_back({"rock" + std::to_string(k + 1), paper::kRockStudyCornerRadius_mm, k + 1, materials[k]});
+    s.cases.push_back(
+        {"rock" + std::to_string(k + 1), paper::kRockStudyCornerRadius_mm, k + 1, materials[k]});
   return s;
 }
 
@@ -90,20 +91,23 @@ std::vector<std::string> rock_materials(const std::string& out_dir, std::string*
     out.push_back(p);
   }
   if (note)
-    *note = "materials/rock1..5.toml were not all found (" + std::to_string(found.size()) +
-            " found): the rock-strength results use PROVISIONAL, UNCALIBRATED materials prov1..prov5 "
-            "(stiffness and bond strengths scaled 1 : 1.5 : 2 : 3 : 4 as in Table 1), written to " + dir.string();
+    *note =
+        "materials/rock1..5.toml were not all found (" + std::to_string(found.size()) +
+        " found): the rock-strength results use PROVISIONAL, UNCALIBRATED materials prov1..prov5 "
+        "(stiffness and bond strengths scaled 1 : 1.5 : 2 : 3 : 4 as in Table 1), written to " +
+        dir.string();
   return out;
 }
 
 // A --set of one of the study table's own columns replaces that column's value in every
 // row, so that sweep.csv shows what ran; the columns the study varies cannot be set.
-static std::string checked_column_set(const StudySpec& s, const std::string& key, const std::string& value) {
+static std::string checked_column_set(const StudySpec& s, const std::string& key,
+                                      const std::string& value) {
   const std::string varied = s.kind == "rock-strength" ? "material" : "pick.corner_radius_mm";
   if (key == "seed" || key == "block.specimen_file" || key == varied)
-    throw std::runtime_error("--set " + key + "=" + value + ": the " + s.kind + " study sets " + key +
-                             " itself" +
-                             (key == "material" ? " (use --material-suffix for another variant of the rocks)" : ""));
+    throw std::runtime_error(
+        "--set " + key + "=" + value + ": the " + s.kind + " study sets " + key + " itself" +
+        (key == "material" ? " (use --material-suffix for another variant of the rocks)" : ""));
   return value;
 }
 
@@ -122,13 +126,17 @@ SweepTable study_table(const StudySpec& s, const std::string& out_dir) {
       std::vector<std::pair<std::string, std::string>> extra;
       for (const std::string& kv : s.sets) {
         const size_t eq = kv.find('=');
-        if (eq == std::string::npos) throw std::runtime_error("--set " + kv + ": expected key=value");
+        if (eq == std::string::npos)
+          throw std::runtime_error("--set " + kv + ": expected key=value");
         const std::string key = kv.substr(0, eq), value = kv.substr(eq + 1);
         const auto col = std::find(t.columns.begin(), t.columns.end(), key);
-        if (col == t.columns.end()) extra.emplace_back(key, value);
-        else row.cells[col - t.columns.begin()] = checked_column_set(s, key, value);
+        if (col == t.columns.end())
+          extra.emplace_back(key, value);
+        else
+          row.cells[col - t.columns.begin()] = checked_column_set(s, key, value);
       }
-      for (size_t k = 0; k < t.columns.size(); ++k) row.sets.emplace_back(t.columns[k], row.cells[k]);
+      for (size_t k = 0; k < t.columns.size(); ++k)
+        row.sets.emplace_back(t.columns[k], row.cells[k]);
       row.sets.insert(row.sets.end(), extra.begin(), extra.end());
       t.rows.push_back(row);
     }

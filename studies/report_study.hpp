@@ -2,25 +2,24 @@
 // their ensemble statistics (mean and standard deviation over seeds) and the trend
 // checks against the paper, as tables (CSV, JSON, Markdown).
 #pragma once
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "studies/sweep.hpp"
 
 namespace rockcut {
 
 struct StudyCase {
-  std::string label;              // folder stem and table label, e.g. "r0", "rock3"
+  std::string label;  // folder stem and table label, e.g. "r0", "rock3"
   double corner_radius_mm = 2.0;
   int rock = 5;
-  std::string material;           // name or path given to the cut
+  std::string material;  // name or path given to the cut
 };
 
 struct StudySpec {
-  std::string kind;               // "corner-radius" or "rock-strength"
-  std::string scene;              // cut scene file
+  std::string kind;   // "corner-radius" or "rock-strength"
+  std::string scene;  // cut scene file
   std::vector<StudyCase> cases;
   int seeds = 5;
   bool quick = false;
@@ -31,9 +30,10 @@ struct StudySpec {
 std::vector<std::string> study_quick_sets();
 // corner-radius: r = 0, 1, 2, 3 mm in `material` at 2 mm penetration.
 // rock-strength: materials[0..4] (rocks 1..5), r = 2 mm, 2 mm penetration.
-StudySpec corner_radius_study(const std::string& scene, const std::string& material, int seeds, bool quick);
-StudySpec rock_strength_study(const std::string& scene, const std::vector<std::string>& materials, int seeds,
+StudySpec corner_radius_study(const std::string& scene, const std::string& material, int seeds,
                               bool quick);
+StudySpec rock_strength_study(const std::string& scene, const std::vector<std::string>& materials,
+                              int seeds, bool quick);
 
 // The five rocks' material files: materials/rockN.toml where they exist; otherwise a
 // provisional, uncalibrated set scaled 1 : 1.5 : 2 : 3 : 4 like Table 1 is written to
@@ -60,8 +60,8 @@ const std::vector<StudyMetric>& study_metrics();
 
 struct CaseStats {
   StudyCase c;
-  std::vector<MeanSd> m;          // per study_metrics()
-  std::string seed1_dir;          // the first seed's run folder (panels)
+  std::vector<MeanSd> m;  // per study_metrics()
+  std::string seed1_dir;  // the first seed's run folder (panels)
 };
 struct StudyStats {
   StudySpec spec;
@@ -76,7 +76,7 @@ StudyStats study_stats(const StudySpec& s, const SweepTable& t, const SweepOptio
 // standard error to first order; n = 0 when the denominators sum to zero.
 MeanSd pooled_ratio(const std::vector<double>& num, const std::vector<double>& den);
 const MeanSd& stat(const CaseStats& c, const std::string& key);  // throws on an unknown key
-size_t metric_index(const std::string& key);                      // in study_metrics(); throws
+size_t metric_index(const std::string& key);                     // in study_metrics(); throws
 // The metric no summary holds: a case's cracks over its cut area, pooled (pooled_ratio).
 inline constexpr const char* kPooledCrackProxy = "specific_energy.pooled_crack_proxy_per_mm2";
 

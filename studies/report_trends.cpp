@@ -2,6 +2,8 @@
 // A trend "grows with r" is reproduced when the Spearman rank correlation of the case
 // means with r is at least 0.8 (at most one adjacent swap among four radii) and the
 // r = 3 mean exceeds the r = 0 mean by more than their combined standard errors.
+#include "studies/report_trends.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -10,7 +12,6 @@
 
 #include "io/atomic_file.hpp"
 #include "studies/paper_reference.hpp"
-#include "studies/report_trends.hpp"
 
 namespace rockcut {
 
@@ -57,7 +58,8 @@ double spearman(const std::vector<double>& x, const std::vector<double>& y) {
 double se(const MeanSd& s) { return s.n > 1 ? s.sd / std::sqrt(double(s.n)) : 0.0; }
 
 // sign = +1: grows with r; -1: shrinks.
-TrendCheck monotone(const StudyStats& s, const std::string& key, const std::string& statement, int sign) {
+TrendCheck monotone(const StudyStats& s, const std::string& key, const std::string& statement,
+                    int sign) {
   TrendCheck t;
   t.statement = statement;
   std::vector<double> r, m;
@@ -112,7 +114,9 @@ TrendCheck soft_vs_hard(const StudyStats& s, const std::string& key, const std::
   const double diff = soft_larger ? soft.mean - hard.mean : hard.mean - soft.mean;
   t.reproduced = soft.n > 0 && hard.n > 0 && diff > soft.se + hard.se;
   std::string per;
-  for (const CaseStats& c : s.cases) per += (per.empty() ? "" : ", ") + ("rock " + std::to_string(c.c.rock) + ": " + pm(stat(c, key)));
+  for (const CaseStats& c : s.cases)
+    per +=
+        (per.empty() ? "" : ", ") + ("rock " + std::to_string(c.c.rock) + ": " + pm(stat(c, key)));
   t.evidence = key + ": soft (rocks 1-2) mean " + num(soft.mean) + " ± " + num(soft.se, 2) +
                " vs medium-hard/hard (3-5) mean " + num(hard.mean) + " ± " + num(hard.se, 2) +
                " (standard errors; needs a difference above their sum) (" + per + ")";
@@ -122,17 +126,22 @@ TrendCheck soft_vs_hard(const StudyStats& s, const std::string& key, const std::
 }  // namespace
 
 std::vector<TrendCheck> corner_radius_trends(const StudyStats& s) {
-  return {monotone(s, "crushing_zone_area_mm2", paper::kTrendCrushingGrowsWithR, +1),
-          monotone(s, "radial_cracks", paper::kTrendRadialGrowsWithR, +1),
-          monotone(s, "radial_branches", std::string(paper::kTrendRadialGrowsWithR) +
-                                             " (branches beyond the ring next to the zone)", +1),
-          monotone(s, "fragments.count", paper::kTrendFragmentsGrowWithR, +1),
-          monotone(s, "main_chip_length_mm", paper::kTrendChipShrinksWithR, -1),
-          monotone(s, "outlined_chip_length_mm", std::string(paper::kTrendChipShrinksWithR) +
-                                                     " (chip outlined by the cracks)", -1),
-          monotone(s, "specific_energy.crack_proxy_per_mm2", paper::kTrendEnergyGrowsWithR, +1),
-          monotone(s, kPooledCrackProxy, std::string(paper::kTrendEnergyGrowsWithR) +
-                                             " (pooled over the seeds: sum n / sum S)", +1)};
+  return {
+      monotone(s, "crushing_zone_area_mm2", paper::kTrendCrushingGrowsWithR, +1),
+      monotone(s, "radial_cracks", paper::kTrendRadialGrowsWithR, +1),
+      monotone(s, "radial_branches",
+               std::string(paper::kTrendRadialGrowsWithR) +
+                   " (branches beyond the ring next to the zone)",
+               +1),
+      monotone(s, "fragments.count", paper::kTrendFragmentsGrowWithR, +1),
+      monotone(s, "main_chip_length_mm", paper::kTrendChipShrinksWithR, -1),
+      monotone(s, "outlined_chip_length_mm",
+               std::string(paper::kTrendChipShrinksWithR) + " (chip outlined by the cracks)", -1),
+      monotone(s, "specific_energy.crack_proxy_per_mm2", paper::kTrendEnergyGrowsWithR, +1),
+      monotone(
+          s, kPooledCrackProxy,
+          std::string(paper::kTrendEnergyGrowsWithR) + " (pooled over the seeds: sum n / sum S)",
+          +1)};
 }
 
 std::vector<TrendCheck> rock_strength_trends(const StudyStats& s) {
@@ -144,20 +153,25 @@ std::string trends_markdown(const std::vector<TrendCheck>& trends) {
   std::ostringstream o;
   o << "| paper's trend | result | numbers |\n|---|---|---|\n";
   for (const TrendCheck& t : trends)
-    o << "| " << t.statement << " | **" << (t.reproduced ? "reproduced" : "not reproduced") << "** | "
-      << t.evidence << " |\n";
+    o << "| " << t.statement << " | **" << (t.reproduced ? "reproduced" : "not reproduced")
+      << "** | " << t.evidence << " |\n";
   return o.str();
 }
 
-// Rocks equal in their dimensionless micro groups (on one packing) are scaled copies: at quasi-static speed
-// they cut alike, forces in proportion to kn (tests/system/test_cut_similarity.cpp). Naming them
-// tells the reader which differences between rocks the strength cannot explain.
+// Rocks equal in their dimensionless micro groups (on one packing) are scaled copies: at
+// quasi-static speed they cut alike, forces in proportion to kn
+// (tests/system/test_cut_similarity.cpp). Naming them tells the reader which differences between
+// rocks the strength cannot explain.
 std::string similar_rocks_note(const StudyStats& s) {
   const double tol = 0.05;
-  auto close = [tol](double a, double b) { return a == b || std::abs(a - b) <= tol * std::max(std::abs(a), std::abs(b)); };
+  auto close = [tol](double a, double b) {
+    return a == b || std::abs(a - b) <= tol * std::max(std::abs(a), std::abs(b));
+  };
   auto alike = [&](const CaseStats& ca, const CaseStats& cb) {
-    for (const char* k : {"material.tn_over_kn_um", "material.ts_over_tn", "material.kn_over_ks", "material.friction"})
-      if (stat(ca, k).n == 0 || stat(cb, k).n == 0 || !close(stat(ca, k).mean, stat(cb, k).mean)) return false;
+    for (const char* k : {"material.tn_over_kn_um", "material.ts_over_tn", "material.kn_over_ks",
+                          "material.friction"})
+      if (stat(ca, k).n == 0 || stat(cb, k).n == 0 || !close(stat(ca, k).mean, stat(cb, k).mean))
+        return false;
     return true;
   };
   std::vector<int> group(s.cases.size(), -1);
@@ -167,20 +181,24 @@ std::string similar_rocks_note(const StudyStats& s) {
     std::string members = s.cases[a].c.label;
     int n = 1;
     for (size_t b = a + 1; b < s.cases.size(); ++b) {
-      if (group[b] < 0 && alike(s.cases[a], s.cases[b])) group[b] = int(a), members += ", " + s.cases[b].c.label, ++n;
+      if (group[b] < 0 && alike(s.cases[a], s.cases[b]))
+        group[b] = int(a), members += ", " + s.cases[b].c.label, ++n;
     }
     if (n > 1) o << (o.tellp() > 0 ? "; " : "") << members;
   }
   if (o.tellp() == 0) return "";
   return "Similar rocks (tn/kn, ts/tn, kn/ks and friction within 5 %): " + o.str() +
-         ". At quasi-static speed such rocks are scaled copies of one another (same cracks, forces in "
-         "proportion to kn), so differences between them are scatter or rate effects, not strength.\n\n";
+         ". At quasi-static speed such rocks are scaled copies of one another (same cracks, forces "
+         "in "
+         "proportion to kn), so differences between them are scatter or rate effects, not "
+         "strength.\n\n";
 }
 
 // Beside the paper's Table 3: n, S and n/S, as the mean of the cuts' ratios and pooled.
 static std::string table3_markdown(const StudyStats& s) {
   std::ostringstream o;
-  o << "| r [mm] | n sim | n paper | S sim [mm²] | S paper [mm²] | n/S sim | E/E0 paper | n/S ÷ (n/S at r=0) sim | "
+  o << "| r [mm] | n sim | n paper | S sim [mm²] | S paper [mm²] | n/S sim | E/E0 paper | n/S ÷ "
+       "(n/S at r=0) sim | "
        "paper | Σn/ΣS sim | Σn/ΣS ÷ (at r=0) |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   const double base = stat(s.cases.front(), "specific_energy.crack_proxy_per_mm2").mean;
   const double pooled_base = stat(s.cases.front(), kPooledCrackProxy).mean;
@@ -189,11 +207,11 @@ static std::string table3_markdown(const StudyStats& s) {
     const CaseStats& c = s.cases[k];
     const MeanSd& e = stat(c, "specific_energy.crack_proxy_per_mm2");
     const MeanSd& q = stat(c, kPooledCrackProxy);
-    o << "| " << num(c.c.corner_radius_mm) << " | " << pm(stat(c, "cracks.total")) << " | " << p.n_microcracks
-      << " | " << pm(stat(c, "cut_area_mm2")) << " | " << p.cut_area_mm2 << " | " << pm(e) << " | "
-      << p.E_over_E0_per_mm2 << " | " << (base > 0 ? num(e.mean / base) : "n/a") << " | "
-      << num(p.E_over_E0_per_mm2 / paper::kTable3[0].E_over_E0_per_mm2) << " | " << pm(q) << " | "
-      << (pooled_base > 0 && q.n > 0 ? num(q.mean / pooled_base) : "n/a") << " |\n";
+    o << "| " << num(c.c.corner_radius_mm) << " | " << pm(stat(c, "cracks.total")) << " | "
+      << p.n_microcracks << " | " << pm(stat(c, "cut_area_mm2")) << " | " << p.cut_area_mm2 << " | "
+      << pm(e) << " | " << p.E_over_E0_per_mm2 << " | " << (base > 0 ? num(e.mean / base) : "n/a")
+      << " | " << num(p.E_over_E0_per_mm2 / paper::kTable3[0].E_over_E0_per_mm2) << " | " << pm(q)
+      << " | " << (pooled_base > 0 && q.n > 0 ? num(q.mean / pooled_base) : "n/a") << " |\n";
   }
   return o.str() + "\n";
 }
@@ -202,7 +220,8 @@ std::string study_markdown(const StudyStats& s, const std::vector<TrendCheck>& t
   std::ostringstream o;
   const auto& metrics = study_metrics();
   o << "Ensemble of " << s.spec.seeds << " seed(s) per case (mean ± sample standard deviation)"
-    << (s.spec.quick ? "; QUICK settings (smaller block, shallower cut, 1 mm penetration)" : "") << ".\n\n";
+    << (s.spec.quick ? "; QUICK settings (smaller block, shallower cut, 1 mm penetration)" : "")
+    << ".\n\n";
   if (s.spec.kind == "corner-radius") o << table3_markdown(s);
   o << "| case |";
   for (const auto& m : metrics) o << " " << m.label << " |";
@@ -214,14 +233,16 @@ std::string study_markdown(const StudyStats& s, const std::vector<TrendCheck>& t
     for (const MeanSd& v : c.m) o << " " << pm(v) << " |";
     o << "\n";
   }
-  if (s.failed_runs > 0) o << "\n" << s.failed_runs << " run(s) failed or were interrupted and are left out.\n";
+  if (s.failed_runs > 0)
+    o << "\n" << s.failed_runs << " run(s) failed or were interrupted and are left out.\n";
   o << "\n";
   if (s.spec.kind == "rock-strength") o << similar_rocks_note(s);
   o << trends_markdown(trends);
   return o.str();
 }
 
-void write_study_tables(const StudyStats& s, const std::vector<TrendCheck>& trends, const std::string& dir) {
+void write_study_tables(const StudyStats& s, const std::vector<TrendCheck>& trends,
+                        const std::string& dir) {
   const auto& metrics = study_metrics();
   std::ostringstream csv;
   csv.precision(10);
@@ -236,8 +257,11 @@ void write_study_tables(const StudyStats& s, const std::vector<TrendCheck>& tren
   for (const CaseStats& c : s.cases) {
     csv << c.c.label << "," << c.c.corner_radius_mm << "," << c.c.rock << "," << c.c.material << ","
         << (c.m.empty() ? 0 : c.m[0].n);
-    nlohmann::json cj = {{"case", c.c.label}, {"corner_radius_mm", c.c.corner_radius_mm},
-                         {"rock", c.c.rock}, {"material", c.c.material}, {"seed1_dir", c.seed1_dir}};
+    nlohmann::json cj = {{"case", c.c.label},
+                         {"corner_radius_mm", c.c.corner_radius_mm},
+                         {"rock", c.c.rock},
+                         {"material", c.c.material},
+                         {"seed1_dir", c.seed1_dir}};
     for (size_t k = 0; k < metrics.size(); ++k) {
       csv << "," << c.m[k].mean << "," << c.m[k].sd;
       cj["metrics"][metrics[k].key] = {{"mean", c.m[k].mean}, {"sd", c.m[k].sd}, {"n", c.m[k].n}};
@@ -246,7 +270,8 @@ void write_study_tables(const StudyStats& s, const std::vector<TrendCheck>& tren
     j["cases"].push_back(cj);
   }
   for (const TrendCheck& t : trends)
-    j["trends"].push_back({{"statement", t.statement}, {"reproduced", t.reproduced}, {"evidence", t.evidence}});
+    j["trends"].push_back(
+        {{"statement", t.statement}, {"reproduced", t.reproduced}, {"evidence", t.evidence}});
   std::filesystem::create_directories(dir);
   write_file_atomic(dir + "/table.csv", csv.str());
   write_file_atomic(dir + "/table.json", j.dump(2) + "\n");

@@ -2,6 +2,8 @@
 // the cluster scripts. The process running is in sweep_run.cpp.
 #include "studies/sweep.hpp"
 
+#include <toml++/toml.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
@@ -11,8 +13,6 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
-
-#include <toml++/toml.h>
 
 #include "io/atomic_file.hpp"
 #include "io/config.hpp"
@@ -38,9 +38,12 @@ std::vector<std::string> split_csv_line(const std::string& line, const std::stri
   for (size_t k = 0; k < line.size(); ++k) {
     const char c = line[k];
     if (quoted) {
-      if (c == '"' && k + 1 < line.size() && line[k + 1] == '"') cur += '"', ++k;
-      else if (c == '"') quoted = false;
-      else cur += c;
+      if (c == '"' && k + 1 < line.size() && line[k + 1] == '"')
+        cur += '"', ++k;
+      else if (c == '"')
+        quoted = false;
+      else
+        cur += c;
     } else if (c == '"') {
       quoted = was_quoted = true;
     } else if (c == ',') {
@@ -65,17 +68,21 @@ std::string read_text(const std::string& path) {
 }
 
 // Absolute path of a row's scene: against the table's folder first, then the cwd.
-std::string resolve_scene(const std::string& scene, const std::string& file, const std::string& where) {
-  if (scene.empty()) throw std::runtime_error(where + ": no scene (give a scene column or --scene)");
+std::string resolve_scene(const std::string& scene, const std::string& file,
+                          const std::string& where) {
+  if (scene.empty())
+    throw std::runtime_error(where + ": no scene (give a scene column or --scene)");
   fs::path p(scene);
   if (p.is_absolute()) {
-    if (!fs::exists(p)) throw std::runtime_error(where + ": scene file \"" + scene + "\" does not exist");
+    if (!fs::exists(p))
+      throw std::runtime_error(where + ": scene file \"" + scene + "\" does not exist");
     return p.lexically_normal().string();
   }
   const fs::path beside = fs::absolute(fs::path(file).parent_path() / p);
   if (fs::exists(beside)) return beside.lexically_normal().string();
   if (fs::exists(p)) return fs::absolute(p).lexically_normal().string();
-  throw std::runtime_error(where + ": scene file \"" + scene + "\" found neither beside the table nor in " +
+  throw std::runtime_error(where + ": scene file \"" + scene +
+                           "\" found neither beside the table nor in " +
                            fs::current_path().string());
 }
 
@@ -107,7 +114,8 @@ SweepRow make_row(const std::vector<std::pair<std::string, std::string>>& cells,
     }
   }
   if (!valid_name(row.name))
-    throw std::runtime_error(where + ": name \"" + row.name + "\": use letters, digits, '-', '_' and '.' only");
+    throw std::runtime_error(where + ": name \"" + row.name +
+                             "\": use letters, digits, '-', '_' and '.' only");
   row.scene = resolve_scene(scene, t.file, where);
   return row;
 }
@@ -134,15 +142,19 @@ std::string node_to_text(const toml::node& n, const std::string& where) {
     for (size_t k = 0; k < a->size(); ++k) out += (k ? ", " : "") + node_to_text(*a->get(k), where);
     return out + "]";
   }
-  throw std::runtime_error(where + ": unsupported value type (use numbers, strings, booleans or arrays)");
+  throw std::runtime_error(where +
+                           ": unsupported value type (use numbers, strings, booleans or arrays)");
 }
 
 void flatten_toml(const toml::table& t, const std::string& prefix,
                   std::vector<std::pair<std::string, std::string>>& out, const std::string& where) {
   for (auto&& [k, v] : t) {
-    const std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
-    if (const toml::table* sub = v.as_table()) flatten_toml(*sub, key, out, where);
-    else out.emplace_back(key, node_to_text(v, where + " key " + key));
+    const std::string key =
+        prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+    if (const toml::table* sub = v.as_table())
+      flatten_toml(*sub, key, out, where);
+    else
+      out.emplace_back(key, node_to_text(v, where + " key " + key));
   }
 }
 
@@ -177,8 +189,8 @@ SweepTable parse_sweep_csv(const std::string& text, const std::string& file,
       continue;
     }
     if (cells.size() != header.size())
-      throw std::runtime_error(where + ": " + std::to_string(cells.size()) + " cells, the header has " +
-                               std::to_string(header.size()));
+      throw std::runtime_error(where + ": " + std::to_string(cells.size()) +
+                               " cells, the header has " + std::to_string(header.size()));
     std::vector<std::pair<std::string, std::string>> row;
     for (size_t c = 0; c < cells.size(); ++c) row.emplace_back(header[c], cells[c]);
     t.rows.push_back(make_row(row, t.rows.size(), t, default_scene, where));
@@ -232,11 +244,16 @@ SweepTable read_sweep_table(const std::string& path, const std::string& default_
 
 const char* row_status_name(RowStatus s) {
   switch (s) {
-    case RowStatus::kDone: return "done";
-    case RowStatus::kSkipped: return "skipped";
-    case RowStatus::kFailed: return "failed";
-    case RowStatus::kInterrupted: return "interrupted";
-    case RowStatus::kNotRun: return "not_run";
+    case RowStatus::kDone:
+      return "done";
+    case RowStatus::kSkipped:
+      return "skipped";
+    case RowStatus::kFailed:
+      return "failed";
+    case RowStatus::kInterrupted:
+      return "interrupted";
+    case RowStatus::kNotRun:
+      return "not_run";
   }
   return "?";
 }
@@ -249,11 +266,13 @@ std::string sweep_binary(const SweepOptions& o) {
   if (!o.binary.empty()) return o.binary;
   std::error_code ec;
   const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-  if (ec) throw std::runtime_error("cannot find the rockcut binary (/proc/self/exe): " + ec.message());
+  if (ec)
+    throw std::runtime_error("cannot find the rockcut binary (/proc/self/exe): " + ec.message());
   return self.string();
 }
 
-std::vector<std::string> sweep_row_command(const SweepRow& row, const SweepOptions& o, bool resume) {
+std::vector<std::string> sweep_row_command(const SweepRow& row, const SweepOptions& o,
+                                           bool resume) {
   std::vector<std::string> a = {sweep_binary(o), "run", row.scene, "--out", sweep_row_dir(o, row)};
   for (const auto& [k, v] : row.sets) a.insert(a.end(), {"--set", k + "=" + v});
   for (const std::string& s : o.extra_sets) a.insert(a.end(), {"--set", s});
@@ -293,7 +312,8 @@ bool sweep_row_finished(const SweepRow& row, const SweepOptions& o, bool* resuma
   }
   if (s["scene"] != now) return false;
   if (s.value("interrupted", false)) {
-    if (resumable) *resumable = fs::exists(dir + "/checkpoint.bin") || fs::exists(dir + "/checkpoint.prev.bin");
+    if (resumable)
+      *resumable = fs::exists(dir + "/checkpoint.bin") || fs::exists(dir + "/checkpoint.prev.bin");
     return false;
   }
   return true;
@@ -303,7 +323,8 @@ RowStatus sweep_row_status_on_disk(const SweepRow& row, const SweepOptions& o) {
   const std::string dir = sweep_row_dir(o, row);
   if (sweep_row_finished(row, o)) return RowStatus::kDone;
   nlohmann::json s;
-  if (read_json_file(dir + "/summary.json", s) && s.value("interrupted", false)) return RowStatus::kInterrupted;
+  if (read_json_file(dir + "/summary.json", s) && s.value("interrupted", false))
+    return RowStatus::kInterrupted;
   if (fs::exists(dir + "/error.log")) return RowStatus::kFailed;
   return RowStatus::kNotRun;
 }
@@ -360,7 +381,8 @@ std::string write_sweep_csv(const SweepTable& t, const SweepOptions& o) {
   for (const std::string& k : keys) out << "," << csv_cell(k);
   out << "\n";
   for (size_t r = 0; r < t.rows.size(); ++r) {
-    out << csv_cell(t.rows[r].name) << "," << row_status_name(sweep_row_status_on_disk(t.rows[r], o));
+    out << csv_cell(t.rows[r].name) << ","
+        << row_status_name(sweep_row_status_on_disk(t.rows[r], o));
     for (const std::string& c : t.rows[r].cells) out << "," << csv_cell(c);
     for (const std::string& k : keys) {
       out << ",";
@@ -404,8 +426,9 @@ std::vector<std::string> emit_sweep_scripts(const SweepTable& t, const SweepOpti
   }
   std::vector<std::string> files = {out + "/jobs.txt", out + "/combine.sh"};
   write_file_atomic(files[0], jobs.str());
-  write_file_atomic(files[1], "#!/bin/sh\n# Rebuilds sweep.csv from the row folders.\nexec " + bin_ref +
-                                  " sweep " + shell_quote(fs::absolute(table_path).string()) + " --out " +
+  write_file_atomic(files[1], "#!/bin/sh\n# Rebuilds sweep.csv from the row folders.\nexec " +
+                                  bin_ref + " sweep " +
+                                  shell_quote(fs::absolute(table_path).string()) + " --out " +
                                   shell_quote(out) + " --combine-only\n");
   fs::permissions(files[1], fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec,
                   fs::perm_options::add);
@@ -417,7 +440,8 @@ std::vector<std::string> emit_sweep_scripts(const SweepTable& t, const SweepOpti
       << "#SBATCH --cpus-per-task=" << o.threads_per_job << "\n#SBATCH --ntasks=1\n"
       << "#SBATCH --output=" << out << "/slurm-%A_%a.out\n# Add your site's #SBATCH --time, "
       << "--partition and --account here.\nset -euo pipefail\n"
-      << "line=$(sed -n \"$((SLURM_ARRAY_TASK_ID + 1))p\" " << shell_quote(out + "/jobs.txt") << ")\n"
+      << "line=$(sed -n \"$((SLURM_ARRAY_TASK_ID + 1))p\" " << shell_quote(out + "/jobs.txt")
+      << ")\n"
       << "eval \"$line\"\n";
     files.push_back(out + "/sweep.slurm");
     write_file_atomic(files.back(), s.str());

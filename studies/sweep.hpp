@@ -5,11 +5,10 @@
 // commands elsewhere. docs/sweeps.md describes the formats.
 #pragma once
 #include <cstdio>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace rockcut {
 
@@ -44,7 +43,7 @@ struct SweepOptions {
   int threads_per_job = 1;  // --threads of each child
   std::string binary;       // the rockcut executable; "" = this process (/proc/self/exe)
   std::vector<std::string> extra_sets;  // key=value given to every row, after its own
-  bool progress = true;     // progress line on `log`
+  bool progress = true;                 // progress line on `log`
   std::FILE* log = stderr;
   int error_tail_lines = 20;  // stderr lines kept in error.log
 };
@@ -54,14 +53,14 @@ const char* row_status_name(RowStatus s);
 
 struct RowOutcome {
   RowStatus status = RowStatus::kNotRun;
-  int exit_code = 0;      // the child's exit status; 128 + signal if it was killed
-  double seconds = 0;     // wall time of the child
+  int exit_code = 0;   // the child's exit status; 128 + signal if it was killed
+  double seconds = 0;  // wall time of the child
 };
 
 struct SweepResult {
   std::vector<RowOutcome> rows;  // one per table row
   int done = 0, skipped = 0, failed = 0, interrupted = 0;
-  bool stopped = false;          // SIGINT/SIGTERM arrived; remaining rows not started
+  bool stopped = false;  // SIGINT/SIGTERM arrived; remaining rows not started
   double seconds = 0;
 };
 

@@ -72,7 +72,8 @@ std::vector<std::string> last_lines(const std::string& path, int n) {
   return {keep.begin(), keep.end()};
 }
 
-void write_error_log(const std::string& dir, const std::vector<std::string>& argv, int code, int tail) {
+void write_error_log(const std::string& dir, const std::vector<std::string>& argv, int code,
+                     int tail) {
   std::string s = "command:";
   for (const std::string& a : argv) s += " " + shell_quote(a);
   s += "\nexit code: " + std::to_string(code);
@@ -194,8 +195,8 @@ class SweepRunner {
     run_seconds_ += out.seconds;
     ++runs_timed_;
     if (o_.log)
-      std::fprintf(o_.log, "%ssweep: row %s failed (exit code %d); see %s/error.log\n", tty_ ? "\r\33[K" : "",
-                   t_.rows[c.row].name.c_str(), code, dir.c_str());
+      std::fprintf(o_.log, "%ssweep: row %s failed (exit code %d); see %s/error.log\n",
+                   tty_ ? "\r\33[K" : "", t_.rows[c.row].name.c_str(), code, dir.c_str());
   }
 
   std::string line() const {
@@ -207,11 +208,12 @@ class SweepRunner {
       eta = format_duration(left / std::max(1, o_.jobs));
     }
     char buf[256];
-    std::snprintf(buf, sizeof buf,
-                  "sweep: %zu/%zu finished (%d run, %d skipped), %d failed, %zu running, %zu queued; "
-                  "%s elapsed, ETA %s",
-                  finished, total_, res_.done, res_.skipped, res_.failed, running_.size(),
-                  queue_.size(), format_duration(el).c_str(), eta.c_str());
+    std::snprintf(
+        buf, sizeof buf,
+        "sweep: %zu/%zu finished (%d run, %d skipped), %d failed, %zu running, %zu queued; "
+        "%s elapsed, ETA %s",
+        finished, total_, res_.done, res_.skipped, res_.failed, running_.size(), queue_.size(),
+        format_duration(el).c_str(), eta.c_str());
     return buf;
   }
 
@@ -239,7 +241,8 @@ SweepResult run_sweep(const SweepTable& t, const SweepOptions& o, const std::vec
   std::vector<size_t> order;
   if (only) {
     for (size_t r : *only)
-      if (r >= t.rows.size()) throw std::runtime_error(t.file + ": row index " + std::to_string(r) + " out of range");
+      if (r >= t.rows.size())
+        throw std::runtime_error(t.file + ": row index " + std::to_string(r) + " out of range");
     order = *only;
   } else {
     for (size_t r = 0; r < t.rows.size(); ++r) order.push_back(r);

@@ -13,8 +13,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <functional>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -44,15 +44,15 @@ struct AccArgs {
 struct Case {
   std::string group, knob;
   double value = 0;
-  std::string scene;               // "collision" (in-process), "ucs" or "cut"
-  std::vector<std::string> sets;   // scene overrides
+  std::string scene;              // "collision" (in-process), "ucs" or "cut"
+  std::vector<std::string> sets;  // scene overrides
   bool reference = false;
 };
 
 struct Result {
   Case c;
-  double wall_s = 0;    // the scene loop (summary.json wall_time_s), or the in-process run
-  double process_s = 0; // the whole child process: specimen generation and output included
+  double wall_s = 0;     // the scene loop (summary.json wall_time_s), or the in-process run
+  double process_s = 0;  // the whole child process: specimen generation and output included
   std::map<std::string, double> q;    // measured quantities
   std::map<std::string, double> err;  // relative error against the reference
   std::string failure;
@@ -93,11 +93,13 @@ Result run_collision(const Case& c, double safety) {
     const double t_prev = m.time;
     e.step();
     const double now = overlap();
-    if (t_in < 0 && prev <= 0 && now > 0) t_in = t_prev + (m.time - t_prev) * (-prev) / (now - prev);
+    if (t_in < 0 && prev <= 0 && now > 0)
+      t_in = t_prev + (m.time - t_prev) * (-prev) / (now - prev);
     if (t_in >= 0 && prev > 0 && now <= 0) t_out = t_prev + (m.time - t_prev) * prev / (prev - now);
     prev = now;
   }
-  r.wall_s = r.process_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.wall_s = r.process_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (t_out < 0) {
     r.failure = "discs did not separate";
     return r;
@@ -109,8 +111,10 @@ Result run_collision(const Case& c, double safety) {
 }
 
 // Runs `exe run scene --out dir --set ... --quiet --threads 1` and waits for it.
-int run_child(const std::string& scene, const std::string& dir, const std::vector<std::string>& sets) {
-  std::vector<std::string> args = {"/proc/self/exe", "run", scene, "--out", dir, "--quiet", "--threads", "1"};
+int run_child(const std::string& scene, const std::string& dir,
+              const std::vector<std::string>& sets) {
+  std::vector<std::string> args = {"/proc/self/exe", "run",       scene, "--out", dir,
+                                   "--quiet",        "--threads", "1"};
   for (const auto& s : sets) {
     args.push_back("--set");
     args.push_back(s);
@@ -123,7 +127,8 @@ int run_child(const std::string& scene, const std::string& dir, const std::vecto
   if (pid < 0) throw std::runtime_error("accuracy: fork failed");
   if (pid == 0) {
     const std::string log = dir + "/child.log";
-    if (!std::freopen(log.c_str(), "w", stdout) || !std::freopen(log.c_str(), "a", stderr)) _exit(126);
+    if (!std::freopen(log.c_str(), "w", stdout) || !std::freopen(log.c_str(), "a", stderr))
+      _exit(126);
     execv("/proc/self/exe", argv.data());
     _exit(127);
   }
@@ -145,7 +150,8 @@ Result run_scene_case(const Case& c, const AccArgs& a, const std::string& dir) {
   const std::string scene = a.scenes + "/" + c.scene + ".toml";
   const auto t0 = std::chrono::steady_clock::now();
   const int rc = run_child(scene, dir, c.sets);
-  r.wall_s = r.process_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.wall_s = r.process_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (rc != 0) {
     r.failure = "exit " + std::to_string(rc) + " (see " + dir + "/child.log)";
     return r;
@@ -155,7 +161,8 @@ Result run_scene_case(const Case& c, const AccArgs& a, const std::string& dir) {
   if (!f) throw std::runtime_error("accuracy: cannot read " + file);
   const nlohmann::json j = nlohmann::json::parse(f);
   // The scene's own time, without process start and output writing, when it has one.
-  if (j.contains("wall_time_s") && j["wall_time_s"].is_number()) r.wall_s = j["wall_time_s"].get<double>();
+  if (j.contains("wall_time_s") && j["wall_time_s"].is_number())
+    r.wall_s = j["wall_time_s"].get<double>();
   if (c.scene == "ucs") {
     r.q["ucs_MPa"] = json_num(j, "ucs_MPa", file);
     r.q["E_GPa"] = json_num(j, "E_GPa", file);
@@ -192,14 +199,18 @@ void add_group(std::vector<Case>& cs, const std::string& group, const std::strin
 std::vector<Case> make_cases(const AccArgs& a) {
   std::vector<Case> cs;
   const bool q = a.quick;
-  const auto list = [q](std::vector<double> full, std::vector<double> quick) { return q ? quick : full; };
+  const auto list = [q](std::vector<double> full, std::vector<double> quick) {
+    return q ? quick : full;
+  };
   add_group(cs, "collision dt", "sim.dt_safety", "collision", {0.1, 0.2, 0.4, 0.8}, {},
             [](double) { return std::vector<std::string>{}; });
   std::vector<std::string> ucs = {"material=" + a.material};
   // The material's calibration specimen (25 x 50 mm for rock5), not the scene's 50 x 100 mm
   // (4x the discs, 2x the steps); a smaller one in --quick.
-  if (q) ucs.insert(ucs.end(), {"specimen.width_mm=12", "specimen.height_mm=24"});
-  else ucs.insert(ucs.end(), {"specimen.width_mm=25", "specimen.height_mm=50"});
+  if (q)
+    ucs.insert(ucs.end(), {"specimen.width_mm=12", "specimen.height_mm=24"});
+  else
+    ucs.insert(ucs.end(), {"specimen.width_mm=25", "specimen.height_mm=50"});
   auto ucs_cached = ucs;
   ucs_cached.push_back("specimen.file=" + a.out + "/ucs_specimen.txt");
   add_group(cs, "ucs platen speed", "lab.platen_speed_m_s", "ucs",
@@ -208,26 +219,31 @@ std::vector<Case> make_cases(const AccArgs& a) {
   // Disc size: the material's 0.4-0.6 mm radii scaled, micro parameters unchanged.
   const auto radii = [](const std::string& pre) {
     return [pre](double f) {
-      return std::vector<std::string>{set(pre + ".rmin_mm", 0.4 * f), set(pre + ".rmax_mm", 0.6 * f)};
+      return std::vector<std::string>{set(pre + ".rmin_mm", 0.4 * f),
+                                      set(pre + ".rmax_mm", 0.6 * f)};
     };
   };
-  add_group(cs, "ucs disc size", "radius scale", "ucs", list({0.6, 0.75, 1.0, 1.33}, {0.75, 1.0}), ucs,
-            radii("specimen"));
+  add_group(cs, "ucs disc size", "radius scale", "ucs", list({0.6, 0.75, 1.0, 1.33}, {0.75, 1.0}),
+            ucs, radii("specimen"));
   // Cut: a 60 x 35 mm block, h = 15 mm, 2 mm penetration, seed 1: scenes/cut.toml as it
   // was when docs/accuracy.md was measured (its block and seed have since moved); a
   // 20 x 10 mm block, h = 4 mm, 0.75 mm in --quick.
   std::vector<std::string> cut = {"material=" + a.material, "seed=1", "output.movie_every_mm=0",
                                   "output.maps_at_mm=[]"};
-  if (q) cut.insert(cut.end(), {"block.width_mm=20", "block.height_mm=10", "pick.cut_depth_mm=4", "cut.stop_penetration_mm=0.75"});
-  else cut.insert(cut.end(), {"block.width_mm=60", "block.height_mm=35"});
+  if (q)
+    cut.insert(cut.end(), {"block.width_mm=20", "block.height_mm=10", "pick.cut_depth_mm=4",
+                           "cut.stop_penetration_mm=0.75"});
+  else
+    cut.insert(cut.end(), {"block.width_mm=60", "block.height_mm=35"});
   auto cut_cached = cut;
   cut_cached.push_back("block.specimen_file=" + a.out + "/cut_specimen.txt");
-  add_group(cs, "cut pick speed", "pick.speed_m_s", "cut", list({0.1, 0.25, 0.5, 1.0, 2.0}, {0.25, 0.5, 1.0}),
-            cut_cached, [](double v) { return std::vector<std::string>{set("pick.speed_m_s", v)}; });
+  add_group(cs, "cut pick speed", "pick.speed_m_s", "cut",
+            list({0.1, 0.25, 0.5, 1.0, 2.0}, {0.25, 0.5, 1.0}), cut_cached,
+            [](double v) { return std::vector<std::string>{set("pick.speed_m_s", v)}; });
   // dt 0.79 against 0.8: a change with no systematic effect, so its error is the
   // run-to-run (chaotic) noise floor of the cut's quantities.
-  add_group(cs, "cut dt", "sim.dt_safety", "cut", list({0.2, 0.4, 0.79, 0.8}, {0.4, 0.79, 0.8}), cut_cached,
-            [](double v) { return std::vector<std::string>{set("sim.dt_safety", v)}; });
+  add_group(cs, "cut dt", "sim.dt_safety", "cut", list({0.2, 0.4, 0.79, 0.8}, {0.4, 0.79, 0.8}),
+            cut_cached, [](double v) { return std::vector<std::string>{set("sim.dt_safety", v)}; });
   if (!q)
     add_group(cs, "cut disc size", "radius scale", "cut", {0.75, 1.0, 1.33}, cut, radii("block"));
   return cs;
@@ -254,13 +270,14 @@ void write_csv(const std::vector<Result>& rs, const std::string& path) {
   f << "group,knob,value,reference,wall_s,process_s,quantity,measured,rel_error,failure\n";
   for (const Result& r : rs) {
     if (!r.failure.empty()) {
-      f << r.c.group << "," << r.c.knob << "," << r.c.value << "," << r.c.reference << "," << r.wall_s
-        << "," << r.process_s << ",,,," << r.failure << "\n";
+      f << r.c.group << "," << r.c.knob << "," << r.c.value << "," << r.c.reference << ","
+        << r.wall_s << "," << r.process_s << ",,,," << r.failure << "\n";
       continue;
     }
     for (const auto& [k, v] : r.q)
-      f << r.c.group << "," << r.c.knob << "," << r.c.value << "," << r.c.reference << "," << r.wall_s
-        << "," << r.process_s << "," << k << "," << v << "," << (r.err.count(k) ? fmt(r.err.at(k), 6) : "") << ",\n";
+      f << r.c.group << "," << r.c.knob << "," << r.c.value << "," << r.c.reference << ","
+        << r.wall_s << "," << r.process_s << "," << k << "," << v << ","
+        << (r.err.count(k) ? fmt(r.err.at(k), 6) : "") << ",\n";
   }
   if (!f) throw std::runtime_error("accuracy: cannot write " + path);
 }
@@ -271,13 +288,16 @@ void write_md(const std::vector<Result>& rs, const std::string& path, bool quick
     << "Relative error of each quantity against the reference run of its group (marked *: the\n"
     << "slowest/finest), or against the analytical contact time for the collision. Wall time of\n"
     << "the scene's own loop (one thread).\n\n"
-    << "| group | knob | value | loop s | process s | quantities (measured / rel. error) |\n|---|---|---|---|---|---|\n";
+    << "| group | knob | value | loop s | process s | quantities (measured / rel. error) "
+       "|\n|---|---|---|---|---|---|\n";
   for (const Result& r : rs) {
-    f << "| " << r.c.group << " | " << r.c.knob << " | " << fmt(r.c.value) << (r.c.reference ? " *" : "")
-      << " | " << fmt(r.wall_s, 3) << " | " << fmt(r.process_s, 3) << " | ";
+    f << "| " << r.c.group << " | " << r.c.knob << " | " << fmt(r.c.value)
+      << (r.c.reference ? " *" : "") << " | " << fmt(r.wall_s, 3) << " | " << fmt(r.process_s, 3)
+      << " | ";
     if (!r.failure.empty()) f << "failed: " << r.failure;
     for (const auto& [k, v] : r.q)
-      f << k << " " << fmt(v) << (r.err.count(k) ? " (" + fmt(100 * r.err.at(k), 3) + "%)" : "") << "; ";
+      f << k << " " << fmt(v) << (r.err.count(k) ? " (" + fmt(100 * r.err.at(k), 3) + "%)" : "")
+        << "; ";
     f << "|\n";
   }
   if (!f) throw std::runtime_error("accuracy: cannot write " + path);
@@ -331,8 +351,9 @@ int run_accuracy(const AccArgs& a) {
     const std::string dir = a.out + "/case" + std::to_string(rs.size());
     rs.push_back(c.scene == "collision" ? run_collision(c, c.value) : run_scene_case(c, a, dir));
     const Result& r = rs.back();
-    std::printf("%-17s %-22s %-8s loop %8.2f s  process %8.2f s %s\n", c.group.c_str(), c.knob.c_str(),
-                fmt(c.value).c_str(), r.wall_s, r.process_s, r.failure.empty() ? "" : ("failed: " + r.failure).c_str());
+    std::printf("%-17s %-22s %-8s loop %8.2f s  process %8.2f s %s\n", c.group.c_str(),
+                c.knob.c_str(), fmt(c.value).c_str(), r.wall_s, r.process_s,
+                r.failure.empty() ? "" : ("failed: " + r.failure).c_str());
     std::fflush(stdout);
   }
   compute_errors(rs);

@@ -39,7 +39,8 @@ int calibrate_cmd(CalArgs a) {
     if (a.name.empty()) a.name = "rock" + std::to_string(k);
   } else {
     if (a.ucs <= 0 || a.tensile <= 0 || a.E <= 0 || a.nu < 0 || a.nu >= 0.5)
-      throw ConfigError("calibrate: give --rock rockN or all of --ucs-MPa, --tensile-MPa, --E-GPa, --poisson");
+      throw ConfigError(
+          "calibrate: give --rock rockN or all of --ucs-MPa, --tensile-MPa, --E-GPa, --poisson");
     t = {a.ucs * 1e6, a.tensile * 1e6, a.E * 1e9, a.nu};
     if (a.name.empty()) a.name = "custom";
   }
@@ -54,18 +55,20 @@ int calibrate_cmd(CalArgs a) {
   if (a.rmin_mm > 0) opt.ucs_spec.rmin = opt.brazilian_spec.rmin = a.rmin_mm * 1e-3;
   if (a.rmax_mm > 0) opt.ucs_spec.rmax = opt.brazilian_spec.rmax = a.rmax_mm * 1e-3;
   if (opt.ucs_spec.rmin > opt.ucs_spec.rmax)
-    throw ConfigError("calibrate: --rmin-mm " + std::to_string(a.rmin_mm) + " is larger than the largest radius");
+    throw ConfigError("calibrate: --rmin-mm " + std::to_string(a.rmin_mm) +
+                      " is larger than the largest radius");
   if (a.threads > 0) opt.threads = a.threads;
   const CalibrationResult r = calibrate(t, opt);
   std::filesystem::create_directories(a.out_dir);
   const CalibrationRecord rec = calibration_record(r, t, opt);
   save_material(a.out_dir + "/" + a.name + ".toml", r.material, r.spec, &rec);
   write_calibration_report(r, t, opt, a.out_dir + "/" + a.name + "-calibration.md");
-  std::printf("calibrate %s: UCS %.1f MPa (target %.1f), tensile %.2f (%.2f), E %.1f GPa (%.1f), "
-              "nu %.3f (%.3f); %d lab runs, %.0f s; %s\n",
-              a.name.c_str(), r.ucs.mean * 1e-6, t.ucs * 1e-6, r.tensile.mean * 1e-6, t.tensile * 1e-6,
-              r.E.mean * 1e-9, t.E * 1e-9, r.nu.mean, t.nu, r.lab_runs, r.seconds,
-              r.met ? "all targets met" : "NOT all targets met (see the report)");
+  std::printf(
+      "calibrate %s: UCS %.1f MPa (target %.1f), tensile %.2f (%.2f), E %.1f GPa (%.1f), "
+      "nu %.3f (%.3f); %d lab runs, %.0f s; %s\n",
+      a.name.c_str(), r.ucs.mean * 1e-6, t.ucs * 1e-6, r.tensile.mean * 1e-6, t.tensile * 1e-6,
+      r.E.mean * 1e-9, t.E * 1e-9, r.nu.mean, t.nu, r.lab_runs, r.seconds,
+      r.met ? "all targets met" : "NOT all targets met (see the report)");
   return 0;
 }
 
@@ -82,7 +85,8 @@ const RegisterCommand reg("calibrate", [](CLI::App& app) -> std::function<int()>
   app.add_option("--seeds", a->seeds, "verification seeds")->delimiter(',');
   app.add_option("--friction", a->friction, "particle friction coefficient (default 0.5, Table 1)")
       ->check(CLI::Range(0.0, 10.0));
-  app.add_option("--ts-tn-max", a->ratio_max, "upper bound on the bond shear/normal strength ratio (default 4)")
+  app.add_option("--ts-tn-max", a->ratio_max,
+                 "upper bound on the bond shear/normal strength ratio (default 4)")
       ->check(CLI::Range(0.5, 100.0));
   app.add_option("--bond", a->bond, "bond model: contact (default) or parallel")
       ->check(CLI::IsMember({"contact", "parallel"}));

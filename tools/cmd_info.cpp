@@ -92,7 +92,8 @@ std::string describe_folder(const std::string& dir) {
     const fs::path p = fs::path(dir) / name;
     if (!fs::exists(p)) continue;
     try {
-      o << (std::string(name) == "results.h5" ? describe(p.string()) : describe_checkpoint(p.string()));
+      o << (std::string(name) == "results.h5" ? describe(p.string())
+                                              : describe_checkpoint(p.string()));
     } catch (const std::exception& e) {
       o << p.string() << ": DAMAGED: " << e.what() << "\n";
     }

@@ -1,7 +1,7 @@
 // rockcut render RESULTS.h5 (--frame K | --penetration MM | --last) --out PNG [options]:
 // re-draws a saved frame with other colours, window or size, without re-running.
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -47,7 +47,8 @@ FramePick choose_frame(const ResultsReader& r, const RenderArgs& a) {
   const auto names = r.history_names();
   auto has = [&](const char* n) { return std::find(names.begin(), names.end(), n) != names.end(); };
   std::vector<double> t, pen;
-  if (has("time_s") && has("penetration_mm")) t = r.history("time_s"), pen = r.history("penetration_mm");
+  if (has("time_s") && has("penetration_mm"))
+    t = r.history("time_s"), pen = r.history("penetration_mm");
   for (double time : r.times()) p.pen_mm.push_back(penetration_at(t, pen, time));
   if (r.frames() == 0) throw std::runtime_error("results file '" + f + "': holds no frames");
   const int chosen = (a.frame >= 0) + a.last + !std::isnan(a.penetration_mm);
@@ -57,7 +58,8 @@ FramePick choose_frame(const ResultsReader& r, const RenderArgs& a) {
   } else if (a.frame >= 0) {
     if (size_t(a.frame) >= r.frames())
       throw std::runtime_error("results file '" + f + "': --frame " + std::to_string(a.frame) +
-                               " requested, the file has frames 0.." + std::to_string(r.frames() - 1));
+                               " requested, the file has frames 0.." +
+                               std::to_string(r.frames() - 1));
     p.k = size_t(a.frame);
   } else {
     if (pen.empty())
@@ -102,7 +104,8 @@ render::FrameData frame_data(const ResultsReader& r, size_t k, const std::string
   const size_t n = fr.x.size();
   std::vector<float> broken(n, 0.f);
   for (size_t q = 0; q < b.size(); ++q)
-    if (!fr.bond_intact[q] && b.i[q] < n && b.j[q] < n) broken[b.i[q]] += 1.f, broken[b.j[q]] += 1.f;
+    if (!fr.bond_intact[q] && b.i[q] < n && b.j[q] < n)
+      broken[b.i[q]] += 1.f, broken[b.j[q]] += 1.f;
   render::FrameData d;
   for (size_t s = 0; s < n; ++s) {
     if (!std::isfinite(fr.x[s]) || !std::isfinite(fr.y[s])) continue;  // removed disc

@@ -13,10 +13,10 @@
 #include <thread>
 
 #include "io/atomic_file.hpp"
-#include "setup/material_io.hpp"
-#include "studies/paper_reference.hpp"
 #include "io/provenance.hpp"
+#include "setup/material_io.hpp"
 #include "studies/named_study.hpp"
+#include "studies/paper_reference.hpp"
 #include "tools/commands.hpp"
 
 namespace rockcut::tools {
@@ -42,7 +42,8 @@ std::string fmt(double v, int prec = 3) {
 }
 
 // Runs one scene as a child; returns its summary (empty on failure).
-nlohmann::json run_child(const std::string& scene, const std::string& out, const std::vector<std::string>& sets) {
+nlohmann::json run_child(const std::string& scene, const std::string& out,
+                         const std::vector<std::string>& sets) {
   std::string cmd = "'" + self_exe() + "' run '" + scene + "' --out '" + out + "' --quiet";
   for (const auto& s : sets) cmd += " --set '" + s + "'";
   if (std::system(cmd.c_str()) != 0) return {};
@@ -52,7 +53,8 @@ nlohmann::json run_child(const std::string& scene, const std::string& out, const
 
 std::string table2_markdown() {
   std::ostringstream o;
-  o << "| rock | UCS target | UCS calibrated | tensile target | tensile calibrated | E target | E calibrated | nu target | nu calibrated |\n"
+  o << "| rock | UCS target | UCS calibrated | tensile target | tensile calibrated | E target | E "
+       "calibrated | nu target | nu calibrated |\n"
        "|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& row : paper::kTable2) {
     CalibrationRecord rec;
@@ -63,9 +65,9 @@ std::string table2_markdown() {
     auto cal = [&](double mean, double spread) {
       return rec.present ? fmt(mean) + " (spread " + fmt(spread, 2) + ")" : std::string("n/a");
     };
-    o << "| " << row.rock << " | " << row.ucs_MPa << " | " << cal(rec.ucs_MPa, rec.ucs_spread_MPa) << " | "
-      << row.tensile_MPa << " | " << cal(rec.tensile_MPa, rec.tensile_spread_MPa) << " | " << row.E_GPa
-      << " | " << cal(rec.E_GPa, rec.E_spread_GPa) << " | " << row.poisson << " | "
+    o << "| " << row.rock << " | " << row.ucs_MPa << " | " << cal(rec.ucs_MPa, rec.ucs_spread_MPa)
+      << " | " << row.tensile_MPa << " | " << cal(rec.tensile_MPa, rec.tensile_spread_MPa) << " | "
+      << row.E_GPa << " | " << cal(rec.E_GPa, rec.E_spread_GPa) << " | " << row.poisson << " | "
       << cal(rec.poisson, rec.poisson_spread) << " |\n";
   }
   o << "\nUCS and tensile strength in MPa, E in GPa; calibrated values are means over the "
@@ -76,27 +78,34 @@ std::string table2_markdown() {
 std::string cut_markdown(const nlohmann::json& s) {
   if (s.empty()) return "The default cut failed; see its folder.\n";
   std::ostringstream o;
-  auto num = [&](const char* k) { return s.contains(k) && s[k].is_number() ? fmt(s[k].get<double>()) : "n/a"; };
+  auto num = [&](const char* k) {
+    return s.contains(k) && s[k].is_number() ? fmt(s[k].get<double>()) : "n/a";
+  };
   o << "| quantity | simulated | paper |\n|---|---|---|\n"
-    << "| tensile / shear microcracks | " << s["cracks"]["tensile"] << " / " << s["cracks"]["shear"] << " | |\n"
+    << "| tensile / shear microcracks | " << s["cracks"]["tensile"] << " / " << s["cracks"]["shear"]
+    << " | |\n"
     << "| main chip length, detached (intact-bond clusters) [mm] | " << num("main_chip_length_mm")
     << " | 33 (simulation), 38 (test) |\n"
     << "| main chip length, outlined by the cracks [mm] | " << num("outlined_chip_length_mm")
     << " | 33 (simulation), 38 (test) |\n"
-    << "| peak cutting force [kN/m] | " << fmt(s.value("peak_cutting_force_N", 0.0) * 1e-3) << " at "
-    << num("peak_penetration_mm") << " mm | rises to a peak, drops when the chip forms |\n"
+    << "| peak cutting force [kN/m] | " << fmt(s.value("peak_cutting_force_N", 0.0) * 1e-3)
+    << " at " << num("peak_penetration_mm")
+    << " mm | rises to a peak, drops when the chip forms |\n"
     << "| crushing zone [mm^2] | " << num("crushing_zone_area_mm2") << " | |\n"
-    << "| radial cracks (chains / branches) | " << num("radial_cracks") << " / " << num("radial_branches")
-    << " | |\n";
+    << "| radial cracks (chains / branches) | " << num("radial_cracks") << " / "
+    << num("radial_branches") << " | |\n";
   const auto& se = s["specific_energy"];
-  o << "\nSpecific energy three ways: crack proxy n/S = " << fmt(se.value("crack_proxy_per_mm2", 0.0))
+  o << "\nSpecific energy three ways: crack proxy n/S = "
+    << fmt(se.value("crack_proxy_per_mm2", 0.0))
     << " per mm^2 (the paper's E/E0), work / volume = " << fmt(se.value("work_MJ_per_m3", 0.0))
-    << " MJ/m^3, mean force / section = " << fmt(se.value("force_over_section_MJ_per_m3", 0.0)) << " MJ/m^3.\n";
+    << " MJ/m^3, mean force / section = " << fmt(se.value("force_over_section_MJ_per_m3", 0.0))
+    << " MJ/m^3.\n";
   const auto& an = s["analytical"];
   if (an.contains("evans_N_per_m"))
-    o << "\nAnalytical estimates per metre (width " << fmt(an["width_assumed_m"].get<double>() * 1e3)
-      << " mm assumed) beside the simulated peak " << fmt(s.value("peak_cutting_force_N", 0.0) * 1e-3)
-      << " kN/m: Evans " << fmt(an["evans_N_per_m"].get<double>() * 1e-3) << ", Goktan "
+    o << "\nAnalytical estimates per metre (width "
+      << fmt(an["width_assumed_m"].get<double>() * 1e3) << " mm assumed) beside the simulated peak "
+      << fmt(s.value("peak_cutting_force_N", 0.0) * 1e-3) << " kN/m: Evans "
+      << fmt(an["evans_N_per_m"].get<double>() * 1e-3) << ", Goktan "
       << fmt(an["goktan_N_per_m"].get<double>() * 1e-3) << ", Nishimatsu "
       << fmt(an["nishimatsu_N_per_m"].get<double>() * 1e-3) << " kN/m.\n";
   return o.str();
@@ -123,7 +132,8 @@ std::string base64_file(const std::string& path) {
 std::string to_html(const std::string& md, const std::string& dir) {
   std::ostringstream o;
   o << "<!doctype html><meta charset=utf-8><title>rockcut reproduction report</title>"
-       "<style>body{font-family:sans-serif;max-width:1100px;margin:auto}table{border-collapse:collapse}"
+       "<style>body{font-family:sans-serif;max-width:1100px;margin:auto}table{border-collapse:"
+       "collapse}"
        "td,th{border:1px solid #aaa;padding:3px 6px}img{max-width:100%}</style>\n";
   std::istringstream in(md);
   std::string line;
@@ -140,7 +150,8 @@ std::string to_html(const std::string& md, const std::string& dir) {
       while (std::getline(cells, c, '|')) o << "<td>" << c << "</td>";
       o << "</tr>\n";
     } else if (line.rfind("![", 0) == 0) {
-      const std::string file = line.substr(line.find('(') + 1, line.rfind(')') - line.find('(') - 1);
+      const std::string file =
+          line.substr(line.find('(') + 1, line.rfind(')') - line.find('(') - 1);
       o << "<p><img src=\"data:image/png;base64," << base64_file(dir + "/" + file) << "\"></p>\n";
     } else if (line.rfind("## ", 0) == 0) {
       o << "<h2>" << line.substr(3) << "</h2>\n";
@@ -156,7 +167,8 @@ std::string to_html(const std::string& md, const std::string& dir) {
 }
 
 std::string image(const std::string& dir, const std::string& rel) {
-  return std::filesystem::exists(dir + "/" + rel) ? "![" + rel + "](" + rel + ")\n\n" : "(" + rel + " not drawn)\n\n";
+  return std::filesystem::exists(dir + "/" + rel) ? "![" + rel + "](" + rel + ")\n\n"
+                                                  : "(" + rel + " not drawn)\n\n";
 }
 
 std::string machine_text() {
@@ -187,43 +199,57 @@ int reproduce(const ReproArgs& a) {
   times.push_back({"UCS test of rock 5", since(t)});
   // Fig. 7 and 9a: the default cut.
   t = std::chrono::steady_clock::now();
-  std::vector<std::string> cut_sets = {"output.maps_at_mm=[0.5, 1.0, 1.5, 2.0]", "output.movie_every_mm=0"};
+  std::vector<std::string> cut_sets = {"output.maps_at_mm=[0.5, 1.0, 1.5, 2.0]",
+                                       "output.movie_every_mm=0"};
   if (a.quick)
-    cut_sets = {"block.width_mm=30", "block.height_mm=16", "pick.cut_depth_mm=6", "cut.stop_penetration_mm=1.5",
-                "output.maps_at_mm=[0.5, 1.0, 1.5]", "output.movie_every_mm=0", "output.image_width_px=800",
+    cut_sets = {"block.width_mm=30",
+                "block.height_mm=16",
+                "pick.cut_depth_mm=6",
+                "cut.stop_penetration_mm=1.5",
+                "output.maps_at_mm=[0.5, 1.0, 1.5]",
+                "output.movie_every_mm=0",
+                "output.image_width_px=800",
                 "output.image_height_px=500"};
   const nlohmann::json cut = run_child(root + "/scenes/cut.toml", a.out + "/cut-rock5", cut_sets);
   times.push_back({"default cut (rock 5, r = 2 mm)", since(t)});
   // Sections 5 and 6.
   SweepOptions so;
-  so.jobs = a.jobs > 0 ? a.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  so.jobs =
+      a.jobs > 0 ? a.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   const int seeds = a.seeds > 0 ? a.seeds : (a.quick ? 1 : 3);
   std::vector<StudyRun> studies;
   for (const char* kind : {"corner-radius", "rock-strength"}) {
     t = std::chrono::steady_clock::now();
-    studies.push_back(run_named_study(kind, a.out + "/" + kind, root + "/scenes/cut.toml", seeds, a.quick, {}, so));
+    studies.push_back(run_named_study(kind, a.out + "/" + kind, root + "/scenes/cut.toml", seeds,
+                                      a.quick, {}, so));
     study_figures(studies.back(), a.out + "/" + kind);
     times.push_back({std::string(kind) + " study (" + std::to_string(seeds) + " seeds)", since(t)});
   }
   std::ostringstream md;
   const nlohmann::json prov = provenance();
   md << "# rockcut: reproduction of the roadheader-pick PFC2D study\n\n"
-     << "Version " << prov["version"].get<std::string>() << ", git " << prov["git_hash"].get<std::string>() << ", "
-     << prov["date_utc"].get<std::string>() << ", " << machine_text() << (a.quick ? ", QUICK mode (small blocks, 1 seed)" : "")
-     << ".\n\n## Table 2: the five rocks, target and calibrated\n\n" << table2_markdown()
-     << "\n## Fig. 4b: stress-strain curve of rock 5\n\n";
+     << "Version " << prov["version"].get<std::string>() << ", git "
+     << prov["git_hash"].get<std::string>() << ", " << prov["date_utc"].get<std::string>() << ", "
+     << machine_text() << (a.quick ? ", QUICK mode (small blocks, 1 seed)" : "")
+     << ".\n\n## Table 2: the five rocks, target and calibrated\n\n"
+     << table2_markdown() << "\n## Fig. 4b: stress-strain curve of rock 5\n\n";
   if (!ucs.empty())
-    md << "UCS " << fmt(ucs.value("ucs_MPa", 0.0)) << " MPa, E " << fmt(ucs.value("E_GPa", 0.0)) << " GPa, nu "
-       << fmt(ucs.value("poisson", 0.0)) << " on this run's specimen (seed 1).\n\n";
+    md << "UCS " << fmt(ucs.value("ucs_MPa", 0.0)) << " MPa, E " << fmt(ucs.value("E_GPa", 0.0))
+       << " GPa, nu " << fmt(ucs.value("poisson", 0.0)) << " on this run's specimen (seed 1).\n\n";
   md << image(a.out, "ucs-rock5/stress_strain.png")
-     << "Fig. 4a (the failed specimen) is not drawn: the lab-test library returns the curve, not the final state.\n\n"
-     << "## Fig. 7: the fragmentation process in rock 5\n\n" << cut_markdown(cut) << "\n";
-  for (const char* p : {"0.50", "1.00", "1.50"}) md << image(a.out, std::string("cut-rock5/crackmap_") + p + "mm.png");
+     << "Fig. 4a (the failed specimen) is not drawn: the lab-test library returns the curve, not "
+        "the final state.\n\n"
+     << "## Fig. 7: the fragmentation process in rock 5\n\n"
+     << cut_markdown(cut) << "\n";
+  for (const char* p : {"0.50", "1.00", "1.50"})
+    md << image(a.out, std::string("cut-rock5/crackmap_") + p + "mm.png");
   md << image(a.out, "cut-rock5/cracks.png") << "## Fig. 9a: cutting force against penetration\n\n"
      << image(a.out, "cut-rock5/force.png");
-  md << "## Fig. 10 and Table 3: corner radius\n\n" << study_markdown(studies[0].stats, studies[0].trends) << "\n"
-     << image(a.out, "corner-radius/fig10_corner_radius.png") << image(a.out, "corner-radius/specific_energy_bars.png")
-     << "## Fig. 11: rock strength\n\n" << study_markdown(studies[1].stats, studies[1].trends) << "\n"
+  md << "## Fig. 10 and Table 3: corner radius\n\n"
+     << study_markdown(studies[0].stats, studies[0].trends) << "\n"
+     << image(a.out, "corner-radius/fig10_corner_radius.png")
+     << image(a.out, "corner-radius/specific_energy_bars.png") << "## Fig. 11: rock strength\n\n"
+     << study_markdown(studies[1].stats, studies[1].trends) << "\n"
      << image(a.out, "rock-strength/fig11_rock_strength.png")
      << "Each of the paper's trends is marked reproduced or not in its study's section above, "
         "with the numbers and the criterion.\n\n";
@@ -234,7 +260,8 @@ int reproduce(const ReproArgs& a) {
   md << "| total | " << fmt(since(t0), 4) << " |\n";
   write_file_atomic(a.out + "/report.md", md.str());
   write_file_atomic(a.out + "/report.html", to_html(md.str(), a.out));
-  std::printf("reproduce: wrote %s/report.md and report.html in %.1f s\n", a.out.c_str(), since(t0));
+  std::printf("reproduce: wrote %s/report.md and report.html in %.1f s\n", a.out.c_str(),
+              since(t0));
   return cut.empty() || ucs.empty() ? 1 : 0;
 }
 
@@ -242,8 +269,10 @@ const RegisterCommand reg("reproduce", [](CLI::App& app) -> std::function<int()>
   auto a = std::make_shared<ReproArgs>();
   app.description("run the paper's study and write DIR/report.md and DIR/report.html");
   app.add_option("--out", a->out, "output folder")->required();
-  app.add_flag("--quick", a->quick, "small blocks, one seed, short cuts (a smoke run in under 2 minutes)");
-  app.add_option("--seeds", a->seeds, "seeds per study case (default 3; 1 with --quick)")->check(CLI::Range(0, 100));
+  app.add_flag("--quick", a->quick,
+               "small blocks, one seed, short cuts (a smoke run in under 2 minutes)");
+  app.add_option("--seeds", a->seeds, "seeds per study case (default 3; 1 with --quick)")
+      ->check(CLI::Range(0, 100));
   app.add_option("--jobs,-j", a->jobs, "runs at once (default: cores)")->check(CLI::Range(0, 4096));
   return [a] { return reproduce(*a); };
 });

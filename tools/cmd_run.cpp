@@ -1,8 +1,8 @@
 // rockcut run SCENE --out DIR [--set key=value]... [--threads N] [--quiet] [--resume]
 #include <memory>
 
-#include "io/config.hpp"
 #include "drivers/scene.hpp"
+#include "io/config.hpp"
 #include "tools/commands.hpp"
 #ifdef ROCKCUT_HAVE_RENDER
 #include "render/scene_sink.hpp"
@@ -46,7 +46,8 @@ const RegisterCommand reg("run", [](CLI::App& app) -> std::function<int()> {
   app.add_option("scene", a->scene, "scene file (TOML)")->required();
   app.add_option("--out", a->opt.out_dir, "output folder")->required();
   app.add_option("--set", a->sets, "override a scene key: key=value (repeatable)");
-  app.add_option("--threads", a->opt.threads, "OpenMP threads (default: all)")->check(CLI::Range(0, 1024));
+  app.add_option("--threads", a->opt.threads, "OpenMP threads (default: all)")
+      ->check(CLI::Range(0, 1024));
   app.add_flag("--quiet", a->opt.quiet, "no progress output");
   app.add_flag("--resume", a->opt.resume, "continue from the output folder's last checkpoint");
   return [a] { return run(*a); };

@@ -1,10 +1,11 @@
-// rockcut study corner-radius|rock-strength --out DIR [--seeds N] [--jobs J] [--quick] [--set k=v]...
+// rockcut study corner-radius|rock-strength --out DIR [--seeds N] [--jobs J] [--quick] [--set
+// k=v]...
 #include <filesystem>
 #include <memory>
 #include <thread>
 
-#include "studies/named_study.hpp"
 #include "io/signals.hpp"
+#include "studies/named_study.hpp"
 #include "tools/commands.hpp"
 #ifdef ROCKCUT_HAVE_RENDER
 #include "render/report_figures.hpp"
@@ -17,7 +18,8 @@ std::vector<std::string> study_figures(const StudyRun& run, const std::string& o
   std::vector<std::string> files;
 #ifdef ROCKCUT_HAVE_RENDER
   const bool radius = run.stats.spec.kind == "corner-radius";
-  const std::string panel = out_dir + (radius ? "/fig10_corner_radius.png" : "/fig11_rock_strength.png");
+  const std::string panel =
+      out_dir + (radius ? "/fig10_corner_radius.png" : "/fig11_rock_strength.png");
   try {
     if (render::draw_study_panel(run.stats, panel, radius ? 2 : 3)) files.push_back(panel);
     if (radius) {
@@ -47,12 +49,16 @@ int study(const StudyArgs& a) {
   SweepOptions o;
   o.jobs = a.jobs > 0 ? a.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   o.threads_per_job = 1;
-  const StudyRun run = run_named_study(a.kind, a.out, a.scene.empty() ? default_cut_scene() : a.scene,
-                                       a.seeds, a.quick, a.sets, o, a.suffix);
+  const StudyRun run =
+      run_named_study(a.kind, a.out, a.scene.empty() ? default_cut_scene() : a.scene, a.seeds,
+                      a.quick, a.sets, o, a.suffix);
   if (!run.note.empty()) std::printf("note: %s\n", run.note.c_str());
   for (const std::string& f : study_figures(run, a.out)) std::printf("wrote %s\n", f.c_str());
-  std::printf("%s study: %d runs, %d skipped, %d failed in %.1f s; wrote %s/table.csv, table.json, table.md\n",
-              a.kind.c_str(), run.sweep.done, run.sweep.skipped, run.sweep.failed, run.seconds, a.out.c_str());
+  std::printf(
+      "%s study: %d runs, %d skipped, %d failed in %.1f s; wrote %s/table.csv, table.json, "
+      "table.md\n",
+      a.kind.c_str(), run.sweep.done, run.sweep.skipped, run.sweep.failed, run.seconds,
+      a.out.c_str());
   std::printf("%s", trends_markdown(run.trends).c_str());
   if (run.sweep.stopped) return 128 + (stop_signal() ? stop_signal() : 2);
   return run.sweep.failed > 0 ? 1 : 0;
@@ -60,14 +66,17 @@ int study(const StudyArgs& a) {
 
 const RegisterCommand reg("study", [](CLI::App& app) -> std::function<int()> {
   auto a = std::make_shared<StudyArgs>();
-  app.description("the paper's corner-radius (Sec. 5) or rock-strength (Sec. 6) study over seeds (docs/studies.md)");
+  app.description(
+      "the paper's corner-radius (Sec. 5) or rock-strength (Sec. 6) study over seeds "
+      "(docs/studies.md)");
   app.add_option("kind", a->kind, "corner-radius or rock-strength")
       ->required()
       ->check(CLI::IsMember({"corner-radius", "rock-strength"}));
   app.add_option("--out", a->out, "output folder")->required();
   app.add_option("--seeds", a->seeds, "seeds per case (default 5)")->check(CLI::Range(1, 1000));
   app.add_option("--jobs,-j", a->jobs, "runs at once (default: cores)")->check(CLI::Range(0, 4096));
-  app.add_flag("--quick", a->quick, "small block, 6 mm cut depth, 1 mm penetration (tests, previews)");
+  app.add_flag("--quick", a->quick,
+               "small block, 6 mm cut depth, 1 mm penetration (tests, previews)");
   app.add_option("--material-suffix", a->suffix,
                  "use rock1SUFFIX ... rock5SUFFIX, e.g. -fine for the half-size-disc rocks");
   app.add_option("--scene", a->scene, "cut scene file (default scenes/cut.toml)");

@@ -8,10 +8,10 @@
 #include <map>
 #include <string>
 
-#include "io/config.hpp"
-#include "engine/engine.hpp"
-#include "io/provenance.hpp"
 #include "drivers/scene.hpp"
+#include "engine/engine.hpp"
+#include "io/config.hpp"
+#include "io/provenance.hpp"
 #include "tools/commands.hpp"
 
 namespace rockcut::tools {

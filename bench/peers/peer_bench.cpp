@@ -19,10 +19,10 @@
 #include <string>
 #include <vector>
 
-#include "io/config.hpp"
-#include "engine/engine.hpp"
 #include "drivers/scene.hpp"
 #include "drivers/scene_box.hpp"
+#include "engine/engine.hpp"
+#include "io/config.hpp"
 
 using namespace rockcut;
 
@@ -32,9 +32,9 @@ constexpr double kRadius_mm = 0.3;
 // Above the hexagonal packing limit 0.9069: the lattice spacing is 0.7% below 2r,
 // so every lattice neighbour touches and gets a bond.
 constexpr double kAreaFraction = 0.92;
-constexpr double kTopSpeed = 0.5;     // [m/s] downward
-constexpr double kTensile_N = 2e3;    // bond tensile strength
-constexpr double kShear_N = 4e3;      // rockcut only: LAMMPS bonds have no shear strength
+constexpr double kTopSpeed = 0.5;   // [m/s] downward
+constexpr double kTensile_N = 2e3;  // bond tensile strength
+constexpr double kShear_N = 4e3;    // rockcut only: LAMMPS bonds have no shear strength
 
 struct Options {
   long discs = 5000, steps = 500;
@@ -56,11 +56,16 @@ Options parse(int argc, char** argv) {
     const std::string k = argv[a];
     if (a + 1 >= argc) throw std::runtime_error("peer_bench: " + k + " needs a value");
     const std::string v = argv[++a];
-    if (k == "--discs") o.discs = std::stol(v);
-    else if (k == "--steps") o.steps = std::stol(v);
-    else if (k == "--repeats") o.repeats = std::stoi(v);
-    else if (k == "--out") o.out = v;
-    else if (k == "--kn-over-ks") o.kn_over_ks = std::stod(v);
+    if (k == "--discs")
+      o.discs = std::stol(v);
+    else if (k == "--steps")
+      o.steps = std::stol(v);
+    else if (k == "--repeats")
+      o.repeats = std::stoi(v);
+    else if (k == "--out")
+      o.out = v;
+    else if (k == "--kn-over-ks")
+      o.kn_over_ks = std::stod(v);
     else if (k == "--threads") {
       o.threads.clear();
       std::stringstream ss(v);
@@ -81,13 +86,18 @@ Model make_model(long discs, double kn_over_ks) {
   register_builtin_scenes();
   const double s = 2.0 * kRadius_mm * std::sqrt(0.9069 / kAreaFraction);
   const double side = std::sqrt(double(discs) * s * s * 0.8660254037844386);
-  const std::vector<std::string> o = {
-      "box.width_mm=" + num(side), "box.height_mm=" + num(side),
-      "box.rmin_mm=" + num(kRadius_mm), "box.rmax_mm=" + num(kRadius_mm),
-      "box.area_fraction=" + num(kAreaFraction), "box.bond=contact",
-      "box.top_speed_m_s=" + num(kTopSpeed), "box.tn_N=" + num(kTensile_N),
-      "box.ts_N=" + num(kShear_N), "box.strength_cov=0", "sim.damping=none",
-      "box.kn_over_ks=" + num(kn_over_ks)};
+  const std::vector<std::string> o = {"box.width_mm=" + num(side),
+                                      "box.height_mm=" + num(side),
+                                      "box.rmin_mm=" + num(kRadius_mm),
+                                      "box.rmax_mm=" + num(kRadius_mm),
+                                      "box.area_fraction=" + num(kAreaFraction),
+                                      "box.bond=contact",
+                                      "box.top_speed_m_s=" + num(kTopSpeed),
+                                      "box.tn_N=" + num(kTensile_N),
+                                      "box.ts_N=" + num(kShear_N),
+                                      "box.strength_cov=0",
+                                      "sim.damping=none",
+                                      "box.kn_over_ks=" + num(kn_over_ks)};
   return build_box_model(load_config_text("scene = \"box\"\n", "peer-specimen", o));
 }
 
@@ -103,8 +113,10 @@ void write_data(const Model& m, const std::string& path, double W, double H) {
   f.precision(17);
   const ParticleState& p = m.p;
   f << "LAMMPS data file: rockcut peer benchmark box\n\n"
-    << p.size() << " atoms\n" << m.bonds.size() << " bonds\n1 atom types\n1 bond types\n\n"
-    << 0.0 << " " << W << " xlo xhi\n" << 0.0 << " " << H << " ylo yhi\n"
+    << p.size() << " atoms\n"
+    << m.bonds.size() << " bonds\n1 atom types\n1 bond types\n\n"
+    << 0.0 << " " << W << " xlo xhi\n"
+    << 0.0 << " " << H << " ylo yhi\n"
     << -kRadius_mm * 1e-3 << " " << kRadius_mm * 1e-3 << " zlo zhi\n\n";
   // hybrid sphere bond: id type x y z diameter density molecule. The density is a
   // placeholder: the script sets each mass to rockcut's rho*pi*r^2*t.
@@ -129,7 +141,8 @@ void write_input(const Model& m, const std::string& path, double W, double H, lo
   const Material& mat = m.params.materials.at(0);
   const Wall& wall = m.walls.walls.at(0);
   const double Kn = 0.5 * mat.kn, Ks = 0.5 * mat.ks, r0 = 2.0 * kRadius_mm * 1e-3;
-  const double Kwn = mat.kn * wall.kn / (mat.kn + wall.kn), Kws = mat.ks * wall.ks / (mat.ks + wall.ks);
+  const double Kwn = mat.kn * wall.kn / (mat.kn + wall.kn),
+               Kws = mat.ks * wall.ks / (mat.ks + wall.ks);
   const double mass = m.p.m.at(0), skin = m.params.sim.skin_fraction * kRadius_mm * 1e-3;
   const std::string wall_law = "hooke/history " + num(Kwn) + " " + num(Kws) + " 0 0 " +
                                num(std::min(mat.mu, wall.mu)) + " 0";
@@ -142,7 +155,8 @@ void write_input(const Model& m, const std::string& path, double W, double H, lo
     << "comm_modify vel yes cutoff " << num(2.0 * r0 + skin) << "\n"
     << "read_data data.lmp\n"
     << "set group all mass " << num(mass) << "\n"
-    << "pair_style gran/hooke/history " << num(Kn) << " " << num(Ks) << " 0 0 " << num(mat.mu) << " 0\n"
+    << "pair_style gran/hooke/history " << num(Kn) << " " << num(Ks) << " 0 0 " << num(mat.mu)
+    << " 0\n"
     << "pair_coeff * *\n"
     << "bond_style harmonic\nbond_coeff 1 " << num(0.5 * Kn) << " " << num(r0) << "\n"
     << "special_bonds lj 0 1 1\n"

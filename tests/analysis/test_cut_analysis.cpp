@@ -13,8 +13,8 @@ using namespace rockcut;
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kS = 1e-3;     // lattice spacing [m]
-constexpr double kR = 0.5e-3;   // disc radius [m]
+constexpr double kS = 1e-3;    // lattice spacing [m]
+constexpr double kR = 0.5e-3;  // disc radius [m]
 constexpr int kNx = 30, kNy = 20;
 
 uint32_t at(int i, int j) { return static_cast<uint32_t>(j * kNx + i); }
@@ -28,7 +28,8 @@ struct Lattice {
 
   Lattice() {
     for (int j = 0; j < kNy; ++j)
-      for (int i = 0; i < kNx; ++i) p.x.push_back(i * kS), p.y.push_back(-j * kS), p.r.push_back(kR);
+      for (int i = 0; i < kNx; ++i)
+        p.x.push_back(i * kS), p.y.push_back(-j * kS), p.r.push_back(kR);
     for (int j = 0; j < kNy; ++j)
       for (int i = 0; i < kNx; ++i) {
         if (i + 1 < kNx) add(at(i, j), at(i + 1, j));
@@ -67,11 +68,14 @@ struct Cut {
   int zone_cracks = 0;
   Cut() {
     for (int i = 9; i <= 11; ++i)
-      for (int j = 4; j <= 6; ++j) L.isolate(i, j, CrackType::kShear);  // 3x3 crushed block: 24 cracks
+      for (int j = 4; j <= 6; ++j)
+        L.isolate(i, j, CrackType::kShear);  // 3x3 crushed block: 24 cracks
     zone_cracks = static_cast<int>(L.cracks.size());
-    for (int i = 12; i <= 17; ++i) L.crack(i, 5, i, 6, CrackType::kTensile, 1.5e-3);  // radial, 6 cracks
-    L.crack(8, 5, 8, 6, CrackType::kShear), L.crack(7, 5, 7, 6, CrackType::kShear);  // short, 2 cracks
-    L.isolate(25, 15, CrackType::kTensile);                                          // far, 4 cracks
+    for (int i = 12; i <= 17; ++i)
+      L.crack(i, 5, i, 6, CrackType::kTensile, 1.5e-3);  // radial, 6 cracks
+    L.crack(8, 5, 8, 6, CrackType::kShear),
+        L.crack(7, 5, 7, 6, CrackType::kShear);  // short, 2 cracks
+    L.isolate(25, 15, CrackType::kTensile);      // far, 4 cracks
     // Chip: discs i = 0..2, j = 0..1 at the free top-left corner: 5 cracks.
     L.crack(2, 0, 3, 0, CrackType::kTensile), L.crack(2, 1, 3, 1, CrackType::kTensile);
     for (int i = 0; i <= 2; ++i) L.crack(i, 1, i, 2, CrackType::kTensile);
@@ -110,7 +114,8 @@ TEST(CutAnalysis, ZoneRadialCracksAreaAndEnergy) {
   const Cut c;
   const FragmentResult f = find_fragments(c.L.p, c.L.b, c.L.boundary, c.L.initial);
   const PickPoint tip{10 * kS, -5 * kS};
-  const CutAnalysis a = analyse_cut(c.L.p, c.L.b, c.L.cracks, f, c.L.initial, tip, ramp(), params());
+  const CutAnalysis a =
+      analyse_cut(c.L.p, c.L.b, c.L.cracks, f, c.L.initial, tip, ramp(), params());
   EXPECT_EQ(a.tensile, 6 + 4 + 5);
   EXPECT_EQ(a.shear, c.zone_cracks + 2);
   // Zone: exactly the 3x3 block (the far isolated disc is damaged but not connected).
@@ -142,7 +147,8 @@ TEST(CutAnalysis, RadialNeedsLengthBeyondZone) {
   const FragmentResult f = find_fragments(c.L.p, c.L.b, c.L.boundary, c.L.initial);
   CutAnalysisParams cp = params();
   cp.radial_min_length = 6e-3;  // the radial chain reaches 5.52 mm beyond the zone
-  CutAnalysis a = analyse_cut(c.L.p, c.L.b, c.L.cracks, f, c.L.initial, {10 * kS, -5 * kS}, ramp(), cp);
+  CutAnalysis a =
+      analyse_cut(c.L.p, c.L.b, c.L.cracks, f, c.L.initial, {10 * kS, -5 * kS}, ramp(), cp);
   EXPECT_EQ(a.radial_cracks, 0);
   cp.radial_min_length = 1.5e-3;  // now the short chain (1.56 mm) counts too
   a = analyse_cut(c.L.p, c.L.b, c.L.cracks, f, c.L.initial, {10 * kS, -5 * kS}, ramp(), cp);
@@ -156,15 +162,18 @@ TEST(CutAnalysis, RingJoinsTwoRadialCracksIntoOneChainOfTwoBranches) {
     Lattice L;
     for (int i = 9; i <= 11; ++i)
       for (int j = 4; j <= 6; ++j) L.isolate(i, j, CrackType::kShear);
-    for (int i = 12; i <= 17; ++i) L.crack(i, 5, i, 6, CrackType::kTensile);   // along x, y = -5.5 mm
+    for (int i = 12; i <= 17; ++i)
+      L.crack(i, 5, i, 6, CrackType::kTensile);  // along x, y = -5.5 mm
     for (int j = 7; j <= 12; ++j) L.crack(10, j, 11, j, CrackType::kTensile);  // down, x = 10.5 mm
     // At (12, -6.5) and (11.5, -7) mm, 0.62 mm from the block: each within 1.5 mm of its
     // neighbour, so the two cracks above become one chain.
-    if (ring) L.crack(12, 6, 12, 7, CrackType::kTensile), L.crack(11, 7, 12, 7, CrackType::kTensile);
+    if (ring)
+      L.crack(12, 6, 12, 7, CrackType::kTensile), L.crack(11, 7, 12, 7, CrackType::kTensile);
     const FragmentResult f = find_fragments(L.p, L.b, L.boundary, L.initial);
     CutAnalysisParams cp;
     cp.damage_fraction = 0.8;  // the ring's discs lose 3 of 4 bonds: not damaged
-    const CutAnalysis a = analyse_cut(L.p, L.b, L.cracks, f, L.initial, {10 * kS, -5 * kS}, ramp(), cp);
+    const CutAnalysis a =
+        analyse_cut(L.p, L.b, L.cracks, f, L.initial, {10 * kS, -5 * kS}, ramp(), cp);
     ASSERT_EQ(a.zone_discs, 9) << "ring " << ring;
     EXPECT_EQ(a.radial_cracks, ring ? 1 : 2);
     EXPECT_EQ(a.radial_branches, 2) << "ring " << ring;
@@ -195,7 +204,8 @@ TEST(CutAnalysis, BranchesNeedTheReach) {
 TEST(CutAnalysis, TipFarFromDamageGivesNoZone) {
   const Cut c;
   const FragmentResult f = find_fragments(c.L.p, c.L.b, c.L.boundary, c.L.initial);
-  const CutAnalysis a = analyse_cut(c.L.p, c.L.b, c.L.cracks, f, c.L.initial, {0.0, -18e-3}, ramp(), params());
+  const CutAnalysis a =
+      analyse_cut(c.L.p, c.L.b, c.L.cracks, f, c.L.initial, {0.0, -18e-3}, ramp(), params());
   EXPECT_EQ(a.zone_discs, 0);
   EXPECT_EQ(a.radial_cracks, 0);
 }
@@ -205,7 +215,8 @@ TEST(CutAnalysis, MaxPenetrationFiltersCracksAndForce) {
   const FragmentResult f = find_fragments(c.L.p, c.L.b, c.L.boundary, c.L.initial);
   CutAnalysisParams cp = params();
   cp.max_penetration = 1e-3;  // the radial cracks came at 1.5 mm
-  const CutAnalysis a = analyse_cut(c.L.p, c.L.b, c.L.cracks, f, c.L.initial, {10 * kS, -5 * kS}, ramp(), cp);
+  const CutAnalysis a =
+      analyse_cut(c.L.p, c.L.b, c.L.cracks, f, c.L.initial, {10 * kS, -5 * kS}, ramp(), cp);
   EXPECT_EQ(a.tensile, 4 + 5);
   EXPECT_EQ(a.radial_cracks, 0);
   // Integral of 1000 (1 + x/2mm) over 0..1 mm = 1 + 0.25 J.
@@ -219,7 +230,8 @@ TEST(CutAnalysis, BulkAreaAndJson) {
   CutAnalysisParams cp = params();
   cp.porosity = 0.2;
   cp.bulk_area_for_energy = true;
-  const CutAnalysis a = analyse_cut(c.L.p, c.L.b, c.L.cracks, f, c.L.initial, {10 * kS, -5 * kS}, ramp(), cp);
+  const CutAnalysis a =
+      analyse_cut(c.L.p, c.L.b, c.L.cracks, f, c.L.initial, {10 * kS, -5 * kS}, ramp(), cp);
   EXPECT_NEAR(a.cut_area_bulk, a.cut_area / 0.8, 1e-18);
   EXPECT_NEAR(a.se_work, 3.0 / a.cut_area_bulk, 1e-6);
   const nlohmann::json j = to_json(a);
@@ -244,7 +256,8 @@ TEST(CutAnalysis, BulkAreaAndJson) {
 TEST(CutAnalysis, NoForceDataGivesNull) {
   const Cut c;
   const FragmentResult f = find_fragments(c.L.p, c.L.b, c.L.boundary, c.L.initial);
-  const CutAnalysis a = analyse_cut(c.L.p, c.L.b, c.L.cracks, f, c.L.initial, {10 * kS, -5 * kS}, {}, params());
+  const CutAnalysis a =
+      analyse_cut(c.L.p, c.L.b, c.L.cracks, f, c.L.initial, {10 * kS, -5 * kS}, {}, params());
   const nlohmann::json j = to_json(a);
   EXPECT_TRUE(j["specific_energy"]["work_MJ_per_m3"].is_null());
   EXPECT_TRUE(j["specific_energy"]["force_over_section_MJ_per_m3"].is_null());
@@ -256,13 +269,16 @@ TEST(CutAnalysis, BadInputThrows) {
   const FragmentResult f = find_fragments(c.L.p, c.L.b, c.L.boundary, c.L.initial);
   ForceHistory bad = ramp();
   bad.fc.pop_back();
-  EXPECT_THROW(analyse_cut(c.L.p, c.L.b, c.L.cracks, f, c.L.initial, {0, 0}, bad, params()), std::runtime_error);
+  EXPECT_THROW(analyse_cut(c.L.p, c.L.b, c.L.cracks, f, c.L.initial, {0, 0}, bad, params()),
+               std::runtime_error);
   bad = ramp();
   std::swap(bad.penetration[1], bad.penetration[2]);
   EXPECT_THROW(cutting_work(bad, 1.0), std::runtime_error);
   CutAnalysisParams cp = params();
   cp.porosity = 1.0;
-  EXPECT_THROW(analyse_cut(c.L.p, c.L.b, c.L.cracks, f, c.L.initial, {0, 0}, ramp(), cp), std::runtime_error);
+  EXPECT_THROW(analyse_cut(c.L.p, c.L.b, c.L.cracks, f, c.L.initial, {0, 0}, ramp(), cp),
+               std::runtime_error);
   c.L.cracks.back().j = 100000;
-  EXPECT_THROW(analyse_cut(c.L.p, c.L.b, c.L.cracks, f, c.L.initial, {0, 0}, ramp(), params()), std::runtime_error);
+  EXPECT_THROW(analyse_cut(c.L.p, c.L.b, c.L.cracks, f, c.L.initial, {0, 0}, ramp(), params()),
+               std::runtime_error);
 }

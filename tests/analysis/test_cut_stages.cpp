@@ -82,7 +82,8 @@ void crush(Block& L, double radius) {
 
 StageSample sample(const Block& L, std::vector<uint8_t>& zone, double tip_x = 0.0) {
   const FragmentResult fr = find_fragments(L.p, L.b, L.boundary, L.initial);
-  return sample_stages(L.p, L.b, L.cracks, fr, L.initial, L.boundary, PickPoint{tip_x, -kH}, 1e-3, zone);
+  return sample_stages(L.p, L.b, L.cracks, fr, L.initial, L.boundary, PickPoint{tip_x, -kH}, 1e-3,
+                       zone);
 }
 
 StageSample sample(const Block& L) {
@@ -213,7 +214,8 @@ std::vector<std::vector<double>> rows(double chip_at) {
     const double q = 0.05 * k;
     const bool zone = q >= 0.3 - 1e-9, radial = q >= 0.5 - 1e-9;
     const bool chip = chip_at >= 0 && q >= chip_at - 1e-9;
-    out.push_back({q, zone ? 5.0 : 0.0, zone ? 3.0 : 0.0, radial ? 1.0 : 0.0, chip ? 20.0 : 0.0, chip ? 90.0 : 0.0});
+    out.push_back({q, zone ? 5.0 : 0.0, zone ? 3.0 : 0.0, radial ? 1.0 : 0.0, chip ? 20.0 : 0.0,
+                   chip ? 90.0 : 0.0});
   }
   return out;
 }
@@ -246,7 +248,8 @@ std::vector<CrackEvent> first_cracks(int n, double dx_mm) {
 }  // namespace
 
 TEST(CutStages, SummaryTimesEachStageAndTheForceDrop) {
-  const auto j = stages_summary(rows(1.2), first_cracks(12, 1.0), force(1.2), PickPoint{10e-3, -kH}, 2e-3);
+  const auto j =
+      stages_summary(rows(1.2), first_cracks(12, 1.0), force(1.2), PickPoint{10e-3, -kH}, 2e-3);
   EXPECT_TRUE(j["stage1_first_cracks_at_tip"].get<bool>());
   EXPECT_EQ(j["first_cracks_looked_at"].get<int>(), 10);
   EXPECT_EQ(j["first_cracks_ahead_of_tip"].get<int>(), 10);
@@ -259,7 +262,9 @@ TEST(CutStages, SummaryTimesEachStageAndTheForceDrop) {
   EXPECT_EQ(j["surface_chip_length_mm_at_end"].get<double>(), 20.0);
   const std::string line = stages_line(j, 2e-3);
   EXPECT_NE(line.find("crushing zone with a radial crack: at 0.50 mm"), std::string::npos) << line;
-  EXPECT_NE(line.find("free surface: at 1.20 mm (chip 20.0 mm long at the end); F_c falls"), std::string::npos) << line;
+  EXPECT_NE(line.find("free surface: at 1.20 mm (chip 20.0 mm long at the end); F_c falls"),
+            std::string::npos)
+      << line;
 }
 
 TEST(CutStages, SummarySaysWhichStageFails) {

@@ -56,10 +56,12 @@ Scene three_groups() {
   return s;
 }
 
-double brute_feret(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& r) {
+double brute_feret(const std::vector<double>& x, const std::vector<double>& y,
+                   const std::vector<double>& r) {
   double best = 0;
   for (size_t i = 0; i < x.size(); ++i)
-    for (size_t j = i; j < x.size(); ++j) best = std::max(best, std::hypot(x[i] - x[j], y[i] - y[j]) + r[i] + r[j]);
+    for (size_t j = i; j < x.size(); ++j)
+      best = std::max(best, std::hypot(x[i] - x[j], y[i] - y[j]) + r[i] + r[j]);
   return best;
 }
 
@@ -152,13 +154,15 @@ TEST(Fragments, FeretExactKnownAndAgainstBruteForce) {
   // (0,0) r=1 and (3,4) r=2: 5 + 1 + 2.
   EXPECT_NEAR(feret_diameter({0, 3}, {0, 4}, {1, 2}), 8.0, 1e-14);
   // A big disc inside the hull of small ones can still set the Feret length.
-  EXPECT_NEAR(feret_diameter({0, 1, 0, 1, 0.5}, {0, 0, 1, 1, 0.5}, {0.1, 0.1, 0.1, 0.1, 3.0}), 6.0, 1e-14);
+  EXPECT_NEAR(feret_diameter({0, 1, 0, 1, 0.5}, {0, 0, 1, 1, 0.5}, {0.1, 0.1, 0.1, 0.1, 3.0}), 6.0,
+              1e-14);
   std::mt19937_64 rng(42);
   std::uniform_real_distribution<double> pos(-10e-3, 10e-3), rad(0.2e-3, 0.6e-3);
   for (int trial = 0; trial < 20; ++trial) {
     std::vector<double> x, y, r;
     const int n = 50 + 20 * trial;
-    for (int k = 0; k < n; ++k) x.push_back(pos(rng)), y.push_back(pos(rng) * 0.5), r.push_back(rad(rng));
+    for (int k = 0; k < n; ++k)
+      x.push_back(pos(rng)), y.push_back(pos(rng) * 0.5), r.push_back(rad(rng));
     EXPECT_DOUBLE_EQ(feret_diameter(x, y, r), brute_feret(x, y, r)) << "trial " << trial;
   }
   // Collinear centres.

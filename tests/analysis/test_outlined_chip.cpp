@@ -68,7 +68,8 @@ TEST(OutlinedChip, ClosedCutDetachesByEitherDefinition) {
   const FragmentResult plain = find_fragments(L.p, L.b, L.boundary, L.initial);
   ASSERT_EQ(plain.fragments.size(), 1u);
   EXPECT_EQ(plain.fragments[0].discs, 12 * 4);
-  const FragmentResult o = outlined_fragments(L.p, L.b, L.cracks, L.boundary, L.initial, kSeal, 1.0);
+  const FragmentResult o =
+      outlined_fragments(L.p, L.b, L.cracks, L.boundary, L.initial, kSeal, 1.0);
   ASSERT_GE(o.fragments.size(), 1u);
   // The discs along the cut lose their bonds near the crack points; the rest of the
   // upper block is the chip.
@@ -82,12 +83,14 @@ TEST(OutlinedChip, OneBondBridgeIsClosedThreeAreNot) {
   // wider than the link distance is two chains.
   const Lattice one = lattice(12, 8, 3, 1);
   EXPECT_TRUE(find_fragments(one.p, one.b, one.boundary, one.initial).fragments.empty());
-  const FragmentResult o1 = outlined_fragments(one.p, one.b, one.cracks, one.boundary, one.initial, kSeal, 1.0);
+  const FragmentResult o1 =
+      outlined_fragments(one.p, one.b, one.cracks, one.boundary, one.initial, kSeal, 1.0);
   ASSERT_GE(o1.fragments.size(), 1u);
   EXPECT_GT(o1.fragments[0].discs, 12 * 2);
 
   const Lattice three = lattice(12, 8, 3, 3);
-  const FragmentResult o3 = outlined_fragments(three.p, three.b, three.cracks, three.boundary, three.initial, kSeal, 1.0);
+  const FragmentResult o3 =
+      outlined_fragments(three.p, three.b, three.cracks, three.boundary, three.initial, kSeal, 1.0);
   for (const Fragment& f : o3.fragments) EXPECT_LT(f.discs, 12);  // no big chip
 }
 

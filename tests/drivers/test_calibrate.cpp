@@ -31,8 +31,9 @@ std::string load_error(const std::string& text) {
   return "";
 }
 
-const char* kGood = "name = \"r\"\nkn_N_per_m = 1.0e10\nkn_over_ks = 2.0\nbond = \"contact\"\n"
-                    "tn_mean_N = 1.0e4\nts_mean_N = 2.0e4\n";
+const char* kGood =
+    "name = \"r\"\nkn_N_per_m = 1.0e10\nkn_over_ks = 2.0\nbond = \"contact\"\n"
+    "tn_mean_N = 1.0e4\nts_mean_N = 2.0e4\n";
 
 }  // namespace
 
@@ -121,7 +122,8 @@ TEST(MaterialIO, ShippedMaterialsLoad) {
       SpecimenSpec sp;
       CalibrationRecord rec;
       const Material m = load_material(path, &sp, &rec);
-      const BondModel want = std::string(suffix).rfind("-pb", 0) == 0 ? BondModel::kParallel : BondModel::kContact;
+      const BondModel want =
+          std::string(suffix).rfind("-pb", 0) == 0 ? BondModel::kParallel : BondModel::kContact;
       EXPECT_EQ(m.bond, want) << path;
       EXPECT_TRUE(rec.present) << path;
       EXPECT_GT(want == BondModel::kParallel ? m.pb_tn_mean : m.tn_mean, 0.0) << path;

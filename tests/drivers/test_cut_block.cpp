@@ -11,9 +11,9 @@
 #include <string>
 #include <utility>
 
+#include "analysis/fragments.hpp"
 #include "drivers/cut_scene.hpp"
 #include "engine/engine.hpp"
-#include "analysis/fragments.hpp"
 
 namespace fs = std::filesystem;
 using namespace rockcut;
@@ -22,7 +22,8 @@ namespace {
 
 Config small_cut(const std::string& extra, int settle_steps = 0) {
   register_builtin_scenes();
-  const std::string text = std::string("scene = \"cut\"\nseed = 3\nmaterial = \"") + ROCKCUT_TEST_DATA +
+  const std::string text = std::string("scene = \"cut\"\nseed = 3\nmaterial = \"") +
+                           ROCKCUT_TEST_DATA +
                            "/prov5.toml\"\n[cut]\nsettle_steps = " + std::to_string(settle_steps) +
                            "\n[pick]\ncut_depth_mm = 5\n[block]\n" + extra;
   return load_config_text(text, "carve.toml", {});
@@ -41,7 +42,9 @@ TEST(Carve, KeepsTheDiscsAndBondStrengthsOfThePacking) {
   CutSetup sf, sc;
   const Model full = build(small_cut("width_mm = 24\nheight_mm = 15\n"), sf);
   const Model cut = build(
-      small_cut("width_mm = 16\nheight_mm = 10\ncarve_from_width_mm = 24\ncarve_from_height_mm = 15\n"), sc);
+      small_cut(
+          "width_mm = 16\nheight_mm = 10\ncarve_from_width_mm = 24\ncarve_from_height_mm = 15\n"),
+      sc);
   const double W = 16e-3, H = 10e-3;
   ASSERT_GT(cut.p.size(), 50u);
   ASSERT_LT(cut.p.size(), full.p.size());
@@ -63,7 +66,9 @@ TEST(Carve, KeepsTheDiscsAndBondStrengthsOfThePacking) {
   for (size_t b = 0; b < full.bonds.size(); ++b) {
     const uint32_t i = full.bonds.i[b], j = full.bonds.j[b];
     strength[{i, j}] = {full.bonds.tn[b], full.bonds.ts[b]};
-    auto in = [&](uint32_t q) { return full.p.x[q] + full.p.r[q] <= W && full.p.y[q] - full.p.r[q] >= -H; };
+    auto in = [&](uint32_t q) {
+      return full.p.x[q] + full.p.r[q] <= W && full.p.y[q] - full.p.r[q] >= -H;
+    };
     full_inside += in(i) && in(j);
   }
   EXPECT_EQ(cut.bonds.size(), full_inside);
@@ -101,7 +106,8 @@ TEST(Carve, RejectsAPackingSmallerThanTheBlock) {
       (void)cut_setup(cfg);
       ADD_FAILURE() << key << " was accepted";
     } catch (const ConfigError& e) {
-      EXPECT_NE(std::string(e.what()).find(std::string(key).substr(0, 17)), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(std::string(key).substr(0, 17)), std::string::npos)
+          << e.what();
     }
   }
 }
@@ -171,10 +177,14 @@ TEST(SettledBlock, DiscsThrownOffTheBlockAreRemoved) {
   double bx0 = 1, bx1 = -1, by0 = 1, ax0 = 1, ax1 = -1, ay0 = 1, ay1 = -1;
   for (size_t k = 0; k < m.p.size(); ++k) {
     const double x = m.p.x[k], y = m.p.y[k], r = m.p.r[k];
-    ax0 = std::min(ax0, x - r); ax1 = std::max(ax1, x + r);
-    ay0 = std::min(ay0, y - r); ay1 = std::max(ay1, y + r);
+    ax0 = std::min(ax0, x - r);
+    ax1 = std::max(ax1, x + r);
+    ay0 = std::min(ay0, y - r);
+    ay1 = std::max(ay1, y + r);
     if (nb[k] == 0) continue;
-    bx0 = std::min(bx0, x - r); bx1 = std::max(bx1, x + r); by0 = std::min(by0, y - r);
+    bx0 = std::min(bx0, x - r);
+    bx1 = std::max(bx1, x + r);
+    by0 = std::min(by0, y - r);
   }
   EXPECT_LT(ax1 - bx1, 1e-9);
   EXPECT_LT(bx0 - ax0, 1e-9);
@@ -190,11 +200,13 @@ TEST(SettledBlock, DiscsThrownOffTheBlockAreRemoved) {
     }
   }
   // Every bond and contact still names live discs; bonded contacts carry their bonds.
-  for (size_t b = 0; b < m.bonds.size(); ++b) ASSERT_LT(std::max(m.bonds.i[b], m.bonds.j[b]), m.p.size());
+  for (size_t b = 0; b < m.bonds.size(); ++b)
+    ASSERT_LT(std::max(m.bonds.i[b], m.bonds.j[b]), m.p.size());
   for (size_t k = 0; k < m.contacts.size(); ++k) {
     ASSERT_LT(std::max(m.contacts.i[k], m.contacts.j[k]), m.p.size());
     const int32_t b = m.contacts.bond[k];
     if (b < 0) continue;
-    EXPECT_EQ(std::make_pair(m.bonds.i[b], m.bonds.j[b]), std::make_pair(m.contacts.i[k], m.contacts.j[k]));
+    EXPECT_EQ(std::make_pair(m.bonds.i[b], m.bonds.j[b]),
+              std::make_pair(m.contacts.i[k], m.contacts.j[k]));
   }
 }

@@ -3,9 +3,9 @@
 
 #include <cmath>
 
-#include "io/config.hpp"
 #include "drivers/labtests.hpp"
 #include "drivers/scene.hpp"
+#include "io/config.hpp"
 #include "setup/specimen.hpp"
 
 using namespace rockcut;

@@ -29,7 +29,10 @@ static Model gas(int side, bool walls, double mu, uint64_t seed, double s = 2.4e
     const double pts[5][2] = {{0, 0}, {L, 0}, {L, L}, {0, L}, {0, 0}};
     for (int q = 0; q < 4; ++q) {
       Wall w;
-      w.ax = pts[q][0]; w.ay = pts[q][1]; w.bx = pts[q + 1][0]; w.by = pts[q + 1][1];
+      w.ax = pts[q][0];
+      w.ay = pts[q][1];
+      w.bx = pts[q + 1][0];
+      w.by = pts[q + 1][1];
       w.kn = w.ks = 1e7;
       w.mu = mu;
       w.group = m.walls.group("box");
@@ -88,7 +91,8 @@ TEST(EngineSystem, PairListMatchesBruteForce) {
     ref.x = m.x_ref;
     ref.y = m.y_ref;
     std::vector<uint64_t> got;
-    for (size_t k = 0; k < m.contacts.size(); ++k) got.push_back(pair_key(m.contacts.i[k], m.contacts.j[k]));
+    for (size_t k = 0; k < m.contacts.size(); ++k)
+      got.push_back(pair_key(m.contacts.i[k], m.contacts.j[k]));
     EXPECT_EQ(got, brute_force_pairs(ref, m.skin));
     ++checked;
   }

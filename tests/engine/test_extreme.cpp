@@ -34,7 +34,10 @@ void add_box(Model& m, double x0, double y0, double x1, double y1, double k, dou
   const double pts[5][2] = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}, {x0, y0}};
   for (int q = 0; q < 4; ++q) {
     Wall w;
-    w.ax = pts[q][0]; w.ay = pts[q][1]; w.bx = pts[q + 1][0]; w.by = pts[q + 1][1];
+    w.ax = pts[q][0];
+    w.ay = pts[q][1];
+    w.bx = pts[q + 1][0];
+    w.by = pts[q + 1][1];
     w.kn = w.ks = k;
     w.mu = mu;
     w.group = m.walls.group(q == 2 ? "top" : "box");
@@ -120,7 +123,10 @@ TEST(Extreme, FastWallIntoBondedPacking) {
   Model m = packing(16, 1e-3, 1, 1, 0.999, 1e9, 0.5, 0.0, 8);
   m.params.sim.damping = DampingKind::kLocal;
   Wall w;
-  w.ax = -1e-3; w.ay = 34e-3; w.bx = 34e-3; w.by = 34e-3;
+  w.ax = -1e-3;
+  w.ay = 34e-3;
+  w.bx = 34e-3;
+  w.by = 34e-3;
   w.kn = w.ks = 1e10;
   w.vy = -10.0;
   w.group = m.walls.group("pick");
@@ -147,7 +153,10 @@ TEST(Extreme, WallDrivenThroughSpecimen) {
   Model m = packing(12, 1e-3, 1, 1, 1.0, 1e8, 0.5, 0.0, 9);
   m.params.sim.damping = DampingKind::kLocal;
   Wall w;
-  w.ax = -1e-3; w.ay = 30e-3; w.bx = 30e-3; w.by = 30e-3;
+  w.ax = -1e-3;
+  w.ay = 30e-3;
+  w.bx = 30e-3;
+  w.by = 30e-3;
   w.kn = w.ks = 1e8;
   w.vy = -5.0;
   w.group = m.walls.group("plate");
@@ -170,9 +179,7 @@ static Model bonded_block(double strength) {
   m.params.sim.damping = DampingKind::kLocal;
   add_box(m, 0, 0, 20e-3, 19.98e-3, 1e8, 0.5);
   m.walls.walls[2].vy = -0.5;
-  {
-    Engine e0(m);
-  }
+  { Engine e0(m); }
   for (size_t k = 0; k < m.contacts.size(); ++k) {
     const uint32_t i = m.contacts.i[k], j = m.contacts.j[k];
     if (std::hypot(m.p.x[j] - m.p.x[i], m.p.y[j] - m.p.y[i]) < m.p.r[i] + m.p.r[j])

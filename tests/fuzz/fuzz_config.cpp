@@ -40,7 +40,11 @@ void load_schemas(const std::string& path) {
   std::string section, line;
   std::smatch m;
   while (std::getline(in, line)) {
-    if (std::regex_search(line, m, sec)) { section = m[1]; types[section]; continue; }
+    if (std::regex_search(line, m, sec)) {
+      section = m[1];
+      types[section];
+      continue;
+    }
     if (!std::regex_search(line, m, row)) continue;
     KeySpec k{m[1], type_of(m[2]), m[4], m[3], ""};
     const std::string range = m[5];

@@ -74,7 +74,8 @@ TEST(AtomicFile, ErrorsNameThePath) {
 
 TEST(Provenance, HasEveryKey) {
   nlohmann::json p = provenance();
-  for (const char* k : {"program", "version", "git_hash", "build_type", "compiler", "host", "date_utc"}) {
+  for (const char* k :
+       {"program", "version", "git_hash", "build_type", "compiler", "host", "date_utc"}) {
     ASSERT_TRUE(p.contains(k)) << k;
     EXPECT_FALSE(p[k].get<std::string>().empty()) << k;
   }

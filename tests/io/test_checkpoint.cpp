@@ -17,7 +17,8 @@ namespace {
 
 std::string fresh_dir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  std::string d = ::testing::TempDir() + "rockcut_ckpt_" + std::to_string(getpid()) + "_" + info->name();
+  std::string d =
+      ::testing::TempDir() + "rockcut_ckpt_" + std::to_string(getpid()) + "_" + info->name();
   std::string cmd = "rm -rf '" + d + "'";
   EXPECT_EQ(std::system(cmd.c_str()), 0);
   return d;
@@ -35,64 +36,136 @@ void spit(const std::string& p, const std::string& b) { std::ofstream(p, std::io
 // Field by field, written independently of the serializer so that a field it forgets fails here.
 void expect_equal(const Model& a, const Model& b) {
   const SimParams &s = a.params.sim, &t = b.params.sim;
-  EXPECT_EQ(s.thickness, t.thickness); EXPECT_EQ(s.damping, t.damping);
-  EXPECT_EQ(s.local_damping, t.local_damping); EXPECT_EQ(s.viscous_beta, t.viscous_beta);
-  EXPECT_EQ(s.gx, t.gx); EXPECT_EQ(s.gy, t.gy); EXPECT_EQ(s.dt_safety, t.dt_safety);
-  EXPECT_EQ(s.dt_user, t.dt_user); EXPECT_EQ(s.dt_every, t.dt_every);
-  EXPECT_EQ(s.skin_fraction, t.skin_fraction); EXPECT_EQ(s.guard_every, t.guard_every);
-  EXPECT_EQ(s.guard_overlap, t.guard_overlap); EXPECT_EQ(s.threads, t.threads);
+  EXPECT_EQ(s.thickness, t.thickness);
+  EXPECT_EQ(s.damping, t.damping);
+  EXPECT_EQ(s.local_damping, t.local_damping);
+  EXPECT_EQ(s.viscous_beta, t.viscous_beta);
+  EXPECT_EQ(s.gx, t.gx);
+  EXPECT_EQ(s.gy, t.gy);
+  EXPECT_EQ(s.dt_safety, t.dt_safety);
+  EXPECT_EQ(s.dt_user, t.dt_user);
+  EXPECT_EQ(s.dt_every, t.dt_every);
+  EXPECT_EQ(s.skin_fraction, t.skin_fraction);
+  EXPECT_EQ(s.guard_every, t.guard_every);
+  EXPECT_EQ(s.guard_overlap, t.guard_overlap);
+  EXPECT_EQ(s.threads, t.threads);
   ASSERT_EQ(a.params.materials.size(), b.params.materials.size());
   for (size_t k = 0; k < a.params.materials.size(); ++k) {
     const Material &m = a.params.materials[k], &n = b.params.materials[k];
-    EXPECT_EQ(m.name, n.name); EXPECT_EQ(m.density, n.density); EXPECT_EQ(m.kn, n.kn);
-    EXPECT_EQ(m.ks, n.ks); EXPECT_EQ(m.mu, n.mu); EXPECT_EQ(m.bond, n.bond);
-    EXPECT_EQ(m.tn_mean, n.tn_mean); EXPECT_EQ(m.tn_std, n.tn_std); EXPECT_EQ(m.ts_mean, n.ts_mean);
-    EXPECT_EQ(m.ts_std, n.ts_std); EXPECT_EQ(m.pb_lambda, n.pb_lambda); EXPECT_EQ(m.pb_kn, n.pb_kn);
-    EXPECT_EQ(m.pb_ks, n.pb_ks); EXPECT_EQ(m.pb_tn_mean, n.pb_tn_mean);
-    EXPECT_EQ(m.pb_tn_std, n.pb_tn_std); EXPECT_EQ(m.pb_ts_mean, n.pb_ts_mean);
+    EXPECT_EQ(m.name, n.name);
+    EXPECT_EQ(m.density, n.density);
+    EXPECT_EQ(m.kn, n.kn);
+    EXPECT_EQ(m.ks, n.ks);
+    EXPECT_EQ(m.mu, n.mu);
+    EXPECT_EQ(m.bond, n.bond);
+    EXPECT_EQ(m.tn_mean, n.tn_mean);
+    EXPECT_EQ(m.tn_std, n.tn_std);
+    EXPECT_EQ(m.ts_mean, n.ts_mean);
+    EXPECT_EQ(m.ts_std, n.ts_std);
+    EXPECT_EQ(m.pb_lambda, n.pb_lambda);
+    EXPECT_EQ(m.pb_kn, n.pb_kn);
+    EXPECT_EQ(m.pb_ks, n.pb_ks);
+    EXPECT_EQ(m.pb_tn_mean, n.pb_tn_mean);
+    EXPECT_EQ(m.pb_tn_std, n.pb_tn_std);
+    EXPECT_EQ(m.pb_ts_mean, n.pb_ts_mean);
     EXPECT_EQ(m.pb_ts_std, n.pb_ts_std);
   }
   const ParticleState &p = a.p, &q = b.p;
-  EXPECT_EQ(p.x, q.x); EXPECT_EQ(p.y, q.y); EXPECT_EQ(p.vx, q.vx); EXPECT_EQ(p.vy, q.vy);
-  EXPECT_EQ(p.w, q.w); EXPECT_EQ(p.theta, q.theta); EXPECT_EQ(p.fx, q.fx); EXPECT_EQ(p.fy, q.fy);
-  EXPECT_EQ(p.t, q.t); EXPECT_EQ(p.r, q.r); EXPECT_EQ(p.inv_m, q.inv_m); EXPECT_EQ(p.inv_i, q.inv_i);
-  EXPECT_EQ(p.m, q.m); EXPECT_EQ(p.inertia, q.inertia); EXPECT_EQ(p.x0, q.x0); EXPECT_EQ(p.y0, q.y0);
-  EXPECT_EQ(p.mat, q.mat); EXPECT_EQ(p.fix, q.fix); EXPECT_EQ(p.id, q.id);
+  EXPECT_EQ(p.x, q.x);
+  EXPECT_EQ(p.y, q.y);
+  EXPECT_EQ(p.vx, q.vx);
+  EXPECT_EQ(p.vy, q.vy);
+  EXPECT_EQ(p.w, q.w);
+  EXPECT_EQ(p.theta, q.theta);
+  EXPECT_EQ(p.fx, q.fx);
+  EXPECT_EQ(p.fy, q.fy);
+  EXPECT_EQ(p.t, q.t);
+  EXPECT_EQ(p.r, q.r);
+  EXPECT_EQ(p.inv_m, q.inv_m);
+  EXPECT_EQ(p.inv_i, q.inv_i);
+  EXPECT_EQ(p.m, q.m);
+  EXPECT_EQ(p.inertia, q.inertia);
+  EXPECT_EQ(p.x0, q.x0);
+  EXPECT_EQ(p.y0, q.y0);
+  EXPECT_EQ(p.mat, q.mat);
+  EXPECT_EQ(p.fix, q.fix);
+  EXPECT_EQ(p.id, q.id);
   const BondState &c = a.bonds, &d = b.bonds;
-  EXPECT_EQ(c.i, d.i); EXPECT_EQ(c.j, d.j); EXPECT_EQ(c.tn, d.tn); EXPECT_EQ(c.ts, d.ts);
-  EXPECT_EQ(c.intact, d.intact); EXPECT_EQ(c.break_step, d.break_step); EXPECT_EQ(c.pb_fn, d.pb_fn);
-  EXPECT_EQ(c.pb_fs, d.pb_fs); EXPECT_EQ(c.pb_m, d.pb_m); EXPECT_EQ(c.model, d.model);
+  EXPECT_EQ(c.i, d.i);
+  EXPECT_EQ(c.j, d.j);
+  EXPECT_EQ(c.tn, d.tn);
+  EXPECT_EQ(c.ts, d.ts);
+  EXPECT_EQ(c.intact, d.intact);
+  EXPECT_EQ(c.break_step, d.break_step);
+  EXPECT_EQ(c.pb_fn, d.pb_fn);
+  EXPECT_EQ(c.pb_fs, d.pb_fs);
+  EXPECT_EQ(c.pb_m, d.pb_m);
+  EXPECT_EQ(c.model, d.model);
   const ContactList &e = a.contacts, &f = b.contacts;
-  EXPECT_EQ(e.i, f.i); EXPECT_EQ(e.j, f.j); EXPECT_EQ(e.fn, f.fn); EXPECT_EQ(e.fs, f.fs);
-  EXPECT_EQ(e.bond, f.bond); EXPECT_EQ(e.fx, f.fx); EXPECT_EQ(e.fy, f.fy); EXPECT_EQ(e.ti, f.ti);
-  EXPECT_EQ(e.tj, f.tj); EXPECT_EQ(e.kn, f.kn); EXPECT_EQ(e.adj_start, f.adj_start);
-  EXPECT_EQ(e.adj_idx, f.adj_idx); EXPECT_EQ(e.adj_sign, f.adj_sign);
+  EXPECT_EQ(e.i, f.i);
+  EXPECT_EQ(e.j, f.j);
+  EXPECT_EQ(e.fn, f.fn);
+  EXPECT_EQ(e.fs, f.fs);
+  EXPECT_EQ(e.bond, f.bond);
+  EXPECT_EQ(e.fx, f.fx);
+  EXPECT_EQ(e.fy, f.fy);
+  EXPECT_EQ(e.ti, f.ti);
+  EXPECT_EQ(e.tj, f.tj);
+  EXPECT_EQ(e.kn, f.kn);
+  EXPECT_EQ(e.adj_start, f.adj_start);
+  EXPECT_EQ(e.adj_idx, f.adj_idx);
+  EXPECT_EQ(e.adj_sign, f.adj_sign);
   ASSERT_EQ(a.walls.walls.size(), b.walls.walls.size());
   for (size_t k = 0; k < a.walls.walls.size(); ++k) {
     const Wall &w = a.walls.walls[k], &v = b.walls.walls[k];
-    EXPECT_EQ(w.shape, v.shape); EXPECT_EQ(w.ax, v.ax); EXPECT_EQ(w.ay, v.ay); EXPECT_EQ(w.bx, v.bx);
-    EXPECT_EQ(w.by, v.by); EXPECT_EQ(w.cx, v.cx); EXPECT_EQ(w.cy, v.cy); EXPECT_EQ(w.rho, v.rho);
-    EXPECT_EQ(w.a0, v.a0); EXPECT_EQ(w.a1, v.a1); EXPECT_EQ(w.vx, v.vx); EXPECT_EQ(w.vy, v.vy);
-    EXPECT_EQ(w.omega, v.omega); EXPECT_EQ(w.px, v.px); EXPECT_EQ(w.py, v.py); EXPECT_EQ(w.kn, v.kn);
-    EXPECT_EQ(w.ks, v.ks); EXPECT_EQ(w.mu, v.mu); EXPECT_EQ(w.group, v.group);
+    EXPECT_EQ(w.shape, v.shape);
+    EXPECT_EQ(w.ax, v.ax);
+    EXPECT_EQ(w.ay, v.ay);
+    EXPECT_EQ(w.bx, v.bx);
+    EXPECT_EQ(w.by, v.by);
+    EXPECT_EQ(w.cx, v.cx);
+    EXPECT_EQ(w.cy, v.cy);
+    EXPECT_EQ(w.rho, v.rho);
+    EXPECT_EQ(w.a0, v.a0);
+    EXPECT_EQ(w.a1, v.a1);
+    EXPECT_EQ(w.vx, v.vx);
+    EXPECT_EQ(w.vy, v.vy);
+    EXPECT_EQ(w.omega, v.omega);
+    EXPECT_EQ(w.px, v.px);
+    EXPECT_EQ(w.py, v.py);
+    EXPECT_EQ(w.kn, v.kn);
+    EXPECT_EQ(w.ks, v.ks);
+    EXPECT_EQ(w.mu, v.mu);
+    EXPECT_EQ(w.group, v.group);
   }
   EXPECT_EQ(a.walls.group_names, b.walls.group_names);
-  EXPECT_EQ(a.walls.group_fx, b.walls.group_fx); EXPECT_EQ(a.walls.group_fy, b.walls.group_fy);
-  EXPECT_EQ(a.walls.group_m, b.walls.group_m); EXPECT_EQ(a.walls.group_refx, b.walls.group_refx);
+  EXPECT_EQ(a.walls.group_fx, b.walls.group_fx);
+  EXPECT_EQ(a.walls.group_fy, b.walls.group_fy);
+  EXPECT_EQ(a.walls.group_m, b.walls.group_m);
+  EXPECT_EQ(a.walls.group_refx, b.walls.group_refx);
   EXPECT_EQ(a.walls.group_refy, b.walls.group_refy);
-  EXPECT_EQ(a.wall_contacts.p, b.wall_contacts.p); EXPECT_EQ(a.wall_contacts.w, b.wall_contacts.w);
-  EXPECT_EQ(a.wall_contacts.fn, b.wall_contacts.fn); EXPECT_EQ(a.wall_contacts.fs, b.wall_contacts.fs);
+  EXPECT_EQ(a.wall_contacts.p, b.wall_contacts.p);
+  EXPECT_EQ(a.wall_contacts.w, b.wall_contacts.w);
+  EXPECT_EQ(a.wall_contacts.fn, b.wall_contacts.fn);
+  EXPECT_EQ(a.wall_contacts.fs, b.wall_contacts.fs);
   ASSERT_EQ(a.cracks.size(), b.cracks.size());
   for (size_t k = 0; k < a.cracks.size(); ++k)
     EXPECT_EQ(std::memcmp(&a.cracks[k].step, &b.cracks[k].step, 48), 0) << "crack " << k;
   for (size_t k = 0; k < a.cracks.size(); ++k) {
-    EXPECT_EQ(a.cracks[k].type, b.cracks[k].type); EXPECT_EQ(a.cracks[k].i, b.cracks[k].i);
-    EXPECT_EQ(a.cracks[k].j, b.cracks[k].j); EXPECT_EQ(a.cracks[k].energy, b.cracks[k].energy);
+    EXPECT_EQ(a.cracks[k].type, b.cracks[k].type);
+    EXPECT_EQ(a.cracks[k].i, b.cracks[k].i);
+    EXPECT_EQ(a.cracks[k].j, b.cracks[k].j);
+    EXPECT_EQ(a.cracks[k].energy, b.cracks[k].energy);
     EXPECT_EQ(a.cracks[k].penetration, b.cracks[k].penetration);
   }
-  EXPECT_EQ(a.step, b.step); EXPECT_EQ(a.time, b.time); EXPECT_EQ(a.dt, b.dt);
-  EXPECT_EQ(a.dt_critical, b.dt_critical); EXPECT_EQ(a.x_ref, b.x_ref); EXPECT_EQ(a.y_ref, b.y_ref);
-  EXPECT_EQ(a.wall_travel, b.wall_travel); EXPECT_EQ(a.skin, b.skin);
+  EXPECT_EQ(a.step, b.step);
+  EXPECT_EQ(a.time, b.time);
+  EXPECT_EQ(a.dt, b.dt);
+  EXPECT_EQ(a.dt_critical, b.dt_critical);
+  EXPECT_EQ(a.x_ref, b.x_ref);
+  EXPECT_EQ(a.y_ref, b.y_ref);
+  EXPECT_EQ(a.wall_travel, b.wall_travel);
+  EXPECT_EQ(a.skin, b.skin);
   EXPECT_EQ(a.need_rebuild, b.need_rebuild);
   EXPECT_TRUE(a.rng == b.rng);
 }
@@ -145,14 +218,16 @@ TEST(Checkpoint, TruncatedAndBitFlippedFilesAreRejected) {
   Model b;
   nlohmann::json drv;
   std::string scene;
-  for (size_t cut : {size_t{0}, size_t{5}, size_t{20}, bytes.size() / 3, bytes.size() / 2, bytes.size() - 1}) {
+  for (size_t cut :
+       {size_t{0}, size_t{5}, size_t{20}, bytes.size() / 3, bytes.size() / 2, bytes.size() - 1}) {
     try {
       parse_checkpoint(bytes.substr(0, cut), "cut", b, drv, scene);
       FAIL() << "accepted a file cut at " << cut;
     } catch (const std::runtime_error& e) {
       std::string msg = e.what();
       EXPECT_NE(msg.find("checkpoint 'cut'"), std::string::npos) << msg;
-      EXPECT_TRUE(msg.find("truncated") != std::string::npos || msg.find("checksum") != std::string::npos)
+      EXPECT_TRUE(msg.find("truncated") != std::string::npos ||
+                  msg.find("checksum") != std::string::npos)
           << msg;
     }
   }
@@ -184,7 +259,8 @@ TEST(Checkpoint, FallsBackToThePreviousFile) {
   ASSERT_FALSE(std::ifstream(dir + "/checkpoint.bin.tmp").good());
   // .prev holds the first save, apart from the second (a hard link at the time of the save,
   // then the second took checkpoint.bin's name): damaging one leaves the other.
-  struct stat sc {}, sp {};
+  struct stat sc {
+  }, sp{};
   ASSERT_EQ(stat(cur.c_str(), &sc), 0);
   ASSERT_EQ(stat((dir + "/checkpoint.prev.bin").c_str(), &sp), 0);
   EXPECT_NE(sc.st_ino, sp.st_ino);
@@ -224,7 +300,9 @@ TEST(Checkpoint, FallsBackToThePreviousFile) {
 TEST(Checkpoint, SaveAndLoadSpeed) {
   // Informational: 50k discs, 100k bonds and contacts (a mid-size cutting scene).
   using clk = std::chrono::steady_clock;
-  auto secs = [](clk::time_point a, clk::time_point b) { return std::chrono::duration<double>(b - a).count(); };
+  auto secs = [](clk::time_point a, clk::time_point b) {
+    return std::chrono::duration<double>(b - a).count();
+  };
   std::string dir = fresh_dir();
   Model a = fixture::random_model(31, 50000, 100000, 10, 1000);
   auto t0 = clk::now();
@@ -237,7 +315,9 @@ TEST(Checkpoint, SaveAndLoadSpeed) {
   std::string scene;
   ASSERT_TRUE(load_checkpoint(dir, b, drv, scene));
   auto t3 = clk::now();
-  std::printf("checkpoint %.1f MB: serialize %.3f s, save (serialize+write+fsync+rename) %.3f s, load %.3f s\n",
-              bytes.size() / 1e6, secs(t0, t1), secs(t1, t2), secs(t2, t3));
+  std::printf(
+      "checkpoint %.1f MB: serialize %.3f s, save (serialize+write+fsync+rename) %.3f s, load %.3f "
+      "s\n",
+      bytes.size() / 1e6, secs(t0, t1), secs(t1, t2), secs(t2, t3));
   EXPECT_EQ(model_hash(a), model_hash(b));
 }

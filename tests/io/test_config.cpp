@@ -8,9 +8,9 @@
 #include <regex>
 #include <sstream>
 
+#include "drivers/scene.hpp"
 #include "io/config.hpp"
 #include "setup/material_io.hpp"
-#include "drivers/scene.hpp"
 
 using namespace rockcut;
 
@@ -34,7 +34,8 @@ std::string error_of(const std::string& text, const std::vector<std::string>& se
 }
 
 void expect_names(const std::string& msg, std::initializer_list<const char*> parts) {
-  for (const char* p : parts) EXPECT_NE(msg.find(p), std::string::npos) << "'" << p << "' not in: " << msg;
+  for (const char* p : parts)
+    EXPECT_NE(msg.find(p), std::string::npos) << "'" << p << "' not in: " << msg;
 }
 
 // A value written as in a scene file, from a schema default.
@@ -52,8 +53,9 @@ std::string slurp(const std::string& p) {
 }  // namespace
 
 TEST(Config, GoodSceneAndOverrides) {
-  const Config c = load_config_text("scene = \"cut\"\nseed = 7\n[pick]\ncorner_radius_mm = 1.5\n",
-                                    "good.toml", {"cut.stop_penetration_mm=0.25", "output.maps_at_mm=[0.1, 0.2]"});
+  const Config c =
+      load_config_text("scene = \"cut\"\nseed = 7\n[pick]\ncorner_radius_mm = 1.5\n", "good.toml",
+                       {"cut.stop_penetration_mm=0.25", "output.maps_at_mm=[0.1, 0.2]"});
   EXPECT_EQ(c.scene, "cut");
   EXPECT_EQ(c.integer("seed"), 7);
   EXPECT_DOUBLE_EQ(c.num("pick.corner_radius_mm"), 1.5);
@@ -76,26 +78,30 @@ TEST(Config, UnknownListOrTableKeyIsWrittenOutInTheMessage) {
   // (tests/fuzz/regressions/array-of-tables-small-float.toml).
   expect_names(error_of("scene = \"cut\"\n[[b]]\nep = -0.5\nmm = -5.0\n"),
                {"bad.toml", "'b'", "[{ ep = -0.5, mm = -5.0 }]", "unknown key"});
-  expect_names(error_of("scene = \"cut\"\nxs = [0.25, [1, 2], {}]\n"), {"'xs'", "[0.25, [1, 2], {}]"});
+  expect_names(error_of("scene = \"cut\"\nxs = [0.25, [1, 2], {}]\n"),
+               {"'xs'", "[0.25, [1, 2], {}]"});
 }
 
 TEST(Config, WrongTypeNamesFileKeyAndValue) {
   expect_names(error_of("scene = \"cut\"\n[pick]\ncorner_radius_mm = \"two\"\n"),
                {"bad.toml", "pick.corner_radius_mm", "two"});
   expect_names(error_of("scene = \"cut\"\nseed = 1.5\n"), {"bad.toml", "seed", "1.5"});
-  expect_names(error_of("scene = \"cut\"\n[output]\nresults_h5 = 1\n"), {"bad.toml", "output.results_h5", "1"});
+  expect_names(error_of("scene = \"cut\"\n[output]\nresults_h5 = 1\n"),
+               {"bad.toml", "output.results_h5", "1"});
   expect_names(error_of("scene = 3\n"), {"bad.toml", "scene"});
 }
 
 TEST(Config, NegativeRadiusAndOutOfRange) {
   expect_names(error_of("scene = \"cut\"\n[pick]\ncorner_radius_mm = -1.0\n"),
                {"bad.toml", "pick.corner_radius_mm", "-1"});
-  expect_names(error_of("scene = \"box\"\n[box]\nrmin_mm = -0.2\n"), {"bad.toml", "box.rmin_mm", "-0.2"});
+  expect_names(error_of("scene = \"box\"\n[box]\nrmin_mm = -0.2\n"),
+               {"bad.toml", "box.rmin_mm", "-0.2"});
   expect_names(error_of("scene = \"cut\"\n[pick]\nattack_angle_deg = 95\n"),
                {"bad.toml", "pick.attack_angle_deg", "95"});
   expect_names(error_of("scene = \"cut\"\n[output]\nmaps_at_mm = [0.5, -1.0]\n"),
                {"bad.toml", "output.maps_at_mm", "-1"});
-  expect_names(error_of("scene = \"cut\"\n[sim]\ndamping = \"sticky\"\n"), {"bad.toml", "sim.damping", "sticky"});
+  expect_names(error_of("scene = \"cut\"\n[sim]\ndamping = \"sticky\"\n"),
+               {"bad.toml", "sim.damping", "sticky"});
   expect_names(error_of("scene = \"nosuch\"\n"), {"bad.toml", "scene", "nosuch"});
 }
 
@@ -104,16 +110,20 @@ TEST(Config, NonNumberSetIsRefused) {
                {"--set", "pick.corner_radius_mm", "abc"});
   expect_names(error_of("scene = \"cut\"\n", {"pick.corner_radius_mm=1e999"}),
                {"--set", "pick.corner_radius_mm", "1e999"});
-  expect_names(error_of("scene = \"cut\"\n", {"pick.corner_radius_mm=nan"}), {"pick.corner_radius_mm", "nan"});
+  expect_names(error_of("scene = \"cut\"\n", {"pick.corner_radius_mm=nan"}),
+               {"pick.corner_radius_mm", "nan"});
   expect_names(error_of("scene = \"cut\"\n", {"seed"}), {"--set", "seed", "key=value"});
 }
 
 TEST(Config, ControlBytesAndDeepNestingAreRefused) {
-  expect_names(error_of(std::string("scene = \"cut\"\nseed = 1\x01\n")), {"bad.toml", "control character"});
-  expect_names(error_of(std::string("scene = \"cut\"\n\0seed = 1\n", 22)), {"bad.toml", "control character"});
+  expect_names(error_of(std::string("scene = \"cut\"\nseed = 1\x01\n")),
+               {"bad.toml", "control character"});
+  expect_names(error_of(std::string("scene = \"cut\"\n\0seed = 1\n", 22)),
+               {"bad.toml", "control character"});
   expect_names(error_of("scene = \"cut\"\nx = [[[[[[[[[[1]]]]]]]]]]\n"), {"bad.toml", "nested"});
   expect_names(error_of("scene = \"cut\"\ntitle = \"caf\xc3\xa9\"\n"), {"bad.toml", "ASCII"});
-  expect_names(error_of("scene = \"cut\"\n[pick\n"), {"bad.toml"});  // parser's own error, with line
+  expect_names(error_of("scene = \"cut\"\n[pick\n"),
+               {"bad.toml"});  // parser's own error, with line
   expect_names(error_of(std::string(2u << 20, '#')), {"bad.toml", "1 MiB"});
 }
 
@@ -151,17 +161,23 @@ TEST(Config, EverySchemaKeyOfEverySceneTypeParses) {
 TEST(Config, SceneKeysDocumentMatchesTheParser) {
   const std::string doc = slurp(std::string(ROCKCUT_TEST_DATA) + "/../../docs/scene-keys.md");
   ASSERT_FALSE(doc.empty()) << "docs/scene-keys.md missing";
-  struct DocKey { std::string key, type, def; };
+  struct DocKey {
+    std::string key, type, def;
+  };
   std::map<std::string, std::vector<DocKey>> keys;  // section ("" for common) -> its rows
   std::string section;
   std::istringstream in(doc);
   std::string line;
-  const std::regex sec("^## scene = \"([a-z_]+)\""), row("^\\| `([A-Za-z0-9_.]+)` \\| ([a-z ]+) \\|[^|]*\\| `([^`]*)` \\|");
+  const std::regex sec("^## scene = \"([a-z_]+)\""),
+      row("^\\| `([A-Za-z0-9_.]+)` \\| ([a-z ]+) \\|[^|]*\\| `([^`]*)` \\|");
   std::smatch m;
   while (std::getline(in, line)) {
-    if (line.rfind("## Keys of every scene", 0) == 0) section = "";
-    else if (std::regex_search(line, m, sec)) section = m[1];
-    else if (std::regex_search(line, m, row)) keys[section].push_back({m[1], m[2], m[3]});
+    if (line.rfind("## Keys of every scene", 0) == 0)
+      section = "";
+    else if (std::regex_search(line, m, sec))
+      section = m[1];
+    else if (std::regex_search(line, m, row))
+      keys[section].push_back({m[1], m[2], m[3]});
   }
   ASSERT_FALSE(keys[""].empty()) << "no common keys found in docs/scene-keys.md";
   std::vector<std::string> types = scene_types();
@@ -173,7 +189,8 @@ TEST(Config, SceneKeysDocumentMatchesTheParser) {
     for (const auto* list : {&keys[""], &keys[type]})
       for (const DocKey& d : *list) {
         documented.push_back(d.key);
-        if (d.key != "scene") text += d.key + " = " + (d.type == "string" ? "\"" + d.def + "\"" : d.def) + "\n";
+        if (d.key != "scene")
+          text += d.key + " = " + (d.type == "string" ? "\"" + d.def + "\"" : d.def) + "\n";
       }
     EXPECT_NO_THROW(load_config_text(text, "doc-" + type + ".toml", {})) << text;
     std::vector<std::string> schema;
@@ -181,10 +198,12 @@ TEST(Config, SceneKeysDocumentMatchesTheParser) {
       for (const KeySpec& ks : *s) schema.push_back(ks.key);
     std::sort(documented.begin(), documented.end());
     std::sort(schema.begin(), schema.end());
-    EXPECT_EQ(documented, schema) << "scene type " << type
-                                  << ": regenerate with build/rockcut scene-help > docs/scene-keys.md";
+    EXPECT_EQ(documented, schema)
+        << "scene type " << type
+        << ": regenerate with build/rockcut scene-help > docs/scene-keys.md";
   }
-  EXPECT_EQ(keys.size(), types.size() + 1) << "docs/scene-keys.md documents a scene type the parser lacks";
+  EXPECT_EQ(keys.size(), types.size() + 1)
+      << "docs/scene-keys.md documents a scene type the parser lacks";
 }
 
 // Every shipped scene file parses, and the material it names is shipped too.
@@ -198,7 +217,8 @@ TEST(Config, ShippedScenesParse) {
     ASSERT_NO_THROW(c = load_config(e.path().string(), {})) << e.path();
     if (!c.values.count("material")) continue;
     const std::string mat = c.str("material");  // a name or a path, as the cut scene takes it
-    if (!std::filesystem::exists(mat)) EXPECT_NO_THROW(find_material(mat)) << e.path() << " names material " << mat;
+    if (!std::filesystem::exists(mat))
+      EXPECT_NO_THROW(find_material(mat)) << e.path() << " names material " << mat;
   }
   EXPECT_GE(n, 5u) << "scenes/ holds cut, cut-pb, ucs, brazilian and box";
 }

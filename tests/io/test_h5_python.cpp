@@ -31,7 +31,8 @@ TEST(ResultsH5Python, H5pyReadsTheFile) {
     w.write_history({"penetration", "Fc"}, {{0, 1, 2}, {3, 4, 5}});
     w.close();
   }
-  std::string cmd = "/usr/bin/python3 " ROCKCUT_SOURCE_DIR "/tests/io/h5_read_test.py '" + path + "' 40 4";
+  std::string cmd =
+      "/usr/bin/python3 " ROCKCUT_SOURCE_DIR "/tests/io/h5_read_test.py '" + path + "' 40 4";
   EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
   std::remove(path.c_str());
   std::remove(xdmf_path_for(path).c_str());

@@ -22,7 +22,8 @@ namespace {
 std::string temp_dir() {
   // One fresh folder per test, so that a file left by another test cannot mask a bug.
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  std::string d = ::testing::TempDir() + "rockcut_h5_" + std::to_string(getpid()) + "_" + info->name();
+  std::string d =
+      ::testing::TempDir() + "rockcut_h5_" + std::to_string(getpid()) + "_" + info->name();
   std::string cmd = "rm -rf '" + d + "' && mkdir -p '" + d + "'";
   EXPECT_EQ(std::system(cmd.c_str()), 0);
   return d;
@@ -198,7 +199,8 @@ TEST(ResultsH5, ForeignFilesAreRejected) {
         try {
           ResultsReader r(dir + "/foreign.h5");
         } catch (const std::runtime_error& e) {
-          EXPECT_NE(std::string(e.what()).find("not an H5MD file written by rockcut"), std::string::npos);
+          EXPECT_NE(std::string(e.what()).find("not an H5MD file written by rockcut"),
+                    std::string::npos);
           throw;
         }
       },
@@ -240,7 +242,8 @@ TEST(ResultsH5, XdmfNamesDatasetsThatExist) {
   for (const auto& p : paths) EXPECT_TRUE(f.is_dataset(p)) << p;
   // One grid per frame, with its time.
   size_t grids = 0;
-  for (size_t at = x.find("<Time Value="); at != std::string::npos; at = x.find("<Time Value=", at + 1))
+  for (size_t at = x.find("<Time Value="); at != std::string::npos;
+       at = x.find("<Time Value=", at + 1))
     ++grids;
   EXPECT_EQ(grids, 3u);
   // Each XML element that opens also closes (a tiny well-formedness check).
@@ -280,7 +283,7 @@ TEST(ResultsH5, AppendSpeed) {
   }
   w.close();
   double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("results: 10 frames x 50000 discs in %.3f s (%.1f ms/frame), file %.1f MB\n", s, 100 * s,
-              slurp(path).size() / 1e6);
+  std::printf("results: 10 frames x 50000 discs in %.3f s (%.1f ms/frame), file %.1f MB\n", s,
+              100 * s, slurp(path).size() / 1e6);
   EXPECT_EQ(ResultsReader(path).frames(), 10u);
 }

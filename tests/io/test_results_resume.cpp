@@ -17,7 +17,8 @@ const char* kScene = "name = \"resume\"\n";
 
 std::string fresh_dir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  std::string d = ::testing::TempDir() + "rockcut_resume_" + std::to_string(getpid()) + "_" + info->name();
+  std::string d =
+      ::testing::TempDir() + "rockcut_resume_" + std::to_string(getpid()) + "_" + info->name();
   EXPECT_EQ(std::system(("rm -rf '" + d + "' && mkdir -p '" + d + "'").c_str()), 0);
   return d;
 }
@@ -85,7 +86,8 @@ void continue_and_check(const std::string& path, int64_t ck_step, size_t kept) {
     EXPECT_DOUBLE_EQ(r.frame(k).x[0], at_step(base, r.steps()[k]).p.x[0]) << "frame " << k;
   // The crack log is whole, with no duplicates from the killed run.
   ASSERT_EQ(r.cracks().size(), base.cracks.size());
-  for (size_t k = 0; k < base.cracks.size(); ++k) EXPECT_EQ(r.cracks()[k].step, base.cracks[k].step);
+  for (size_t k = 0; k < base.cracks.size(); ++k)
+    EXPECT_EQ(r.cracks()[k].step, base.cracks[k].step);
   EXPECT_EQ(r.history("a"), (std::vector<double>{1, 2, 6}));
 }
 

@@ -94,14 +94,17 @@ static double slide_distance(double tan_beta) {
   Model m = make_model(1e7, 1e7, mu);
   m.params.sim.damping = DampingKind::kLocal;
   m.params.sim.local_damping = 0.7;
-  m.params.sim.gx = g * std::sin(beta);   // the slope is the x axis; gravity tilted
+  m.params.sim.gx = g * std::sin(beta);  // the slope is the x axis; gravity tilted
   m.params.sim.gy = -g * std::cos(beta);
   const double mass = 2700 * M_PI * R * R;
   const double kn = 1e7 * 1e9 / (1e7 + 1e9);
   m.p.add(0, R - mass * g * std::cos(beta) / kn, R, 2700, 1, 0);
   m.p.fix[0] = kFixRot;
   Wall w;
-  w.ax = -1; w.ay = 0; w.bx = 1; w.by = 0;
+  w.ax = -1;
+  w.ay = 0;
+  w.bx = 1;
+  w.by = 0;
   w.kn = w.ks = 1e9;
   w.mu = mu;
   w.group = m.walls.group("slope");

@@ -4,8 +4,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "render/renderer.hpp"
 #include "render/colormap.hpp"
+#include "render/renderer.hpp"
 #include "tests/support/render_scene.hpp"
 
 using namespace rockcut::render;
@@ -29,7 +29,8 @@ std::pair<int, int> centre_px(const FrameData& f, const RenderOptions& o, size_t
 
 int channel_gap(uint32_t a, uint32_t b) {
   int g = 0;
-  for (int s = 0; s < 24; s += 8) g = std::max(g, std::abs(int((a >> s) & 255) - int((b >> s) & 255)));
+  for (int s = 0; s < 24; s += 8)
+    g = std::max(g, std::abs(int((a >> s) & 255) - int((b >> s) & 255)));
   return g;
 }
 
@@ -85,8 +86,8 @@ TEST(Render, ColourModesAtDiscCentres) {
     return img.rgb(x, y);
   };
   EXPECT_LE(channel_gap(sample(ColourMode::kPlain, 13), o.rock_colour), 2);
-  EXPECT_LE(channel_gap(sample(ColourMode::kFragment, 2), o.crushed_colour), 2);   // id -1
-  EXPECT_LE(channel_gap(sample(ColourMode::kFragment, 13), o.rock_colour), 2);     // id 0
+  EXPECT_LE(channel_gap(sample(ColourMode::kFragment, 2), o.crushed_colour), 2);  // id -1
+  EXPECT_LE(channel_gap(sample(ColourMode::kFragment, 13), o.rock_colour), 2);    // id 0
   EXPECT_LE(channel_gap(sample(ColourMode::kFragment, 25), fragment_colour(2)), 2);
   EXPECT_NE(fragment_colour(2), fragment_colour(3));
   // Scalars run 0..max over the frame: disc 39 has the largest displacement.

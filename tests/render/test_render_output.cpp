@@ -32,8 +32,10 @@ RenderOptions movie_options() {
 
 // Frame count of a movie read back with ffprobe; -1 if it cannot be read.
 int probe_frames(const std::string& path) {
-  const std::string cmd = "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-                          "stream=nb_read_frames -of csv=p=0 '" + path + "'";
+  const std::string cmd =
+      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+      "stream=nb_read_frames -of csv=p=0 '" +
+      path + "'";
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return -1;
   int n = -1;

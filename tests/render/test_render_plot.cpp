@@ -17,7 +17,8 @@ size_t count_colour(const Image& img, uint32_t rgb, int tol) {
     for (int x = 0; x < img.width; ++x) {
       const uint32_t c = img.rgb(x, y);
       bool near = true;
-      for (int s = 0; s < 24; s += 8) near &= std::abs(int((c >> s) & 255) - int((rgb >> s) & 255)) <= tol;
+      for (int s = 0; s < 24; s += 8)
+        near &= std::abs(int((c >> s) & 255) - int((rgb >> s) & 255)) <= tol;
       n += near;
     }
   return n;

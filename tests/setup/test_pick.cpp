@@ -5,8 +5,8 @@
 #include <stdexcept>
 
 #include "analysis/analytical.hpp"
-#include "setup/pick.hpp"
 #include "kernels/wall_geometry.hpp"
+#include "setup/pick.hpp"
 
 using namespace rockcut;
 
@@ -112,11 +112,15 @@ TEST(Pick, ShankWidthIsDiameter) {
     const Parts p = parts(w);
     EXPECT_NEAR(seg_angle(*p.front_shank), kPi - 40.0 * kDeg, 1e-12);
     EXPECT_NEAR(seg_angle(*p.lower_shank), -40.0 * kDeg, 1e-12);
-    EXPECT_NEAR(line_distance(*p.front_shank, p.lower_shank->ax, p.lower_shank->ay), pp.shank_diameter, 1e-12);
-    EXPECT_NEAR(line_distance(*p.front_shank, p.lower_shank->bx, p.lower_shank->by), pp.shank_diameter, 1e-12);
-    EXPECT_NEAR(std::hypot(p.back->bx - p.back->ax, p.back->by - p.back->ay), pp.shank_diameter, 1e-12);
-    EXPECT_NEAR(std::hypot(p.front_shank->bx - p.front_shank->ax, p.front_shank->by - p.front_shank->ay),
-                pp.shank_length, 1e-12);
+    EXPECT_NEAR(line_distance(*p.front_shank, p.lower_shank->ax, p.lower_shank->ay),
+                pp.shank_diameter, 1e-12);
+    EXPECT_NEAR(line_distance(*p.front_shank, p.lower_shank->bx, p.lower_shank->by),
+                pp.shank_diameter, 1e-12);
+    EXPECT_NEAR(std::hypot(p.back->bx - p.back->ax, p.back->by - p.back->ay), pp.shank_diameter,
+                1e-12);
+    EXPECT_NEAR(
+        std::hypot(p.front_shank->bx - p.front_shank->ax, p.front_shank->by - p.front_shank->ay),
+        pp.shank_length, 1e-12);
   }
 }
 
@@ -136,12 +140,16 @@ TEST(Pick, OutlineIsClosedAndCounterClockwise) {
   for (double r : {0.0, 0.003}) {
     const auto w = make_pick(paper_pick(r), 7);
     auto start = [](const Wall& s, double& x, double& y) {
-      if (s.shape == WallShape::kArc) x = s.cx + s.rho * std::cos(s.a0), y = s.cy + s.rho * std::sin(s.a0);
-      else x = s.ax, y = s.ay;
+      if (s.shape == WallShape::kArc)
+        x = s.cx + s.rho * std::cos(s.a0), y = s.cy + s.rho * std::sin(s.a0);
+      else
+        x = s.ax, y = s.ay;
     };
     auto end = [](const Wall& s, double& x, double& y) {
-      if (s.shape == WallShape::kArc) x = s.cx + s.rho * std::cos(s.a1), y = s.cy + s.rho * std::sin(s.a1);
-      else x = s.bx, y = s.by;
+      if (s.shape == WallShape::kArc)
+        x = s.cx + s.rho * std::cos(s.a1), y = s.cy + s.rho * std::sin(s.a1);
+      else
+        x = s.bx, y = s.by;
     };
     for (size_t k = 0; k < w.size(); ++k) {
       double ex, ey, sx, sy;
@@ -182,9 +190,10 @@ TEST(Pick, EngineClosestPointsOnTheOutline) {
   auto nearest = [&](double px, double py) {
     kernels::Closest best{0, 0, 1e300, 0};
     for (const Wall& s : w) {
-      const kernels::Closest c = s.shape == WallShape::kArc
-                                     ? kernels::closest_on_arc(px, py, s.cx, s.cy, s.rho, s.a0, s.a1)
-                                     : kernels::closest_on_segment(px, py, s.ax, s.ay, s.bx, s.by);
+      const kernels::Closest c =
+          s.shape == WallShape::kArc
+              ? kernels::closest_on_arc(px, py, s.cx, s.cy, s.rho, s.a0, s.a1)
+              : kernels::closest_on_segment(px, py, s.ax, s.ay, s.bx, s.by);
       if (c.d2 < best.d2) best = c;
     }
     return best;
@@ -221,15 +230,15 @@ TEST(Pick, BadParametersNameTheKey) {
 // mu = 0.3, rake 12.5 deg, w = 20 mm (see docs/cut-results.md).
 TEST(Analytical, HandComputedValues) {
   const MohrCoulomb mc = mohr_coulomb_from_ucs_tensile(100e6, 10e6);
-  EXPECT_NEAR(mc.cohesion, 15811388.300841896, 1e-3);      // sqrt(1e15)/2
+  EXPECT_NEAR(mc.cohesion, 15811388.300841896, 1e-3);         // sqrt(1e15)/2
   EXPECT_NEAR(mc.friction_angle, 0.9582415884555578, 1e-13);  // asin(90/110)
   // Evans: 16 pi 1e14 2.25e-4 / (1e8 cos^2 37.5 deg) = 11309.73 / 0.629410 N.
   EXPECT_NEAR(evans_force(10e6, 100e6, 0.015, 75 * kDeg), 17968.799561659263, 1e-8);
   const double psi = std::atan(0.3);
   EXPECT_NEAR(goktan_force(10e6, 0.015, 75 * kDeg, psi), 31795.216678706907, 1e-8);
   // Nishimatsu: n = 11.3 - 0.18 * 12.5 = 9.05.
-  EXPECT_NEAR(nishimatsu_force(mc.cohesion, 0.015, 0.02, 12.5 * kDeg, mc.friction_angle, psi), 3824.4564090748822,
-              1e-8);
+  EXPECT_NEAR(nishimatsu_force(mc.cohesion, 0.015, 0.02, 12.5 * kDeg, mc.friction_angle, psi),
+              3824.4564090748822, 1e-8);
   CuttingCase c;
   c.ucs = 100e6, c.sigma_t = 10e6, c.tool_friction = 0.3;
   const ForceEstimates e = cutting_force_estimates(c);
@@ -242,7 +251,8 @@ TEST(Analytical, ScalingAndErrors) {
   // Evans and Goktan scale with h^2, Nishimatsu with h.
   EXPECT_NEAR(evans_force(5e6, 50e6, 0.03, 1.0) / evans_force(5e6, 50e6, 0.015, 1.0), 4.0, 1e-12);
   EXPECT_NEAR(goktan_force(5e6, 0.03, 1.0, 0.2) / goktan_force(5e6, 0.015, 1.0, 0.2), 4.0, 1e-12);
-  EXPECT_NEAR(nishimatsu_force(1e7, 0.03, 0.02, 0.1, 0.5, 0.2) / nishimatsu_force(1e7, 0.015, 0.02, 0.1, 0.5, 0.2),
+  EXPECT_NEAR(nishimatsu_force(1e7, 0.03, 0.02, 0.1, 0.5, 0.2) /
+                  nishimatsu_force(1e7, 0.015, 0.02, 0.1, 0.5, 0.2),
               2.0, 1e-12);
   EXPECT_THROW(mohr_coulomb_from_ucs_tensile(10e6, 20e6), std::runtime_error);
   EXPECT_THROW(evans_force(1e6, 0.0, 0.01, 1.0), std::runtime_error);

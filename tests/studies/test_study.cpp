@@ -72,7 +72,8 @@ TEST(StudyTable, SetOfATableColumnReplacesItAndTheVariedOnesAreRefused) {
   refused(base, "seed=4", "seed");
   refused(base, "block.specimen_file=x.txt", "block.specimen_file");
   const std::vector<std::string> rocks(5, "materials/rock5.toml");
-  refused(rock_strength_study("scenes/cut.toml", rocks, 2, true), "material=rock5-pb", "--material-suffix");
+  refused(rock_strength_study("scenes/cut.toml", rocks, 2, true), "material=rock5-pb",
+          "--material-suffix");
 }
 
 namespace {
@@ -123,7 +124,8 @@ TEST(StudyStats, PooledRatioIsSumOverSumWithTheCutsSpreadAboutIt) {
   const MeanSd even = pooled_ratio({10, 30}, {10, 10});
   EXPECT_EQ(even.n, 2);
   EXPECT_DOUBLE_EQ(even.mean, 2.0);
-  EXPECT_NEAR(even.sd, std::sqrt(200.0) / 10.0, 1e-12);  // residuals -10, +10 over a mean area of 10
+  EXPECT_NEAR(even.sd, std::sqrt(200.0) / 10.0,
+              1e-12);  // residuals -10, +10 over a mean area of 10
   const MeanSd skewed = pooled_ratio({10, 10}, {1, 100});
   EXPECT_DOUBLE_EQ(skewed.mean, 20.0 / 101.0);
   EXPECT_EQ(pooled_ratio({5, 7}, {0, 0}).n, 0);  // no area at all: no value
@@ -148,8 +150,9 @@ TEST(StudyStats, PoolsTheRunsSummaries) {
     fs::create_directories(run);
     std::ofstream(run + "/summary.json")
         << "{\"cracks\": {\"total\": " << n[seed] << "}, \"cut_area_mm2\": " << S[seed]
-        << ", \"specific_energy\": {\"crack_proxy_per_mm2\": " << (S[seed] > 0 ? std::to_string(n[seed] / S[seed]) : "null")
-        << "}" << (seed == 3 ? ", \"interrupted\": true" : "") << "}";
+        << ", \"specific_energy\": {\"crack_proxy_per_mm2\": "
+        << (S[seed] > 0 ? std::to_string(n[seed] / S[seed]) : "null") << "}"
+        << (seed == 3 ? ", \"interrupted\": true" : "") << "}";
   }
   const StudyStats st = study_stats(spec, t, o);
   const MeanSd& pooled = stat(st.cases[0], kPooledCrackProxy);
@@ -180,9 +183,11 @@ TEST(StudyTrends, SimilarRocksAreNamed) {
   EXPECT_EQ(note.find("rock5"), std::string::npos) << note;
   for (size_t q = 0; q < metrics.size(); ++q)
     if (std::string(metrics[q].key) == "material.friction") s.cases[1].m[q].mean = 0.8;
-  EXPECT_NE(similar_rocks_note(s).find("rock1, rock4."), std::string::npos) << "rock 2's friction differs now";
+  EXPECT_NE(similar_rocks_note(s).find("rock1, rock4."), std::string::npos)
+      << "rock 2's friction differs now";
   for (size_t q = 0; q < metrics.size(); ++q)
-    if (std::string(metrics[q].key) == "material.ts_over_tn") s.cases[1].m[q].mean = 2.0, s.cases[3].m[q].mean = 3.0;
+    if (std::string(metrics[q].key) == "material.ts_over_tn")
+      s.cases[1].m[q].mean = 2.0, s.cases[3].m[q].mean = 3.0;
   EXPECT_EQ(similar_rocks_note(s), "") << "rocks 1, 2, 4 differ in ts/tn now";
 }
 
@@ -195,8 +200,8 @@ TEST(SingleDraw, CountsOrderedDraws) {
     for (int seed = 1; seed <= 3; ++seed) {
       const fs::path run = dir / "runs" / ("r" + std::to_string(r) + "-s" + std::to_string(seed));
       fs::create_directories(run);
-      std::ofstream(run / "summary.json")
-          << "{\"crushing_zone_area_mm2\": " << 10 * r + seed << ", \"radial_cracks\": 2, \"fragments\": []}";
+      std::ofstream(run / "summary.json") << "{\"crushing_zone_area_mm2\": " << 10 * r + seed
+                                          << ", \"radial_cracks\": 2, \"fragments\": []}";
     }
   const std::string script = std::string(ROCKCUT_TEST_DATA) + "/../../bench/cut/single_draw.sh";
   FILE* f = popen(("bash " + script + " " + dir.string() + " 2000 2>&1").c_str(), "r");
@@ -205,7 +210,8 @@ TEST(SingleDraw, CountsOrderedDraws) {
   char buf[512];
   while (fgets(buf, sizeof buf, f)) out += buf;
   ASSERT_EQ(pclose(f), 0) << out;
-  EXPECT_NE(out.find("| crushing_zone_area_mm2 | grows | 1.000 | 1.000 |"), std::string::npos) << out;
+  EXPECT_NE(out.find("| crushing_zone_area_mm2 | grows | 1.000 | 1.000 |"), std::string::npos)
+      << out;
   EXPECT_NE(out.find("| radial_cracks | grows | 0.000 | 0.000 |"), std::string::npos) << out;
   EXPECT_NE(out.find("| radial_branches | | n/a | n/a |"), std::string::npos) << out;
   fs::remove_all(dir);

@@ -1,5 +1,6 @@
 // Tests of the sweep tables: CSV and TOML parsing, names and errors, flattened summaries.
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -11,8 +12,6 @@
 #include <sstream>
 #include <thread>
 
-#include <gtest/gtest.h>
-
 #include "studies/sweep.hpp"
 
 namespace fs = std::filesystem;
@@ -21,21 +20,21 @@ using namespace rockcut;
 namespace {
 
 std::string tmpdir(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("rockcut_test_sweep_" + name + "_" + std::to_string(getpid()));
+  const fs::path p =
+      fs::temp_directory_path() / ("rockcut_test_sweep_" + name + "_" + std::to_string(getpid()));
   fs::remove_all(p);
   fs::create_directories(p);
   return p.string();
 }
 
-void write(const std::string& path, const std::string& text) {
-  std::ofstream(path) << text;
-}
+void write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 
 // Box scene small enough for ~0.1 s a row.
 std::string box_scene(const std::string& dir) {
   const std::string p = dir + "/box.toml";
-  write(p, "scene = \"box\"\n[box]\nwidth_mm = 6.0\nheight_mm = 6.0\nsteps = 200\nrelax_steps = 50\n"
-           "top_speed_m_s = 0.5\n");
+  write(p,
+        "scene = \"box\"\n[box]\nwidth_mm = 6.0\nheight_mm = 6.0\nsteps = 200\nrelax_steps = 50\n"
+        "top_speed_m_s = 0.5\n");
   return p;
 }
 

@@ -7,7 +7,8 @@
 
 namespace rockcut::fixture {
 
-inline Model random_model(uint64_t seed, size_t n = 50, size_t nb = 80, size_t nw = 3, size_t nc = 7) {
+inline Model random_model(uint64_t seed, size_t n = 50, size_t nb = 80, size_t nw = 3,
+                          size_t nc = 7) {
   std::mt19937_64 g(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   auto fill = [&](std::vector<double>& v, size_t k) {
@@ -26,7 +27,9 @@ inline Model random_model(uint64_t seed, size_t n = 50, size_t nb = 80, size_t n
     mat.name = "mat" + std::to_string(k);
     mat.density = 2000 + 100 * u(g);
     mat.bond = k ? BondModel::kParallel : BondModel::kContact;
-    mat.tn_mean = u(g); mat.pb_ks = u(g); mat.pb_ts_std = u(g);
+    mat.tn_mean = u(g);
+    mat.pb_ks = u(g);
+    mat.pb_ts_std = u(g);
     m.params.materials.push_back(mat);
   }
   ParticleState& p = m.p;
@@ -34,7 +37,9 @@ inline Model random_model(uint64_t seed, size_t n = 50, size_t nb = 80, size_t n
                   &p.inv_i, &p.m, &p.inertia, &p.x0, &p.y0})
     fill(*v, n);
   for (auto& r : p.r) r = 0.001 + std::abs(r) * 0.002;
-  p.mat.resize(n); p.fix.resize(n); p.id.resize(n);
+  p.mat.resize(n);
+  p.fix.resize(n);
+  p.id.resize(n);
   for (size_t k = 0; k < n; ++k) {
     p.mat[k] = static_cast<uint16_t>(g() % 2);
     p.fix[k] = static_cast<uint8_t>(g() % 8);
@@ -48,7 +53,11 @@ inline Model random_model(uint64_t seed, size_t n = 50, size_t nb = 80, size_t n
     b.intact.push_back(static_cast<uint8_t>(k % 3 != 0));
     b.break_step.push_back(k % 3 != 0 ? -1 : static_cast<int64_t>(10 * k));
   }
-  fill(b.tn, nb); fill(b.ts, nb); fill(b.pb_fn, nb); fill(b.pb_fs, nb); fill(b.pb_m, nb);
+  fill(b.tn, nb);
+  fill(b.ts, nb);
+  fill(b.pb_fn, nb);
+  fill(b.pb_fs, nb);
+  fill(b.pb_m, nb);
   ContactList& c = m.contacts;
   size_t ncont = 2 * n;
   for (size_t k = 0; k < ncont; ++k) {
@@ -66,9 +75,24 @@ inline Model random_model(uint64_t seed, size_t n = 50, size_t nb = 80, size_t n
   for (size_t k = 0; k < nw; ++k) {
     Wall w;
     w.shape = k % 2 ? WallShape::kArc : WallShape::kSegment;
-    w.ax = u(g); w.ay = u(g); w.bx = u(g); w.by = u(g); w.cx = u(g); w.cy = u(g);
-    w.rho = std::abs(u(g)); w.a0 = u(g); w.a1 = u(g); w.vx = u(g); w.vy = u(g); w.omega = u(g);
-    w.px = u(g); w.py = u(g); w.kn = 1e9; w.ks = 4e8; w.mu = 0.3; w.group = static_cast<int>(k % 2);
+    w.ax = u(g);
+    w.ay = u(g);
+    w.bx = u(g);
+    w.by = u(g);
+    w.cx = u(g);
+    w.cy = u(g);
+    w.rho = std::abs(u(g));
+    w.a0 = u(g);
+    w.a1 = u(g);
+    w.vx = u(g);
+    w.vy = u(g);
+    w.omega = u(g);
+    w.px = u(g);
+    w.py = u(g);
+    w.kn = 1e9;
+    w.ks = 4e8;
+    w.mu = 0.3;
+    w.group = static_cast<int>(k % 2);
     m.walls.walls.push_back(w);
   }
   for (auto* v : {&m.walls.group_fx, &m.walls.group_fy, &m.walls.group_m, &m.walls.group_refx,
@@ -83,7 +107,8 @@ inline Model random_model(uint64_t seed, size_t n = 50, size_t nb = 80, size_t n
   for (size_t k = 0; k < nc; ++k)
     m.cracks.push_back(CrackEvent{static_cast<int64_t>(100 * k), 1e-6 * k, u(g), u(g), u(g), u(g),
                                   k % 2 ? CrackType::kShear : CrackType::kTensile,
-                                  static_cast<uint32_t>(k), static_cast<uint32_t>(k + 1), u(g), u(g)});
+                                  static_cast<uint32_t>(k), static_cast<uint32_t>(k + 1), u(g),
+                                  u(g)});
   m.step = 123456789;
   m.time = 0.0123;
   m.dt = 1.5e-8;

@@ -20,8 +20,8 @@ inline FrameData small_scene() {
       f.r.push_back(0.00095f);
       f.fragment.push_back(k < 8 ? -1 : k < 24 ? 0 : 1 + (k % 3));
       f.broken_bonds.push_back(float(k % 5));
-      f.displacement.push_back(1e-4f * float(k));       // 0 .. 3.9 mm
-      f.speed.push_back(0.01f * float(39 - k));         // 0.39 .. 0 m/s
+      f.displacement.push_back(1e-4f * float(k));  // 0 .. 3.9 mm
+      f.speed.push_back(0.01f * float(39 - k));    // 0.39 .. 0 m/s
     }
   f.cracks.push_back({0.006, 0.005, M_PI / 2, 0.002, 0});  // tensile, vertical
   f.cracks.push_back({0.010, 0.007, 0.0, 0.002, 1});       // shear, horizontal

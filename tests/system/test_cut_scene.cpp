@@ -20,12 +20,13 @@ namespace {
 std::string run_small_cut(const std::string& out, const std::string& extra, int threads = 2) {
   const std::string data = ROCKCUT_TEST_DATA;
   fs::remove_all(out);
-  const std::string cmd = std::string(ROCKCUT_BINARY) + " run " + data + "/../../scenes/cut.toml --out " +
-                          out + " --quiet --threads " + std::to_string(threads) + " --set material=" + data + "/prov5.toml" +
-                          " --set block.width_mm=30 --set block.height_mm=20 --set pick.cut_depth_mm=8" +
-                          " --set cut.stop_penetration_mm=0.6 --set output.movie_every_mm=0" +
-                          " --set output.image_width_px=320 --set output.image_height_px=200" +
-                          " --set output.maps_at_mm=[0.3,0.6] " + extra;
+  const std::string cmd =
+      std::string(ROCKCUT_BINARY) + " run " + data + "/../../scenes/cut.toml --out " + out +
+      " --quiet --threads " + std::to_string(threads) + " --set material=" + data + "/prov5.toml" +
+      " --set block.width_mm=30 --set block.height_mm=20 --set pick.cut_depth_mm=8" +
+      " --set cut.stop_penetration_mm=0.6 --set output.movie_every_mm=0" +
+      " --set output.image_width_px=320 --set output.image_height_px=200" +
+      " --set output.maps_at_mm=[0.3,0.6] " + extra;
   EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
   return out;
 }
@@ -44,12 +45,13 @@ TEST(CutScene, SummaryKeysPresentAndConsistent) {
   const std::string out = run_small_cut(fs::temp_directory_path() / "rockcut_cut_scene", "");
   std::ifstream in(out + "/summary.json");
   const nlohmann::json s = nlohmann::json::parse(in);
-  for (const char* k : {"peak_cutting_force_N", "mean_cutting_force_N", "fragments", "main_chip_length_mm",
-                        "crushed_area_mm2", "radial_cracks", "cut_area_mm2", "thickness_m", "analytical",
-                        "specific_energy", "provenance", "seed", "scene", "outlined_chip_length_mm",
-                        "outlined_chip", "settle", "stages"})
+  for (const char* k : {"peak_cutting_force_N", "mean_cutting_force_N", "fragments",
+                        "main_chip_length_mm", "crushed_area_mm2", "radial_cracks", "cut_area_mm2",
+                        "thickness_m", "analytical", "specific_energy", "provenance", "seed",
+                        "scene", "outlined_chip_length_mm", "outlined_chip", "settle", "stages"})
     EXPECT_TRUE(s.contains(k)) << k;
-  EXPECT_EQ(s["outlined_chip_length_mm"].get<double>(), s["outlined_chip"]["length_mm"].get<double>());
+  EXPECT_EQ(s["outlined_chip_length_mm"].get<double>(),
+            s["outlined_chip"]["length_mm"].get<double>());
   for (const char* k : {"crack_proxy_per_mm2", "work_MJ_per_m3", "force_over_section_MJ_per_m3"})
     EXPECT_TRUE(s["specific_energy"].contains(k)) << k;
   const int tensile = s["cracks"]["tensile"], shear = s["cracks"]["shear"];
@@ -66,9 +68,10 @@ TEST(CutScene, SummaryKeysPresentAndConsistent) {
 }
 
 TEST(CutScene, SameSeedSameResultOnOneAndTwoThreads) {
-  const std::string a = run_small_cut(fs::temp_directory_path() / "rockcut_cut_t2", "--set output.results_h5=false");
-  const std::string b =
-      run_small_cut(fs::temp_directory_path() / "rockcut_cut_t1", "--set output.results_h5=false", 1);
+  const std::string a =
+      run_small_cut(fs::temp_directory_path() / "rockcut_cut_t2", "--set output.results_h5=false");
+  const std::string b = run_small_cut(fs::temp_directory_path() / "rockcut_cut_t1",
+                                      "--set output.results_h5=false", 1);
   nlohmann::json sa = nlohmann::json::parse(std::ifstream(a + "/summary.json"));
   nlohmann::json sb = nlohmann::json::parse(std::ifstream(b + "/summary.json"));
   EXPECT_EQ(sa["state_hash"], sb["state_hash"]);
@@ -100,9 +103,11 @@ TEST(CutScene, EachChipIsStampedWithTheCheckThatFoundItOff) {
   // body in the frame before its detached_at_mm and all off it from that frame on.
   std::string maps = "[";
   for (int k = 1; k <= 30; ++k) maps += (k > 1 ? "," : "") + std::to_string(0.05 * k);
-  const std::string out = run_small_cut(fs::temp_directory_path() / "rockcut_cut_chips",
-                                        "--set cut.stop_penetration_mm=1.5 --set output.image_width_px=128"
-                                        " --set output.image_height_px=80 --set output.maps_at_mm=" + maps + "]");
+  const std::string out =
+      run_small_cut(fs::temp_directory_path() / "rockcut_cut_chips",
+                    "--set cut.stop_penetration_mm=1.5 --set output.image_width_px=128"
+                    " --set output.image_height_px=80 --set output.maps_at_mm=" +
+                        maps + "]");
   const nlohmann::json s = nlohmann::json::parse(std::ifstream(out + "/summary.json"));
   ASSERT_FALSE(s["fragments"].empty()) << "the small cut must cut off a chip by 1.5 mm";
   const double pen = s["penetration_mm"].get<double>();
@@ -119,7 +124,8 @@ TEST(CutScene, EachChipIsStampedWithTheCheckThatFoundItOff) {
   // at which each held.
   ASSERT_EQ(rows.back().size(), 12u);
   const nlohmann::json& st = s["stages"];
-  EXPECT_NEAR(rows.back()[10], st["surface_chip_length_mm_at_end"].get<double>(), 1e-6);  // CSV digits
+  EXPECT_NEAR(rows.back()[10], st["surface_chip_length_mm_at_end"].get<double>(),
+              1e-6);  // CSV digits
   double p2 = -1, p3 = -1;
   for (const auto& r : rows) {
     if (p2 < 0 && r[7] > 0 && r[9] >= 1) p2 = r[0];

@@ -27,10 +27,12 @@ std::string write_material(const std::string& path, double k_scale, double s_sca
   std::ofstream f(path);
   f.precision(17);
   f << "name = \"scaled\"\ndensity_kg_m3 = 2700.0\nkn_over_ks = 2.5\nfriction = 0.5\n"
-    << "bond = \"contact\"\nkn_N_per_m = " << 8.0e10 * k_scale << "\ntn_mean_N = " << 6.0e4 * s_scale
-    << "\ntn_std_N = " << 1.5e4 * s_scale << "\nts_mean_N = " << 1.2e5 * s_scale
-    << "\nts_std_N = " << 3.0e4 * s_scale << "\n[specimen]\nrmin_mm = 0.4\nrmax_mm = 0.6\nporosity = 0.16\n"
-    << "[calibration]\nucs_MPa = " << 150.0 * s_scale << "\ntensile_MPa = " << 20.0 * s_scale << "\n";
+    << "bond = \"contact\"\nkn_N_per_m = " << 8.0e10 * k_scale
+    << "\ntn_mean_N = " << 6.0e4 * s_scale << "\ntn_std_N = " << 1.5e4 * s_scale
+    << "\nts_mean_N = " << 1.2e5 * s_scale << "\nts_std_N = " << 3.0e4 * s_scale
+    << "\n[specimen]\nrmin_mm = 0.4\nrmax_mm = 0.6\nporosity = 0.16\n"
+    << "[calibration]\nucs_MPa = " << 150.0 * s_scale << "\ntensile_MPa = " << 20.0 * s_scale
+    << "\n";
   return path;
 }
 
@@ -42,8 +44,10 @@ nlohmann::json run_cut(const std::string& out, const std::string& material, doub
   cmd << ROCKCUT_BINARY << " run " << data << "/../../scenes/cut.toml --out " << out
       << " --quiet --threads 2 --set material=" << material << " --set pick.speed_m_s=" << speed
       << " --set block.width_mm=30 --set block.height_mm=20 --set pick.cut_depth_mm=8"
-      << " --set cut.stop_penetration_mm=0.6 --set output.movie_every_mm=0 --set output.results_h5=false"
-      << " --set output.maps_at_mm=[] --set output.image_width_px=160 --set output.image_height_px=100";
+      << " --set cut.stop_penetration_mm=0.6 --set output.movie_every_mm=0 --set "
+         "output.results_h5=false"
+      << " --set output.maps_at_mm=[] --set output.image_width_px=160 --set "
+         "output.image_height_px=100";
   EXPECT_EQ(std::system(cmd.str().c_str()), 0) << cmd.str();
   return nlohmann::json::parse(std::ifstream(out + "/summary.json"));
 }
@@ -60,8 +64,8 @@ std::vector<std::string> crack_rows(const std::string& out) {
     std::string c;
     while (std::getline(ss, c, ',')) cells.push_back(c);
     if (cells.size() < 11) continue;
-    rows.push_back(cells[0] + "," + cells[2] + "," + cells[3] + "," + cells[4] + "," + cells[5] + "," +
-                   cells[6] + "," + cells[7] + "," + cells[8] + "," + cells[10]);
+    rows.push_back(cells[0] + "," + cells[2] + "," + cells[3] + "," + cells[4] + "," + cells[5] +
+                   "," + cells[6] + "," + cells[7] + "," + cells[8] + "," + cells[10]);
   }
   return rows;
 }
@@ -71,16 +75,20 @@ std::vector<std::string> crack_rows(const std::string& out) {
 TEST(CutSimilarity, StiffnessAndStrengthsScaledTogetherGiveTheSameCut) {
   const fs::path tmp = fs::temp_directory_path() / "rockcut_similarity";
   fs::create_directories(tmp);
-  const auto base = run_cut((tmp / "base").string(), write_material((tmp / "base.toml").string(), 1, 1), 0.5);
-  const auto soft =
-      run_cut((tmp / "soft").string(), write_material((tmp / "soft.toml").string(), 0.25, 0.25), 0.25);
+  const auto base =
+      run_cut((tmp / "base").string(), write_material((tmp / "base.toml").string(), 1, 1), 0.5);
+  const auto soft = run_cut((tmp / "soft").string(),
+                            write_material((tmp / "soft.toml").string(), 0.25, 0.25), 0.25);
   const auto rows_base = crack_rows((tmp / "base").string());
-  ASSERT_GT(rows_base.size(), 10u);  // a cut that breaks bonds, so that the comparison means something
+  ASSERT_GT(rows_base.size(),
+            10u);  // a cut that breaks bonds, so that the comparison means something
   EXPECT_EQ(rows_base, crack_rows((tmp / "soft").string()));
   EXPECT_EQ(base["cracks"], soft["cracks"]);
   EXPECT_EQ(base["steps"], soft["steps"]);
-  EXPECT_EQ(base["peak_cutting_force_N"].get<double>(), 4.0 * soft["peak_cutting_force_N"].get<double>());
-  EXPECT_EQ(base["mean_cutting_force_N"].get<double>(), 4.0 * soft["mean_cutting_force_N"].get<double>());
+  EXPECT_EQ(base["peak_cutting_force_N"].get<double>(),
+            4.0 * soft["peak_cutting_force_N"].get<double>());
+  EXPECT_EQ(base["mean_cutting_force_N"].get<double>(),
+            4.0 * soft["mean_cutting_force_N"].get<double>());
   EXPECT_EQ(base["outlined_chip_length_mm"], soft["outlined_chip_length_mm"]);
   EXPECT_EQ(base["crushed_area_mm2"], soft["crushed_area_mm2"]);
   // The summary's dimensionless numbers are those of the rock, not of its scale.

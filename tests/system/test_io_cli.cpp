@@ -28,7 +28,8 @@ const std::string kRoot = kData + "/../..";
 // The small, fast cut of these tests (about 17k steps, 600 discs, a few seconds),
 // with HDF5 frames at five penetrations and a checkpoint every 1500 steps.
 std::vector<std::string> cut_args(const std::string& out) {
-  std::vector<std::string> a = {kBin, "run", kRoot + "/scenes/cut.toml", "--out", out, "--threads", "1", "--quiet"};
+  std::vector<std::string> a = {
+      kBin, "run", kRoot + "/scenes/cut.toml", "--out", out, "--threads", "1", "--quiet"};
   for (const char* s : {"block.width_mm=30", "block.height_mm=20", "pick.cut_depth_mm=8",
                         "cut.stop_penetration_mm=0.5", "output.movie_every_mm=0",
                         "output.maps_at_mm=[0.1, 0.2, 0.3, 0.4, 0.5]", "output.image_width_px=320",
@@ -62,7 +63,8 @@ std::string slurp(const std::string& p) {
 
 // Runs a command line through the shell; stdout and stderr captured apart.
 Result sh(const std::string& cmd, const std::string& tag) {
-  const std::string o = ::testing::TempDir() + "rockcut_cli_" + std::to_string(getpid()) + "_" + tag;
+  const std::string o =
+      ::testing::TempDir() + "rockcut_cli_" + std::to_string(getpid()) + "_" + tag;
   const int st = std::system((cmd + " >'" + o + ".out' 2>'" + o + ".err'").c_str());
   Result r;
   r.rc = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
@@ -98,13 +100,16 @@ bool wait_for(const std::string& path, pid_t child, double seconds) {
 }
 
 std::string fresh_dir(const std::string& name) {
-  const std::string d = ::testing::TempDir() + "rockcut_cli_" + std::to_string(getpid()) + "_" + name;
+  const std::string d =
+      ::testing::TempDir() + "rockcut_cli_" + std::to_string(getpid()) + "_" + name;
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
 }
 
-nlohmann::json summary(const std::string& dir) { return nlohmann::json::parse(slurp(dir + "/summary.json")); }
+nlohmann::json summary(const std::string& dir) {
+  return nlohmann::json::parse(slurp(dir + "/summary.json"));
+}
 
 // One uninterrupted reference run, shared by the tests.
 class Cli : public ::testing::Test {
@@ -149,7 +154,8 @@ TEST_F(Cli, KillAndResumeIsBitIdentical) {
   EXPECT_EQ(slurp(*ref_ + "/cracks.csv"), slurp(dir + "/cracks.csv"));
   EXPECT_EQ(slurp(*ref_ + "/chip_history.csv"), slurp(dir + "/chip_history.csv"));
   EXPECT_EQ(a.at("fragments"), b.at("fragments"));
-  EXPECT_EQ(a.at("stages"), b.at("stages"));  // the zone gathered before the kill is in the checkpoint
+  EXPECT_EQ(a.at("stages"),
+            b.at("stages"));  // the zone gathered before the kill is in the checkpoint
   // The final checkpoints hold the same Model, bit for bit.
   rockcut::Model ma, mb;
   nlohmann::json ja, jb;
@@ -177,8 +183,11 @@ TEST_F(Cli, ResumedResultsKeepTheFramesBeforeTheCheckpoint) {
   const Result ia = sh("'" + kBin + "' info '" + *ref_ + "/results.h5'", "info_a");
   const Result ib = sh("'" + kBin + "' info '" + dir + "/results.h5'", "info_b");
   ASSERT_EQ(ib.rc, 0) << ib.err;
-  auto frames_line = [](const std::string& s) { return s.substr(s.find("frames"), s.find('\n', s.find("frames")) - s.find("frames")); };
-  EXPECT_EQ(frames_line(ia.out), frames_line(ib.out)) << "frames written before the checkpoint were lost";
+  auto frames_line = [](const std::string& s) {
+    return s.substr(s.find("frames"), s.find('\n', s.find("frames")) - s.find("frames"));
+  };
+  EXPECT_EQ(frames_line(ia.out), frames_line(ib.out))
+      << "frames written before the checkpoint were lost";
   EXPECT_FALSE(fs::exists(dir + "/results.h5.partial"));
 }
 
@@ -211,7 +220,9 @@ TEST_F(Cli, SigtermLeavesCompleteOutputs) {
 
 TEST_F(Cli, TruncatedFilesAreRefusedWithTheirName) {
   const std::string dir = fresh_dir("truncated");
-  struct Case { std::string src, dst; };
+  struct Case {
+    std::string src, dst;
+  };
   for (const Case& c : {Case{*ref_ + "/results.h5", dir + "/half.h5"},
                         Case{*ref_ + "/checkpoint.bin", dir + "/half.bin"}}) {
     const std::string bytes = slurp(c.src);
@@ -220,7 +231,8 @@ TEST_F(Cli, TruncatedFilesAreRefusedWithTheirName) {
     const Result info = sh("'" + kBin + "' info '" + c.dst + "'", "trunc_info");
     EXPECT_NE(info.rc, 0) << info.out;
     EXPECT_NE(info.err.find(c.dst), std::string::npos) << info.err;
-    const Result render = sh("'" + kBin + "' render '" + c.dst + "' --last --out '" + dir + "/x.png'", "trunc_render");
+    const Result render = sh(
+        "'" + kBin + "' render '" + c.dst + "' --last --out '" + dir + "/x.png'", "trunc_render");
     EXPECT_NE(render.rc, 0);
     EXPECT_NE(render.err.find(c.dst), std::string::npos) << render.err;
     EXPECT_FALSE(fs::exists(dir + "/x.png"));
@@ -253,15 +265,18 @@ TEST_F(Cli, RenderDrawsEveryModeAtTheRequestedSize) {
   for (const char* mode : {"plain", "fragment", "broken_bonds", "displacement", "speed"}) {
     const std::string png = dir + "/" + mode + ".png";
     const Result r = sh("'" + kBin + "' render '" + *ref_ + "/results.h5' --last --mode " + mode +
-                            " --size 320x240 --out '" + png + "'", "render");
+                            " --size 320x240 --out '" + png + "'",
+                        "render");
     ASSERT_EQ(r.rc, 0) << r.err;
     const rockcut::render::Image img = rockcut::render::read_png(png);
     EXPECT_EQ(img.width, 320);
     EXPECT_EQ(img.height, 240);
   }
   // A window, a frame by penetration, no overlay; bad options refused.
-  const std::string base = "'" + kBin + "' render '" + *ref_ + "/results.h5' --out '" + dir + "/w.png' ";
-  EXPECT_EQ(sh(base + "--penetration 0.3 --window 0,-10,15,1 --size 200x100 --no-overlay", "w").rc, 0);
+  const std::string base =
+      "'" + kBin + "' render '" + *ref_ + "/results.h5' --out '" + dir + "/w.png' ";
+  EXPECT_EQ(sh(base + "--penetration 0.3 --window 0,-10,15,1 --size 200x100 --no-overlay", "w").rc,
+            0);
   EXPECT_EQ(rockcut::render::read_png(dir + "/w.png").width, 200);
   EXPECT_NE(sh(base + "--frame 99", "f99").rc, 0);
   EXPECT_NE(sh(base + "--last --mode rainbow", "mode").rc, 0);
@@ -285,9 +300,10 @@ TEST_F(Cli, DocumentedH5pySnippetReadsACutsResults) {
   const size_t at = code.find("\"results.h5\"");
   ASSERT_NE(at, std::string::npos);
   code.replace(at, 12, "\"" + *ref_ + "/results.h5\"");
-  code += "assert xy.shape == (len(r), 2) and len(steps) == 5, (xy.shape, steps)\n"
-          "assert len(cracks['x']) > 0 and len(hist['Fc_N']) > 10 and 'cut' in scene\n"
-          "print('ok', len(steps), len(r))\n";
+  code +=
+      "assert xy.shape == (len(r), 2) and len(steps) == 5, (xy.shape, steps)\n"
+      "assert len(cracks['x']) > 0 and len(hist['Fc_N']) > 10 and 'cut' in scene\n"
+      "print('ok', len(steps), len(r))\n";
   const std::string py = fresh_dir("h5py") + "/snippet.py";
   std::ofstream(py) << code;
   const Result r = sh("/usr/bin/python3 '" + py + "'", "h5py");
@@ -299,5 +315,6 @@ TEST(CliDocs, SceneKeysDocumentIsTheBinarysSceneHelp) {
   const Result r = sh("'" + kBin + "' scene-help", "scene_help");
   ASSERT_EQ(r.rc, 0);
   EXPECT_EQ(slurp(kRoot + "/docs/scene-keys.md"), r.out)
-      << "docs/scene-keys.md is stale: regenerate with  build/rockcut scene-help > docs/scene-keys.md";
+      << "docs/scene-keys.md is stale: regenerate with  build/rockcut scene-help > "
+         "docs/scene-keys.md";
 }

@@ -12,15 +12,15 @@ namespace fs = std::filesystem;
 TEST(Reproduce, QuickReportHasEveryPart) {
   const fs::path out = fs::temp_directory_path() / "rockcut_reproduce_quick";
   fs::remove_all(out);
-  const std::string cmd = std::string(ROCKCUT_BINARY) + " reproduce --quick --out " + out.string() + " > " +
-                          (out.string() + ".log") + " 2>&1";
+  const std::string cmd = std::string(ROCKCUT_BINARY) + " reproduce --quick --out " + out.string() +
+                          " > " + (out.string() + ".log") + " 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   std::ifstream in(out / "report.md");
   std::stringstream ss;
   ss << in.rdbuf();
   const std::string md = ss.str();
-  for (const char* part : {"Table 2", "Fig. 4b", "Fig. 7", "Fig. 9a", "Fig. 10", "Table 3", "Fig. 11",
-                           "trends", "Specific energy", "Analytical", "Run time", "git"})
+  for (const char* part : {"Table 2", "Fig. 4b", "Fig. 7", "Fig. 9a", "Fig. 10", "Table 3",
+                           "Fig. 11", "trends", "Specific energy", "Analytical", "Run time", "git"})
     EXPECT_NE(md.find(part), std::string::npos) << part;
   EXPECT_TRUE(md.find("reproduced") != std::string::npos);
   std::ifstream hin(out / "report.html");

@@ -1,6 +1,7 @@
 // Tests of rockcut sweep as child processes: failed rows, skipping finished rows, resuming
 // after SIGTERM, the combined CSV and the GNU parallel job list.
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -12,8 +13,6 @@
 #include <sstream>
 #include <thread>
 
-#include <gtest/gtest.h>
-
 #include "drivers/scene.hpp"
 #include "studies/sweep_run.hpp"
 
@@ -23,15 +22,14 @@ using namespace rockcut;
 namespace {
 
 std::string tmpdir(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("rockcut_test_sweeprun_" + name + "_" + std::to_string(getpid()));
+  const fs::path p = fs::temp_directory_path() /
+                     ("rockcut_test_sweeprun_" + name + "_" + std::to_string(getpid()));
   fs::remove_all(p);
   fs::create_directories(p);
   return p.string();
 }
 
-void write(const std::string& path, const std::string& text) {
-  std::ofstream(path) << text;
-}
+void write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 
 std::string read(const std::string& path) {
   std::ifstream in(path);
@@ -41,15 +39,17 @@ std::string read(const std::string& path) {
 }
 
 const char* kMaterial =
-    "name = \"prov5\"\ndensity_kg_m3 = 2700.0\nkn_N_per_m = 8.0e10\nkn_over_ks = 2.5\nfriction = 0.5\n"
+    "name = \"prov5\"\ndensity_kg_m3 = 2700.0\nkn_N_per_m = 8.0e10\nkn_over_ks = 2.5\nfriction = "
+    "0.5\n"
     "bond = \"contact\"\ntn_mean_N = 6.0e4\ntn_std_N = 1.5e4\nts_mean_N = 1.2e5\nts_std_N = 3.0e4\n"
     "[specimen]\nrmin_mm = 0.4\nrmax_mm = 0.6\nporosity = 0.16\n";
 
 // Box scene small enough for ~0.1 s a row.
 std::string box_scene(const std::string& dir) {
   const std::string p = dir + "/box.toml";
-  write(p, "scene = \"box\"\n[box]\nwidth_mm = 6.0\nheight_mm = 6.0\nsteps = 200\nrelax_steps = 50\n"
-           "top_speed_m_s = 0.5\n");
+  write(p,
+        "scene = \"box\"\n[box]\nwidth_mm = 6.0\nheight_mm = 6.0\nsteps = 200\nrelax_steps = 50\n"
+        "top_speed_m_s = 0.5\n");
   return p;
 }
 
@@ -57,9 +57,11 @@ std::string box_scene(const std::string& dir) {
 std::string eight_row_table(const std::string& dir) {
   write(dir + "/prov5.toml", kMaterial);
   write(dir + "/cut.toml", "scene = \"cut\"\nmaterial = \"" + dir + "/prov5.toml\"\n");
-  std::string t = "scene,name,seed,box.steps,block.width_mm,block.height_mm,pick.cut_depth_mm,"
-                  "cut.stop_penetration_mm,output.movie_every_mm,output.results_h5\n";
-  for (int k = 1; k <= 6; ++k) t += "box.toml,b" + std::to_string(k) + "," + std::to_string(k) + ",200,,,,,,\n";
+  std::string t =
+      "scene,name,seed,box.steps,block.width_mm,block.height_mm,pick.cut_depth_mm,"
+      "cut.stop_penetration_mm,output.movie_every_mm,output.results_h5\n";
+  for (int k = 1; k <= 6; ++k)
+    t += "box.toml,b" + std::to_string(k) + "," + std::to_string(k) + ",200,,,,,,\n";
   t += "box.toml,bad,7,-5,,,,,,\n";
   t += "cut.toml,cut,1,,12,8,3,0.2,0,false\n";
   write(dir + "/table.csv", t);
@@ -133,8 +135,8 @@ TEST(Sweep, ResumesAfterSigterm) {
     const int devnull = open("/dev/null", 1);
     dup2(devnull, 1);
     dup2(devnull, 2);
-    execl(ROCKCUT_BINARY, ROCKCUT_BINARY, "sweep", (dir + "/table.csv").c_str(), "--out", out.c_str(),
-          "--jobs", "1", static_cast<char*>(nullptr));
+    execl(ROCKCUT_BINARY, ROCKCUT_BINARY, "sweep", (dir + "/table.csv").c_str(), "--out",
+          out.c_str(), "--jobs", "1", static_cast<char*>(nullptr));
     _exit(127);
   }
   // Wait for the second row to finish, then stop the sweep.
@@ -148,7 +150,8 @@ TEST(Sweep, ResumesAfterSigterm) {
   ASSERT_TRUE(WIFEXITED(st));
   EXPECT_EQ(WEXITSTATUS(st), 128 + SIGTERM);
   int finished = 0;
-  for (int k = 0; k < 8; ++k) finished += fs::exists(out + "/row-00" + std::to_string(k) + "/summary.json");
+  for (int k = 0; k < 8; ++k)
+    finished += fs::exists(out + "/row-00" + std::to_string(k) + "/summary.json");
   ASSERT_GE(finished, 2);
   ASSERT_LT(finished, 8) << "the sweep finished before the signal; make the rows longer";
 
@@ -175,7 +178,8 @@ TEST(Sweep, EmittedJobsRunWithGnuParallel) {
   EXPECT_EQ(std::count(jobs.begin(), jobs.end(), '\n'), 8);
   const std::string slurm = read(dir + "/out/sweep.slurm");
   EXPECT_NE(slurm.find("#SBATCH --array=0-7"), std::string::npos);
-  if (std::system("command -v parallel > /dev/null 2>&1") != 0) GTEST_SKIP() << "GNU parallel not installed";
+  if (std::system("command -v parallel > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "GNU parallel not installed";
   const std::string cmd = "parallel --will-cite -j 2 < " + dir + "/out/jobs.txt > /dev/null 2>&1";
   const int rc = std::system(cmd.c_str());
   EXPECT_NE(rc, 0);  // the bad row fails
