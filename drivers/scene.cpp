@@ -9,6 +9,7 @@
 
 #include "drivers/cut_run.hpp"
 #include "drivers/scene_box.hpp"
+#include "drivers/scene_discs.hpp"
 #include "drivers/scene_lab.hpp"
 #include "io/atomic_file.hpp"
 #include "io/provenance.hpp"
@@ -91,6 +92,7 @@ void register_builtin_scenes() {
   register_common_schema(scene_common_schema());
   register_box_scene();
   register_cut_scene();
+  register_discs_scene();
   register_lab_scenes();
 }
 

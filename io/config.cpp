@@ -16,7 +16,14 @@ std::map<std::string, Schema>& registry() {
   return r;
 }
 
-const char* type_name(KeyType t) {
+std::map<std::string, std::vector<std::string>>& unused_registry() {
+  static std::map<std::string, std::vector<std::string>> r;
+  return r;
+}
+
+}  // namespace
+
+const char* key_type_name(KeyType t) {
   switch (t) {
     case KeyType::kFloat:
       return "number";
@@ -28,9 +35,13 @@ const char* type_name(KeyType t) {
       return "string";
     case KeyType::kFloatList:
       return "list of numbers";
+    case KeyType::kTableList:
+      return "list of tables";
   }
   return "?";
 }
+
+namespace {
 
 std::string quote(const std::string& s) { return "'" + s + "'"; }
 
@@ -88,7 +99,7 @@ Value value_from_text(const std::string& file, const KeySpec& ks, const std::str
     case KeyType::kFloat:
     case KeyType::kInt:
       if (!parse_double(text, v.num))
-        fail_at(file, ks.key, quote(text), std::string("expected a ") + type_name(ks.type));
+        fail_at(file, ks.key, quote(text), std::string("expected a ") + key_type_name(ks.type));
       check_number(file, ks, v.num, text);
       break;
     case KeyType::kBool:
@@ -99,6 +110,12 @@ Value value_from_text(const std::string& file, const KeySpec& ks, const std::str
     case KeyType::kString:
       v.str = text;
       break;
+    case KeyType::kTableList:
+      fail_at(file, ks.key, quote(text),
+              "a list of tables is written in the file ([[" + ks.key +
+                  "]] sections); set a "
+                  "field of row N with --set " +
+                  ks.key + "[N].FIELD=VALUE");
     case KeyType::kFloatList: {
       std::string t = text;
       t.erase(std::remove_if(t.begin(), t.end(),
@@ -129,7 +146,7 @@ Value value_from_text(const std::string& file, const KeySpec& ks, const std::str
 Value value_from_node(const std::string& file, const KeySpec& ks, const toml::node& node) {
   const std::string text = node_text(node);
   auto wrong = [&]() {
-    fail_at(file, ks.key, text, std::string("expected a ") + type_name(ks.type));
+    fail_at(file, ks.key, text, std::string("expected a ") + key_type_name(ks.type));
   };
   Value v;
   v.type = ks.type;
@@ -180,6 +197,85 @@ void flatten(const toml::table& t, const std::string& prefix,
   }
 }
 
+// A row of table list ks with its fields' defaults (required fields stay absent).
+TableRow default_row(const std::string& file, const KeySpec& ks, size_t number) {
+  TableRow row;
+  row.file = file;
+  row.name = ks.key + "[" + std::to_string(number) + "]";
+  for (const KeySpec& f : ks.fields)
+    if (!f.required) row.values[f.key] = value_from_text("default of " + file, f, f.def);
+  return row;
+}
+
+const KeySpec* find_field(const KeySpec& ks, const std::string& field) {
+  for (const KeySpec& f : ks.fields)
+    if (f.key == field) return &f;
+  return nullptr;
+}
+
+// The field's spec under the name the messages give it ("wall[2].friction").
+KeySpec named_field(const TableRow& row, const KeySpec& f) {
+  KeySpec named = f;
+  named.key = row.name + "." + f.key;
+  return named;
+}
+
+// The rows of a table list: an array of tables, each field checked against the spec.
+std::vector<TableRow> rows_from_node(const std::string& file, const KeySpec& ks,
+                                     const toml::node& node) {
+  const toml::array* arr = node.as_array();
+  if (!arr)
+    fail_at(file, ks.key, node_text(node),
+            "expected a list of tables ([[" + ks.key + "]] sections or [{...}, ...])");
+  std::vector<TableRow> rows;
+  for (size_t r = 0; r < arr->size(); ++r) {
+    TableRow row = default_row(file, ks, r + 1);
+    const toml::table* t = arr->get(r)->as_table();
+    if (!t) fail_at(file, row.name, node_text(*arr->get(r)), "expected a table");
+    std::vector<std::pair<std::string, const toml::node*>> items;
+    flatten(*t, "", items);
+    for (auto& [k, n] : items) {
+      const KeySpec* f = find_field(ks, k);
+      if (!f)
+        fail_at(file, row.name + "." + k, node_text(*n),
+                "unknown field of " + quote(ks.key) +
+                    " (see rockcut scene-help; a key written below a [[" + ks.key +
+                    "]] header belongs to it: write the scene's own keys above the first "
+                    "[[...]] header)");
+      row.values[k] = value_from_node(file, named_field(row, *f), *n);
+      row.given.push_back(k);
+    }
+    for (const KeySpec& f : ks.fields)
+      if (f.required && !row.values.count(f.key))
+        fail_at(file, row.name + "." + f.key, "(missing)", "required in every " + ks.key + " row");
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+// --set LIST[N].FIELD=VALUE: one field of an existing row.
+bool set_row_field(Config& cfg, const Schema& own, const std::string& key, const std::string& v) {
+  const size_t lb = key.find('['), rb = key.find("].");
+  if (lb == std::string::npos || rb == std::string::npos || rb < lb) return false;
+  const std::string list = key.substr(0, lb), field = key.substr(rb + 2);
+  const KeySpec* ks = nullptr;
+  for (const KeySpec& k : own)
+    if (k.key == list && k.type == KeyType::kTableList) ks = &k;
+  if (!ks) fail_at("--set", key, quote(v), "no list of tables " + quote(list) + " in this scene");
+  double n = 0;
+  const std::string num = key.substr(lb + 1, rb - lb - 1);
+  std::vector<TableRow>& rows = cfg.tables[list];
+  if (!parse_double(num, n) || n != std::floor(n) || n < 1 || n > double(rows.size()))
+    fail_at("--set", key, quote(v),
+            "row number " + quote(num) + " is not one of 1.." + std::to_string(rows.size()));
+  TableRow& row = rows[size_t(n) - 1];
+  const KeySpec* f = find_field(*ks, field);
+  if (!f) fail_at("--set", key, quote(v), "unknown field of " + quote(list));
+  row.values[field] = value_from_text("--set", named_field(row, *f), v);
+  row.given.push_back(field);
+  return true;
+}
+
 // Rejects input that has no business in a scene file before the parser sees it.
 void guard_text(const std::string& text, const std::string& name) {
   if (text.size() > (1u << 20))
@@ -222,8 +318,16 @@ Schema& common_registry() {
 void register_common_schema(Schema schema) { common_registry() = std::move(schema); }
 const Schema& common_schema() { return common_registry(); }
 
-void register_schema(const std::string& scene_type, Schema schema) {
+void register_schema(const std::string& scene_type, Schema schema,
+                     std::vector<std::string> unused_common) {
   registry()[scene_type] = std::move(schema);
+  unused_registry()[scene_type] = std::move(unused_common);
+}
+
+const std::vector<std::string>& unused_common_keys(const std::string& scene_type) {
+  static const std::vector<std::string> none;
+  auto it = unused_registry().find(scene_type);
+  return it == unused_registry().end() ? none : it->second;
 }
 
 std::vector<std::string> scene_types() {
@@ -270,21 +374,39 @@ Config load_config_text(const std::string& text, const std::string& name,
     if (o.rfind("scene=", 0) == 0) cfg.scene = o.substr(6);
   const Schema& common = common_schema();
   const Schema& own = schema_for(cfg.scene, name);
+  const std::vector<std::string>& unused = unused_common_keys(cfg.scene);
+  auto refuse_unused = [&](const std::string& file, const std::string& k, const std::string& v) {
+    if (std::find(unused.begin(), unused.end(), k) != unused.end())
+      fail_at(file, k, v,
+              "not used by scene type " + quote(cfg.scene) +
+                  ": it would have no effect (see rockcut scene-help)");
+  };
   for (const Schema* s : {&common, &own})
-    for (const KeySpec& ks : *s)
-      cfg.values[ks.key] = value_from_text("default of " + name, ks, ks.def);
+    for (const KeySpec& ks : *s) {
+      if (std::find(unused.begin(), unused.end(), ks.key) != unused.end()) continue;
+      if (ks.type == KeyType::kTableList)
+        cfg.tables[ks.key] = {};
+      else
+        cfg.values[ks.key] = value_from_text("default of " + name, ks, ks.def);
+    }
   for (auto& [k, node] : items) {
+    refuse_unused(name, k, node_text(*node));
     const KeySpec* ks = find_key(common, own, k);
     if (!ks)
       fail_at(name, k, node_text(*node),
               "unknown key for scene type " + quote(cfg.scene) + " (see rockcut scene-help)");
-    cfg.values[k] = value_from_node(name, *ks, *node);
+    if (ks->type == KeyType::kTableList)
+      cfg.tables[k] = rows_from_node(name, *ks, *node);
+    else
+      cfg.values[k] = value_from_node(name, *ks, *node);
     cfg.given.push_back(k);
   }
   for (const std::string& o : overrides) {
     const size_t eq = o.find('=');
     if (eq == std::string::npos) throw ConfigError("--set " + quote(o) + ": expected key=value");
     const std::string k = o.substr(0, eq), v = o.substr(eq + 1);
+    refuse_unused("--set", k, quote(v));
+    if (set_row_field(cfg, own, k, v)) continue;
     const KeySpec* ks = find_key(common, own, k);
     if (!ks) fail_at("--set", k, quote(v), "unknown key for scene type " + quote(cfg.scene));
     cfg.values[k] = value_from_text("--set", *ks, v);
@@ -301,128 +423,73 @@ Config load_config(const std::string& path, const std::vector<std::string>& over
   return load_config_text(ss.str(), path, overrides);
 }
 
-const Value& lookup(const Config& c, const std::string& key, KeyType t) {
-  auto it = c.values.find(key);
-  if (it == c.values.end() || it->second.type != t)
+const Value& lookup(const std::map<std::string, Value>& values, const std::string& key, KeyType t) {
+  auto it = values.find(key);
+  if (it == values.end() || it->second.type != t)
     throw std::logic_error("rockcut: scene key " + key + " read with the wrong type or undeclared");
   return it->second;
 }
 
-double Config::num(const std::string& key) const {
+double number(const std::map<std::string, Value>& values, const std::string& key) {
   auto it = values.find(key);
   if (it != values.end() && it->second.type == KeyType::kInt) return it->second.num;
-  return lookup(*this, key, KeyType::kFloat).num;
+  return lookup(values, key, KeyType::kFloat).num;
 }
+
+// A value as the messages show it.
+std::string shown(const std::map<std::string, Value>& values, const std::string& key) {
+  std::ostringstream o;
+  auto it = values.find(key);
+  if (it == values.end()) return o.str();
+  const Value& v = it->second;
+  if (v.type == KeyType::kString)
+    o << quote(v.str);
+  else if (v.type == KeyType::kBool)
+    o << (v.flag ? "true" : "false");
+  else if (v.type == KeyType::kFloatList)
+    o << "[" << v.list.size() << " numbers]";
+  else
+    o << v.num;
+  return o.str();
+}
+
+double Config::num(const std::string& key) const { return number(values, key); }
 long long Config::integer(const std::string& key) const {
-  return static_cast<long long>(lookup(*this, key, KeyType::kInt).num);
+  return static_cast<long long>(lookup(values, key, KeyType::kInt).num);
 }
-bool Config::flag(const std::string& key) const { return lookup(*this, key, KeyType::kBool).flag; }
+bool Config::flag(const std::string& key) const { return lookup(values, key, KeyType::kBool).flag; }
 const std::string& Config::str(const std::string& key) const {
-  return lookup(*this, key, KeyType::kString).str;
+  return lookup(values, key, KeyType::kString).str;
 }
 const std::vector<double>& Config::list(const std::string& key) const {
-  return lookup(*this, key, KeyType::kFloatList).list;
+  return lookup(values, key, KeyType::kFloatList).list;
+}
+const std::vector<TableRow>& Config::rows(const std::string& key) const {
+  auto it = tables.find(key);
+  if (it == tables.end())
+    throw std::logic_error("rockcut: scene key " + key + " is not a list of tables");
+  return it->second;
 }
 void Config::fail(const std::string& key, const std::string& why) const {
-  std::ostringstream shown;
-  auto it = values.find(key);
-  if (it != values.end()) {
-    const Value& v = it->second;
-    if (v.type == KeyType::kString)
-      shown << quote(v.str);
-    else if (v.type == KeyType::kBool)
-      shown << (v.flag ? "true" : "false");
-    else if (v.type == KeyType::kFloatList)
-      shown << "[" << v.list.size() << " numbers]";
-    else
-      shown << v.num;
-  }
-  fail_at(file, key, shown.str(), why);
+  fail_at(file, key, shown(values, key), why);
 }
 
-nlohmann::json Config::to_json() const {
-  nlohmann::json j;
-  for (auto& [k, v] : values) {
-    switch (v.type) {
-      case KeyType::kFloat:
-        j[k] = v.num;
-        break;
-      case KeyType::kInt:
-        j[k] = static_cast<long long>(v.num);
-        break;
-      case KeyType::kBool:
-        j[k] = v.flag;
-        break;
-      case KeyType::kString:
-        j[k] = v.str;
-        break;
-      case KeyType::kFloatList:
-        j[k] = v.list;
-        break;
-    }
-  }
-  j["scene"] = scene;
-  return j;
+bool TableRow::has(const std::string& f) const {
+  return std::find(given.begin(), given.end(), f) != given.end();
 }
-
-std::string Config::to_toml() const {
-  std::ostringstream o;
-  o.precision(17);
-  o << "scene = \"" << scene << "\"\n";
-  for (auto& [k, v] : values) {
-    if (k == "scene") continue;
-    // Dotted keys are valid TOML at the top level.
-    o << k << " = ";
-    switch (v.type) {
-      case KeyType::kFloat:
-        o << v.num;
-        break;
-      case KeyType::kInt:
-        o << static_cast<long long>(v.num);
-        break;
-      case KeyType::kBool:
-        o << (v.flag ? "true" : "false");
-        break;
-      case KeyType::kString:
-        o << '"' << v.str << '"';
-        break;
-      case KeyType::kFloatList: {
-        o << "[";
-        for (size_t q = 0; q < v.list.size(); ++q) o << (q ? ", " : "") << v.list[q];
-        o << "]";
-        break;
-      }
-    }
-    o << "\n";
-  }
-  return o.str();
+double TableRow::num(const std::string& f) const { return number(values, f); }
+long long TableRow::integer(const std::string& f) const {
+  return static_cast<long long>(lookup(values, f, KeyType::kInt).num);
 }
-
-std::string scene_help_markdown() {
-  std::ostringstream o;
-  auto table = [&](const Schema& s) {
-    o << "| key | type | unit | default | range | meaning |\n|---|---|---|---|---|---|\n";
-    for (const KeySpec& ks : s) {
-      o << "| `" << ks.key << "` | " << type_name(ks.type) << " | " << ks.unit << " | `" << ks.def
-        << "` | ";
-      if (!ks.choices.empty()) {
-        for (size_t q = 0; q < ks.choices.size(); ++q) o << (q ? ", " : "") << ks.choices[q];
-      } else if (ks.type == KeyType::kFloat || ks.type == KeyType::kInt ||
-                 ks.type == KeyType::kFloatList) {
-        o << "[" << ks.lo << ", " << ks.hi << "]";
-      }
-      o << " | " << ks.doc << " |\n";
-    }
-    o << "\n";
-  };
-  o << "# Scene keys\n\nEvery scene file holds `scene = \"TYPE\"` and any of the keys below; "
-       "any other key is an error. Units are in the key names.\n\n## Keys of every scene\n\n";
-  table(common_schema());
-  for (auto& t : scene_types()) {
-    o << "## scene = \"" << t << "\"\n\n";
-    table(registry()[t]);
-  }
-  return o.str();
+bool TableRow::flag(const std::string& f) const { return lookup(values, f, KeyType::kBool).flag; }
+const std::string& TableRow::str(const std::string& f) const {
+  return lookup(values, f, KeyType::kString).str;
+}
+const std::vector<double>& TableRow::list(const std::string& f) const {
+  return lookup(values, f, KeyType::kFloatList).list;
+}
+void TableRow::fail(const std::string& f, const std::string& why) const {
+  fail_at(file, name + "." + f, shown(values, f), why);
 }
 
 }  // namespace rockcut

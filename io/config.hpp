@@ -10,7 +10,12 @@
 
 namespace rockcut {
 
-enum class KeyType { kFloat, kInt, kBool, kString, kFloatList };
+// kTableList: a list of tables ([[name]] rows in the file), each row checked against the
+// spec's fields.
+enum class KeyType { kFloat, kInt, kBool, kString, kFloatList, kTableList };
+
+// "number", "integer", ... as the documentation names them.
+const char* key_type_name(KeyType t);
 
 struct KeySpec {
   std::string key;  // dotted path, e.g. "pick.corner_radius_mm"
@@ -20,6 +25,8 @@ struct KeySpec {
   std::string doc;
   double lo = -1e308, hi = 1e308;    // inclusive range for numbers (each list item too)
   std::vector<std::string> choices;  // allowed strings, if restricted
+  std::vector<KeySpec> fields;       // kTableList: the fields of one row
+  bool required = false;             // a row field that has no default
 };
 using Schema = std::vector<KeySpec>;
 
@@ -35,19 +42,38 @@ struct Value {
   std::vector<double> list;
 };
 
+// One row of a table list: every field with its value (given or default).
+struct TableRow {
+  std::string file;  // for error messages
+  std::string name;  // "wall[2]": the list's key and the row's number, from 1
+  std::map<std::string, Value> values;
+  std::vector<std::string> given;  // fields set by the file or --set
+
+  bool has(const std::string& field) const;  // given, not defaulted
+  double num(const std::string& field) const;
+  long long integer(const std::string& field) const;
+  bool flag(const std::string& field) const;
+  const std::string& str(const std::string& field) const;
+  const std::vector<double>& list(const std::string& field) const;
+  // Throws a ConfigError naming the file, the row, the field and its value.
+  [[noreturn]] void fail(const std::string& field, const std::string& why) const;
+};
+
 // A resolved scene: every schema key with its value (given or default).
 class Config {
  public:
   std::string file;   // where it came from, for error messages
   std::string scene;  // the scene type
   std::map<std::string, Value> values;
-  std::vector<std::string> given;  // keys set by the file or --set
+  std::map<std::string, std::vector<TableRow>> tables;  // the kTableList keys
+  std::vector<std::string> given;                       // keys set by the file or --set
 
   double num(const std::string& key) const;
   long long integer(const std::string& key) const;
   bool flag(const std::string& key) const;
   const std::string& str(const std::string& key) const;
   const std::vector<double>& list(const std::string& key) const;
+  const std::vector<TableRow>& rows(const std::string& key) const;
   // Throws a ConfigError naming the file, the key and its value.
   [[noreturn]] void fail(const std::string& key, const std::string& why) const;
 
@@ -58,13 +84,18 @@ class Config {
 // The schema of each scene type (registered by the scene modules).
 const Schema& schema_for(const std::string& scene_type, const std::string& file);
 std::vector<std::string> scene_types();
-void register_schema(const std::string& scene_type, Schema schema);
+// unused_common: keys of the common schema that the scene type ignores; the parser
+// refuses them for it (a key that does nothing is an error, not a silent no-op).
+void register_schema(const std::string& scene_type, Schema schema,
+                     std::vector<std::string> unused_common = {});
+const std::vector<std::string>& unused_common_keys(const std::string& scene_type);
 // Keys every scene has (seed, threads, output and integration settings): registered
 // once by the layer that owns the scenes (drivers/scene.cpp), read by the parser.
 void register_common_schema(Schema schema);
 const Schema& common_schema();
 
-// Reads a scene file, applies --set key=value overrides, fills defaults and checks
+// Reads a scene file, applies --set key=value overrides (list[N].field=value sets a
+// field of row N of a table list), fills defaults and checks
 // every key. Guards the TOML parser: size cap, no NUL or control bytes, bounded
 // nesting (Debian's toml++ 3.3.0 has input-triggered defects; nothing odd reaches it).
 Config load_config(const std::string& path, const std::vector<std::string>& overrides);

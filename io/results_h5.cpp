@@ -178,6 +178,14 @@ void ResultsWriter::write_static(const Model& m) {
   std::vector<int32_t> mat(p.mat.begin(), p.mat.end());
   if (mat.size() != n_) mat.assign(n_, 0);
   f.write(kRock + "/material", {n_}, mat);
+  // Material names, so that a frame read back as another run's state keeps its materials.
+  std::vector<std::string> names;
+  for (const Material& mt : m.params.materials) names.push_back(mt.name);
+  f.set_attr(kRock + "/material", "names", names.empty() ? std::vector<std::string>{""} : names);
+  std::vector<uint8_t> fix(p.fix.begin(), p.fix.end());
+  if (fix.size() != n_) fix.assign(n_, 0);
+  f.write(kRock + "/fixity", {n_}, fix);
+  f.set_attr(kRock + "/fixity", "flags", std::string("1 x, 2 y, 4 rotation: fixed velocity"));
   create_element<double>(f, kRock + "/position", {n_, 2});
   create_element<double>(f, kRock + "/velocity", {n_, 2});
   create_element<double>(f, kRock + "/angular_velocity", {n_});
@@ -569,6 +577,30 @@ ResultsFrame ResultsReader::frame(size_t k) const {
   for (size_t q = 0; q < b.size(); ++q)
     fr.bond_intact[q] = b.break_step[q] < 0 || b.break_step[q] > fr.step;
   return fr;
+}
+
+std::vector<uint8_t> ResultsReader::fixity() const {
+  // Files from before the fixity dataset: every disc free.
+  if (!file_->is_dataset(kRock + "/fixity")) return std::vector<uint8_t>(n_, 0);
+  std::vector<uint8_t> f = file_->read<uint8_t>(kRock + "/fixity");
+  if (f.size() != n_)
+    throw std::runtime_error("results file '" + file_->path() + "': " + kRock +
+                             "/fixity does not match radius in length");
+  return f;
+}
+
+std::vector<int32_t> ResultsReader::material() const {
+  std::vector<int32_t> m = file_->read<int32_t>(kRock + "/material");
+  if (m.size() != n_)
+    throw std::runtime_error("results file '" + file_->path() + "': " + kRock +
+                             "/material does not match radius in length");
+  return m;
+}
+
+std::vector<std::string> ResultsReader::material_names() const {
+  const std::string ds = kRock + "/material";
+  return file_->has_attr(ds, "names") ? file_->attr_strings(ds, "names")
+                                      : std::vector<std::string>{};
 }
 
 std::vector<std::string> ResultsReader::history_names() const {

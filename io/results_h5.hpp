@@ -108,6 +108,9 @@ class ResultsReader {
   ResultsFrame frame(size_t k) const;
   std::vector<CrackEvent> cracks() const;
   BondState bonds() const;  // final bond table (i, j, tn, ts, intact, break_step, model)
+  std::vector<uint8_t> fixity() const;              // per slot; all 0 in files without it
+  std::vector<int32_t> material() const;            // per slot: index into material_names
+  std::vector<std::string> material_names() const;  // empty in files without them
   std::vector<std::string> history_names() const;
   std::vector<double> history(const std::string& name) const;
   std::string scene_toml() const;

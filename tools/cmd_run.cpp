@@ -22,10 +22,10 @@ int run(const RunArgs& a) {
   opt.scene_path = a.scene;
   const Config cfg = load_config(a.scene, a.sets);
 #ifdef ROCKCUT_HAVE_RENDER
-  // Every scene but the engine's box draws something (maps, a movie, plots); the sink
+  // Every scene but the box and discs scenes draws something (maps, a movie, plots); the sink
   // draws what the scene asks for, with the scene's image keys where it has them.
   std::unique_ptr<render::RenderSink> sink;
-  if (cfg.scene != "box") {
+  if (cfg.scene != "box" && cfg.scene != "discs") {
     render::SinkOptions so;
     if (cfg.values.count("output.colour_mode")) {
       so.mode = render::parse_colour_mode(cfg.str("output.colour_mode"));

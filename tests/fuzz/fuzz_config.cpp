@@ -1,5 +1,5 @@
 // rockcut: libFuzzer target for the scene parser (load_config_text), built with clang 14
-// by tests/fuzz/run.sh. Only io/config.cpp is linked: the schemas of the scene types
+// by tests/fuzz/run.sh. Only io/config*.cpp are linked: the schemas of the scene types
 // are read at start-up from docs/scene-keys.md (which a test keeps equal to the
 // binary's `rockcut scene-help`), so the fuzzer sees the real keys, types and ranges.
 #include <cstddef>
@@ -23,6 +23,7 @@ KeyType type_of(const std::string& t) {
   if (t == "integer") return KeyType::kInt;
   if (t == "boolean") return KeyType::kBool;
   if (t == "list of numbers") return KeyType::kFloatList;
+  if (t == "list of tables") return KeyType::kTableList;
   return KeyType::kString;
 }
 
@@ -47,6 +48,7 @@ void load_schemas(const std::string& path) {
     }
     if (!std::regex_search(line, m, row)) continue;
     KeySpec k{m[1], type_of(m[2]), m[4], m[3], ""};
+    k.required = k.def == "required";
     const std::string range = m[5];
     double lo, hi;
     if (std::sscanf(range.c_str(), "[%lf, %lf]", &lo, &hi) == 2) {
@@ -60,7 +62,17 @@ void load_schemas(const std::string& path) {
         if (!c.empty()) k.choices.push_back(c);
       }
     }
-    (section.empty() ? common : types[section]).push_back(k);
+    rockcut::Schema& target = section.empty() ? common : types[section];
+    // "LIST[].FIELD" rows are the fields of the list of tables above them.
+    const size_t dot = k.key.find("[].");
+    if (dot != std::string::npos) {
+      if (!target.empty() && target.back().key == k.key.substr(0, dot)) {
+        k.key = k.key.substr(dot + 3);
+        target.back().fields.push_back(k);
+      }
+      continue;
+    }
+    target.push_back(k);
   }
   for (auto& [name, schema] : types) rockcut::register_schema(name, schema);
   if (common.empty() || types.empty()) {

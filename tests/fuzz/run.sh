@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Fuzzes the scene parser for SECONDS (default 30): builds tests/fuzz/fuzz_config.cpp and
-# io/config.cpp with clang++-14 -fsanitize=fuzzer,address,undefined in BUILD_DIR
+# io/config*.cpp with clang++-14 -fsanitize=fuzzer,address,undefined in BUILD_DIR
 # (default build-fuzz), seeds the corpus with scenes/*.toml and runs libFuzzer.
 # Exit 0: no finding. A crash leaves its input as BUILD_DIR/crash-* (rerun:
 # BUILD_DIR/fuzz_config BUILD_DIR/crash-...). Needs clang-14 and libclang-rt-14-dev.
@@ -12,7 +12,7 @@ cxx=${CXX_FUZZ:-clang++-14}
 command -v "$cxx" >/dev/null || { echo "run.sh: $cxx not found (apt-get install clang-14 libclang-rt-14-dev)"; exit 77; }
 mkdir -p "$bdir/corpus"
 exe=$bdir/fuzz_config
-srcs=("$root/tests/fuzz/fuzz_config.cpp" "$root/io/config.cpp")
+srcs=("$root/tests/fuzz/fuzz_config.cpp" "$root/io/config.cpp" "$root/io/config_write.cpp")
 if [ ! -x "$exe" ] || [ -n "$(find "${srcs[@]}" "$root/io/config.hpp" "$0" -newer "$exe")" ]; then
   echo "run.sh: building $exe"
   # -DNDEBUG as in the Release build: toml++ 3.3.0 has debug-only assertions that fire on

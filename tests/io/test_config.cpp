@@ -217,8 +217,54 @@ TEST(Config, ShippedScenesParse) {
     ASSERT_NO_THROW(c = load_config(e.path().string(), {})) << e.path();
     if (!c.values.count("material")) continue;
     const std::string mat = c.str("material");  // a name or a path, as the cut scene takes it
-    if (!std::filesystem::exists(mat))
+    if (!std::filesystem::exists(mat)) {
       EXPECT_NO_THROW(find_material(mat)) << e.path() << " names material " << mat;
+    }
   }
   EXPECT_GE(n, 5u) << "scenes/ holds cut, cut-pb, ucs, brazilian and box";
+}
+
+// Lists of tables ([[disc]] rows of the discs scene): fields checked like keys, defaults
+// filled, required fields demanded, rows set with --set LIST[N].FIELD=VALUE, and the
+// resolved scene re-loads to the same rows.
+TEST(Config, TableListRowsAreCheckedAndRoundTrip) {
+  const std::string text =
+      "scene = \"discs\"\nrun.steps = 10\n"
+      "disc = [{ x_mm = 1, y_mm = 2, r_mm = 0.5 }, { x_mm = 3, y_mm = 2, r_mm = 0.5, fix = \"xy\" "
+      "}]\n"
+      "[[material]]\nname = \"m\"\n";
+  const Config c = load_config_text(text, "rows.toml", {"disc[2].vx_m_s=1.5"});
+  ASSERT_EQ(c.rows("disc").size(), 2u);
+  EXPECT_DOUBLE_EQ(c.rows("disc")[0].num("x_mm"), 1.0);
+  EXPECT_DOUBLE_EQ(c.rows("disc")[0].num("vx_m_s"), 0.0);  // default
+  EXPECT_DOUBLE_EQ(c.rows("disc")[1].num("vx_m_s"), 1.5);  // --set
+  EXPECT_EQ(c.rows("disc")[1].str("fix"), "xy");
+  EXPECT_TRUE(c.rows("disc")[1].has("fix"));
+  EXPECT_FALSE(c.rows("disc")[0].has("fix"));
+  EXPECT_EQ(c.rows("material")[0].str("name"), "m");
+  EXPECT_TRUE(c.rows("wall").empty());
+  const Config again = load_config_text(c.to_toml(), "again.toml", {});
+  EXPECT_EQ(again.to_toml(), c.to_toml());
+  EXPECT_EQ(again.rows("disc").size(), 2u);
+  EXPECT_EQ(c.to_json()["disc"][1]["vx_m_s"], 1.5);
+
+  const std::string scene = "scene = \"discs\"\n", mat = "[[material]]\nname = \"m\"\n";
+  const std::string base = scene + mat;
+  expect_names(error_of(scene + mat + "[[disc]]\nx_mm = 1\nr_mm = 1\n"),
+               {"bad.toml", "disc[1].y_mm", "required"});
+  expect_names(error_of(scene + mat + "[[disc]]\nx_mm = 1\ny_mm = 1\nr_mm = 1\nmass = 3\n"),
+               {"bad.toml", "disc[1].mass", "unknown field"});
+  expect_names(error_of(scene + mat + "[[disc]]\nx_mm = 1\ny_mm = 1\nr_mm = -1\n"),
+               {"bad.toml", "disc[1].r_mm", "-1", "out of range"});
+  expect_names(error_of(scene + mat + "[[wall]]\nshape = \"circle\"\n"),
+               {"bad.toml", "wall[1].shape", "circle"});
+  expect_names(error_of(scene + "disc = 3\n" + mat), {"bad.toml", "'disc'", "list of tables"});
+  expect_names(error_of(scene + "disc = [1, 2]\n" + mat),
+               {"bad.toml", "disc[1]", "expected a table"});
+  // A scene key written below a [[table]] belongs to the table: the message says so.
+  expect_names(error_of(scene + mat + "run.steps = 3\n"),
+               {"material[1].run.steps", "above the first [[...]]"});
+  expect_names(error_of(base, {"disc[1].x_mm=1"}), {"--set", "disc[1].x_mm", "1..0"});
+  expect_names(error_of(base, {"material[1].colour=red"}), {"--set", "material[1].colour"});
+  expect_names(error_of(base, {"disc=[]"}), {"--set", "disc", "[[disc]]"});
 }
