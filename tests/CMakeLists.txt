@@ -6,6 +6,7 @@ include(GoogleTest)
 #   system     tests/system/: the rockcut program as a user runs it
 #   reproduce  tests/system/test_reproduce.cpp: the quick paper reproduction (rockcut binary)
 #   fuzz       the bounded libFuzzer run of the scene parser
+#   verification  the verification suite of scene files (rockcut verify)
 function(rockcut_test src label)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
@@ -43,3 +44,11 @@ foreach(src ${srcs})
 endforeach()
 rockcut_test(${CMAKE_CURRENT_SOURCE_DIR}/system/test_reproduce.cpp reproduce)
 rockcut_test(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/test_fuzz_config.cpp fuzz)
+
+# The verification suite (verification/README.md): every case within its tolerance, and the
+# README's table the one this build measures (label verification).
+add_test(NAME Verification.Suite
+  COMMAND rockcut verify ${PROJECT_SOURCE_DIR}/verification
+          --out ${CMAKE_CURRENT_BINARY_DIR}/verification
+          --check-readme ${PROJECT_SOURCE_DIR}/verification/README.md)
+set_tests_properties(Verification.Suite PROPERTIES LABELS verification TIMEOUT 300)
