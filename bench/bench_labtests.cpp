@@ -40,7 +40,7 @@ void BM_Ucs(benchmark::State& st) {
   for (auto _ : st) {
     const UcsResult r = run_ucs(specimen(false), rock5(), o.lab, 1);
     ucs = r.ucs;
-    steps = r.steps;
+    steps = r.run.steps;
   }
   st.counters["UCS_MPa"] = ucs * 1e-6;
   st.counters["steps"] = double(steps);

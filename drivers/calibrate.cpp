@@ -129,7 +129,7 @@ void elastic_stage(Ctx& c, double& kn, double& ratio, double& dnu_dratio) {
     ++c.r.lab_runs;
     char buf[200];
     std::snprintf(buf, sizeof buf, "elastic: kn %.4g N/m kn/ks %.3f -> E %.3f GPa nu %.4f (%.1f s)",
-                  kn, ratio, u.E * 1e-9, u.nu, u.seconds);
+                  kn, ratio, u.E * 1e-9, u.nu, u.run.seconds);
     note(c, buf);
     xs.push_back(ratio);
     ys.push_back(u.nu);
@@ -184,7 +184,7 @@ std::vector<Macro> run_seeds(Ctx& c, const Material& m) {
         "sigma_t %.3f MPa E %.3f GPa nu %.4f (cracks %d+%d, %d+%d; %.1f + %.1f s)",
         (unsigned long long)c.o.seeds[i], m.kn, m.kn / m.ks, m.mu, sg.tn, sg.unit, sg.ts / sg.tn,
         sg.tn_std / sg.tn, u[i].ucs * 1e-6, b[i].sigma_t * 1e-6, u[i].E * 1e-9, u[i].nu,
-        u[i].tensile, u[i].shear, b[i].tensile, b[i].shear, u[i].seconds, b[i].seconds);
+        u[i].tensile, u[i].shear, b[i].tensile, b[i].shear, u[i].run.seconds, b[i].run.seconds);
     note(c, buf);
     out.push_back({u[i].ucs, b[i].sigma_t, u[i].E, u[i].nu});
   }

@@ -10,6 +10,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "analysis/fragments.hpp"
 #include "engine/engine.hpp"
 #include "setup/bonds.hpp"
 
@@ -36,6 +37,7 @@ namespace {
 void setup_model(Model& m, const Specimen& s, const Material& mat, const LabOptions& o,
                  uint64_t bond_seed) {
   if (o.threads > 0) omp_set_num_threads(o.threads);
+  m.params.sim = o.sim;
   m.params.materials = {mat};
   add_specimen_discs(m, s, 0);
   const double tol = o.gap_tol >= 0.0 ? o.gap_tol : s.spec.gap_tol * s.report.rmean;
@@ -87,24 +89,35 @@ std::vector<double> x_of(const ParticleState& p, const std::vector<uint32_t>& se
   return x;
 }
 
-// E, nu (tangent fits over the window before the peak) and the crack initiation stress.
+// A fit window over the rows up to the peak whose stress lies in [lo, hi] x peak: the
+// rows' axial strain and y (stress, or lateral strain) for fit_slope.
+FitWindow fit_window(const UcsResult& r, size_t ipk, double lo, double hi, bool lateral,
+                     std::vector<double>& x, std::vector<double>& y) {
+  FitWindow w;
+  w.lo = lo;
+  w.hi = hi;
+  const double peak = r.curve.empty() ? 0.0 : r.curve[ipk].stress;
+  for (size_t k = 0; k <= ipk && k < r.curve.size(); ++k) {
+    const UcsRow& row = r.curve[k];
+    if (row.stress < lo * peak || row.stress > hi * peak) continue;
+    if (w.points == 0) w.stress_lo = row.stress, w.strain_lo = row.strain_axial;
+    w.stress_hi = row.stress;
+    w.strain_hi = row.strain_axial;
+    ++w.points;
+    x.push_back(row.strain_axial);
+    y.push_back(lateral ? row.strain_lateral : row.stress);
+  }
+  return w;
+}
+
+// E, nu (tangent fits over the windows before the peak) and the crack initiation stress.
 void ucs_moduli(UcsResult& r, const LabOptions& o) {
   size_t ipk = 0;
   for (size_t k = 0; k < r.curve.size(); ++k)
     if (r.curve[k].stress > r.curve[ipk].stress) ipk = k;
-  const double peak = r.curve.empty() ? 0.0 : r.curve[ipk].stress;
   std::vector<double> ea, sg, na, nl;
-  for (size_t k = 0; k <= ipk && k < r.curve.size(); ++k) {
-    const UcsRow& row = r.curve[k];
-    if (row.stress >= o.fit_lo * peak && row.stress <= o.fit_hi * peak) {
-      ea.push_back(row.strain_axial);
-      sg.push_back(row.stress);
-    }
-    if (row.stress >= o.nu_fit_lo * peak && row.stress <= o.nu_fit_hi * peak) {
-      na.push_back(row.strain_axial);
-      nl.push_back(row.strain_lateral);
-    }
-  }
+  r.E_fit = fit_window(r, ipk, o.fit_lo, o.fit_hi, false, ea, sg);
+  r.nu_fit = fit_window(r, ipk, o.nu_fit_lo, o.nu_fit_hi, true, na, nl);
   r.E = fit_slope(ea, sg);
   r.nu = fit_slope(na, nl);
   const int at_peak = r.curve.empty() ? 0 : r.curve[ipk].tensile + r.curve[ipk].shear;
@@ -116,17 +129,40 @@ void ucs_moduli(UcsResult& r, const LabOptions& o) {
     }
 }
 
-// Cycles the bonded specimen with the platens at rest so that the forces locked in
-// by the generation are released before loading; clears the cracks this makes and
-// returns their number.
-int settle(Engine& e, Model& m, const LabOptions& o, double speed) {
-  for (Wall& w : m.walls.walls) w.vy = 0.0;
-  e.run(o.settle_steps);
-  const int n = int(m.cracks.size());
+// Cycles the bonded specimen free of walls, so that the forces locked in by the
+// generation are released by its own expansion; clears the cracks this makes (counted in
+// run) and the velocities it leaves. Returns the vertical extent [bottom, top] of the discs
+// still bonded to the specimen (a disc it shook loose does not move the platens).
+std::pair<double, double> settle_free(Model& m, const LabOptions& o, LabRun& run) {
+  {
+    Engine e(m);
+    e.run(o.settle_steps);
+  }
+  run.settle_cracks = int(m.cracks.size());
+  run.settle_kinetic = kinetic_energy(m.p);
   m.cracks.clear();
-  m.walls.walls[0].vy = -speed;
-  m.walls.walls[1].vy = speed;
-  return n;
+  std::fill(m.p.vx.begin(), m.p.vx.end(), 0.0);
+  std::fill(m.p.vy.begin(), m.p.vy.end(), 0.0);
+  std::fill(m.p.w.begin(), m.p.w.end(), 0.0);
+  m.step = 0;
+  m.time = 0.0;
+  m.need_rebuild = true;
+  const std::vector<uint32_t> bonded = bonds_per_disc(m.bonds, m.p.size(), true);
+  double lo = 1e300, hi = -1e300;
+  for (size_t k = 0; k < m.p.size(); ++k) {
+    if (bonded[k] == 0 && m.bonds.size() > 0) continue;
+    lo = std::min(lo, m.p.y[k] - m.p.r[k]);
+    hi = std::max(hi, m.p.y[k] + m.p.r[k]);
+  }
+  return {lo, hi};
+}
+
+void finish_run(LabRun& run, const Model& m, int64_t step0, double t0) {
+  run.steps = m.step - step0;
+  run.time = m.time;
+  run.dt = m.dt;
+  run.walls = m.walls.walls.size();
+  run.seconds = omp_get_wtime() - t0;
 }
 
 }  // namespace
@@ -135,27 +171,28 @@ UcsResult run_ucs(const Specimen& s, const Material& mat, const LabOptions& o, u
   if (s.spec.shape != SpecimenShape::kRectangle)
     throw std::runtime_error("labtests: the UCS test needs a rectangular specimen");
   const double t0 = omp_get_wtime();
+  UcsResult r;
   Model m;
   setup_model(m, s, mat, o, bond_seed);
+  r.run.discs = m.p.size();
+  r.run.bonds = m.bonds.size();
   const SpecimenSpec& sp = s.spec;
-  const double W = sp.width, H = sp.height, thick = m.params.sim.thickness;
-  const int top =
-      add_platen(m, "top", sp.x0 - W, sp.x0 + 2 * W, sp.y0 + H, -o.platen_speed, mat, o);
-  const int bot = add_platen(m, "bottom", sp.x0 - W, sp.x0 + 2 * W, sp.y0, o.platen_speed, mat, o);
-  // Side discs: those within half a mean radius of the removed side walls, away from
-  // the platens (the middle 80 % of the height, as PFC's gauge discs).
+  const double W = sp.width, thick = m.params.sim.thickness;
+  const auto [ybot, ytop] = settle_free(m, o, r.run);
+  const double H = ytop - ybot;
+  r.run.start_gap = H;
+  const int top = add_platen(m, "top", sp.x0 - W, sp.x0 + 2 * W, ytop, -o.platen_speed, mat, o);
+  const int bot = add_platen(m, "bottom", sp.x0 - W, sp.x0 + 2 * W, ybot, o.platen_speed, mat, o);
+  // Side discs: those within half a mean radius of the sides of the generation box, away
+  // from the platens (the middle 80 % of the height, as PFC's gauge discs).
   std::vector<uint32_t> left, right;
   const double band = 0.5 * s.report.rmean;
   for (uint32_t k = 0; k < m.p.size(); ++k) {
-    if (std::fabs(m.p.y[k] - (sp.y0 + 0.5 * H)) > 0.4 * H) continue;
+    if (std::fabs(m.p.y[k] - 0.5 * (ybot + ytop)) > 0.4 * H) continue;
     if (m.p.x[k] - m.p.r[k] < sp.x0 + band) left.push_back(k);
     if (m.p.x[k] + m.p.r[k] > sp.x0 + W - band) right.push_back(k);
   }
   Engine e(m);
-  UcsResult r;
-  r.discs = m.p.size();
-  r.bonds = m.bonds.size();
-  r.settle_cracks = settle(e, m, o, o.platen_speed);
   const int64_t step0 = m.step;
   const std::vector<double> xl0 = x_of(m.p, left), xr0 = x_of(m.p, right);
   const Wall& wt = m.walls.walls[0];
@@ -163,8 +200,9 @@ UcsResult run_ucs(const Specimen& s, const Material& mat, const LabOptions& o, u
   double peak = 0.0, first = -1.0;
   while (m.step - step0 < o.max_steps) {
     e.step();
-    const double stress = 0.5 * (m.walls.group_fy[top] - m.walls.group_fy[bot]) / (W * thick);
-    if (first < 0.0) first = std::max(0.0, stress);
+    const double ft = m.walls.group_fy[top], fb = m.walls.group_fy[bot];
+    const double stress = 0.5 * (ft - fb) / (W * thick);
+    if (first < 0.0) first = r.run.initial_load = stress;
     const double eax = (H - (wt.ay - wb.ay)) / H;
     if (stress > peak) {
       peak = stress;
@@ -176,20 +214,21 @@ UcsResult run_ucs(const Specimen& s, const Material& mat, const LabOptions& o, u
     row.strain_axial = eax;
     row.strain_lateral = (side_dx(m.p, right, xr0) - side_dx(m.p, left, xl0)) / W;
     row.stress = stress;
+    row.force_top = ft;
+    row.force_bottom = fb;
     count_cracks(m, row.tensile, row.shear);
     r.curve.push_back(row);
     if (o.stop_stress > 0.0 && stress >= o.stop_stress) break;
     if (eax > o.max_strain) break;
-    // A post-peak drop counts only once the load is well above what settling left.
-    if (peak > 5.0 * first && eax > r.strain_at_peak && row.tensile + row.shear >= 10 &&
-        stress < o.stop_fraction * peak)
+    // A post-peak drop counts only once the load is well above the first step's.
+    if (peak > 5.0 * std::max(first, 0.0) && eax > r.strain_at_peak &&
+        row.tensile + row.shear >= 10 && stress < o.stop_fraction * peak)
       break;
   }
   r.ucs = peak;
   ucs_moduli(r, o);
   count_cracks(m, r.tensile, r.shear);
-  r.steps = m.step - step0;
-  r.seconds = omp_get_wtime() - t0;
+  finish_run(r.run, m, step0, t0);
   return r;
 }
 
@@ -198,19 +237,18 @@ BrazilianResult run_brazilian(const Specimen& s, const Material& mat, const LabO
   if (s.spec.shape != SpecimenShape::kCircle)
     throw std::runtime_error("labtests: the Brazilian test needs a circular specimen");
   const double t0 = omp_get_wtime();
+  BrazilianResult r;
   Model m;
   setup_model(m, s, mat, o, bond_seed);
+  r.run.discs = m.p.size();
+  r.run.bonds = m.bonds.size();
   const SpecimenSpec& sp = s.spec;
   const double D = sp.diameter, thick = m.params.sim.thickness;
-  const int top =
-      add_platen(m, "top", sp.x0 - D, sp.x0 + D, sp.y0 + 0.5 * D, -o.platen_speed, mat, o);
-  const int bot =
-      add_platen(m, "bottom", sp.x0 - D, sp.x0 + D, sp.y0 - 0.5 * D, o.platen_speed, mat, o);
+  const auto [ybot, ytop] = settle_free(m, o, r.run);
+  r.run.start_gap = ytop - ybot;
+  const int top = add_platen(m, "top", sp.x0 - D, sp.x0 + D, ytop, -o.platen_speed, mat, o);
+  const int bot = add_platen(m, "bottom", sp.x0 - D, sp.x0 + D, ybot, o.platen_speed, mat, o);
   Engine e(m);
-  BrazilianResult r;
-  r.discs = m.p.size();
-  r.bonds = m.bonds.size();
-  r.settle_cracks = settle(e, m, o, o.platen_speed);
   const int64_t step0 = m.step;
   const Wall& wt = m.walls.walls[0];
   const Wall& wb = m.walls.walls[1];
@@ -218,8 +256,8 @@ BrazilianResult run_brazilian(const Specimen& s, const Material& mat, const LabO
   while (m.step - step0 < o.max_steps) {
     e.step();
     const double force = 0.5 * (m.walls.group_fy[top] - m.walls.group_fy[bot]);
-    if (first < 0.0) first = std::max(0.0, force);
-    const double disp = D - (wt.ay - wb.ay);
+    if (first < 0.0) first = r.run.initial_load = force;
+    const double disp = r.run.start_gap - (wt.ay - wb.ay);
     if (force > r.f_max) {
       r.f_max = force;
       disp_at_peak = disp;
@@ -230,25 +268,26 @@ BrazilianResult run_brazilian(const Specimen& s, const Material& mat, const LabO
     r.curve.push_back(row);
     if (disp > o.max_strain * D) break;
     // Failure needs a crack network: a dip of the load alone is not a post-peak drop.
-    if (r.f_max > 5.0 * first && disp > disp_at_peak && row.tensile + row.shear >= 10 &&
-        force < o.stop_fraction * r.f_max)
+    if (r.f_max > 5.0 * std::max(first, 0.0) && disp > disp_at_peak &&
+        row.tensile + row.shear >= 10 && force < o.stop_fraction * r.f_max)
       break;
   }
   r.sigma_t = 2.0 * r.f_max / (M_PI * D * thick);
   count_cracks(m, r.tensile, r.shear);
-  r.steps = m.step - step0;
-  r.seconds = omp_get_wtime() - t0;
+  finish_run(r.run, m, step0, t0);
   return r;
 }
 
 void write_ucs_csv(const UcsResult& r, const std::string& path) {
   std::ofstream f(path);
   if (!f) throw std::runtime_error("labtests: cannot write " + path);
-  f << "step,axial_strain,lateral_strain,axial_stress_Pa,tensile_cracks,shear_cracks\n";
-  char buf[200];
+  f << "step,axial_strain,lateral_strain,axial_stress_Pa,tensile_cracks,shear_cracks,"
+       "top_platen_force_N,bottom_platen_force_N\n";
+  char buf[256];
   for (const UcsRow& row : r.curve) {
-    std::snprintf(buf, sizeof buf, "%lld,%.9g,%.9g,%.9g,%d,%d\n", (long long)row.step,
-                  row.strain_axial, row.strain_lateral, row.stress, row.tensile, row.shear);
+    std::snprintf(buf, sizeof buf, "%lld,%.9g,%.9g,%.9g,%d,%d,%.9g,%.9g\n", (long long)row.step,
+                  row.strain_axial, row.strain_lateral, row.stress, row.tensile, row.shear,
+                  row.force_top, row.force_bottom);
     f << buf;
   }
   if (!f) throw std::runtime_error("labtests: write failed for " + path);

@@ -23,11 +23,36 @@ struct LabOptions {
   // Window of the nu fit: below the onset of dilatancy (cracking widens the specimen
   // well before the peak, and a tangent at 50 % caught it: nu 0.22-0.40 over seeds).
   double nu_fit_lo = 0.1, nu_fit_hi = 0.5;
-  int settle_steps = 1500;  // cycles with the platens at rest before loading
-  int record_every = 100;   // steps between curve rows
+  // Cycles of the bonded specimen free of walls before the platens are placed touching
+  // its top and bottom, so that loading starts without a preload (the generation box's
+  // walls left ~11 MPa on rock 5).
+  int settle_steps = 1500;
+  int record_every = 100;  // steps between curve rows
   int64_t max_steps = 2000000;
   double gap_tol = -1.0;  // bond gap tolerance [m]; < 0: the specimen's own
   int threads = 1;        // OpenMP threads (1: the 2 shared cores oversubscribe); 0: leave as is
+  SimParams sim;          // integration settings (the lab scenes' sim.* keys)
+};
+
+// What every lab test reports besides its curve.
+struct LabRun {
+  size_t discs = 0, bonds = 0;
+  int settle_cracks = 0;      // bonds broken by the free settling (dropped from the log)
+  double settle_kinetic = 0;  // kinetic energy at its end, before velocities were zeroed [J]
+  double start_gap = 0;       // platen gap when loading starts [m]
+  double initial_load = 0;    // stress (UCS) or force (Brazilian) of the first loading step
+  int64_t steps = 0;          // loading steps (after the settling)
+  double time = 0, dt = 0;    // simulated time of the loading [s], last timestep [s]
+  size_t walls = 0;
+  double seconds = 0.0;
+};
+
+// A least-squares fit over the rows of the curve whose stress is in [lo, hi] x peak.
+struct FitWindow {
+  double lo = 0, hi = 0;                // fractions of the peak
+  double stress_lo = 0, stress_hi = 0;  // stresses of the first and last row used [Pa]
+  double strain_lo = 0, strain_hi = 0;  // axial strains of those rows
+  size_t points = 0;
 };
 
 // One row of a stress-strain curve. Compression and expansion positive.
@@ -36,6 +61,7 @@ struct UcsRow {
   double strain_axial, strain_lateral;  // [-]
   double stress;                        // axial stress [Pa]
   int tensile, shear;                   // cumulative crack counts
+  double force_top, force_bottom;       // force on each platen, along y, per thickness t [N]
 };
 
 struct UcsResult {
@@ -47,10 +73,8 @@ struct UcsResult {
   double sigma_ci =
       0.0;  // crack initiation: stress when cracks first reach 1% of those at peak [Pa]
   int tensile = 0, shear = 0;  // crack counts at the end
-  size_t discs = 0, bonds = 0;
-  int settle_cracks = 0;  // bonds broken while the locked-in forces were released
-  int64_t steps = 0;      // loading steps (after the settling)
-  double seconds = 0.0;
+  FitWindow E_fit, nu_fit;
+  LabRun run;
 };
 
 struct BrazilianRow {
@@ -65,16 +89,13 @@ struct BrazilianResult {
   double f_max = 0.0;    // [N]
   double sigma_t = 0.0;  // 2 F_max / (pi D t) [Pa]
   int tensile = 0, shear = 0;
-  size_t discs = 0, bonds = 0;
-  int settle_cracks = 0;
-  int64_t steps = 0;
-  double seconds = 0.0;
+  LabRun run;
 };
 
-// Uniaxial compression of a rectangular specimen between two platens that replace
-// the generation box's top and bottom walls (the side walls are removed). Bonds are
-// installed with bond_seed. Axial strain from the platen gap, lateral strain from the
-// median x of the discs that touched each side wall.
+// Uniaxial compression of a rectangular specimen: bonds installed with bond_seed, the
+// bonded specimen settled free of walls, then two platens placed touching its top and
+// bottom. Axial strain from the platen gap, lateral strain from the median x of the
+// discs near each side.
 UcsResult run_ucs(const Specimen& s, const Material& mat, const LabOptions& o, uint64_t bond_seed);
 
 // Brazilian test of a circular specimen between two flat platens.

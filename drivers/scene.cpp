@@ -52,7 +52,8 @@ Schema scene_common_schema() {
       {"sim.guard_every", KeyType::kInt, "100", "steps", "steps between stability checks", 1, 1e9},
       {"sim.guard_overlap", KeyType::kFloat, "0.5", "",
        "largest overlap allowed, fraction of the smaller radius", 0.01, 2},
-      {"output.history_every", KeyType::kInt, "100", "steps", "steps between history rows", 1, 1e9},
+      {"output.history_every", KeyType::kInt, "100", "steps",
+       "steps between history rows (lab scenes: between curve rows)", 1, 1e9},
       {"output.checkpoint_every", KeyType::kInt, "0", "steps",
        "steps between checkpoints; 0 for none but the last", 0, 1e12},
       {"output.checkpoint_every_s", KeyType::kFloat, "60", "s",
@@ -83,7 +84,7 @@ void apply_sim_keys(const Config& cfg, SimParams& sim) {
 }
 
 void register_scene_type(SceneType t) {
-  register_schema(t.name, t.schema);
+  register_schema(t.name, t.schema, t.unused_common);
   scenes()[t.name] = std::move(t);
 }
 

@@ -26,6 +26,7 @@ struct SceneType {
   Schema schema;
   // Returns the process exit code; writes out_dir/summary.json and friends.
   std::function<int(const Config&, const RunOptions&)> run;
+  std::vector<std::string> unused_common;  // common keys it ignores: refused if given
 };
 
 // Registers the built-in scene types (explicitly: a static library would drop

@@ -214,8 +214,11 @@ int run_box(const Config& cfg, const RunOptions& opt) {
 }  // namespace
 
 void register_box_scene() {
-  register_scene_type(
-      {"box", "discs in a walled box; optionally bonded and compressed", box_schema(), run_box});
+  register_scene_type({"box",
+                       "discs in a walled box; optionally bonded and compressed",
+                       box_schema(),
+                       run_box,
+                       {"output.checkpoint_every", "output.checkpoint_every_s"}});
 }
 
 }  // namespace rockcut

@@ -85,18 +85,23 @@ LabSetup lab_setup(const Config& cfg, bool ucs) {
   ls.lab.stop_fraction = cfg.num("lab.stop_fraction");
   ls.lab.max_strain = cfg.num("lab.max_strain");
   ls.lab.threads = 0;  // the run's --threads decides
+  apply_sim_keys(cfg, ls.lab.sim);
+  ls.lab.record_every = int(cfg.integer("output.history_every"));
   return ls;
 }
 
-nlohmann::json lab_base(const Config& cfg, const LabSetup& ls, const Specimen& sp, double seconds,
-                        int64_t steps, size_t discs, size_t bonds, int tensile, int shear) {
-  nlohmann::json j;
+nlohmann::json lab_base(const Config& cfg, const LabSetup& ls, const Specimen& sp,
+                        const LabRun& run, int tensile, int shear) {
   Model none;
-  j = base_summary(cfg, none, seconds, steps);
-  j["discs"] = discs;
-  j["bonds"] = {{"total", bonds}};
+  nlohmann::json j = base_summary(cfg, none, run.seconds, run.steps);
+  j["discs"] = run.discs;
+  j["bonds"] = {{"total", run.bonds}};
+  j["walls"] = run.walls;
+  j["time_s"] = run.time;
+  j["timestep_s"] = run.dt;
   j["cracks"] = {{"tensile", tensile}, {"shear", shear}, {"total", tensile + shear}};
-  j["particle_steps_per_s"] = seconds > 0 ? double(discs) * double(steps) / seconds : 0.0;
+  j["particle_steps_per_s"] =
+      run.seconds > 0 ? double(run.discs) * double(run.steps) / run.seconds : 0.0;
   j["material"] = ls.mat.name;
   const SpecimenReport& rep = sp.report;
   j["specimen"] = {{"discs", rep.discs},
@@ -105,14 +110,29 @@ nlohmann::json lab_base(const Config& cfg, const LabSetup& ls, const Specimen& s
                    {"residual_stress_MPa", rep.residual_stress * 1e-6},
                    {"rmin_mm", rep.rmin * 1e3},
                    {"rmax_mm", rep.rmax * 1e3},
-                   {"generation_seconds", rep.seconds}};
+                   {"generation_seconds", rep.seconds},
+                   {"equilibrium", specimen_equilibrium_json(sp)}};
   if (ls.record.present)
     j["material_calibration"] = {{"ucs_MPa", ls.record.ucs_MPa},
                                  {"tensile_MPa", ls.record.tensile_MPa},
                                  {"E_GPa", ls.record.E_GPa},
                                  {"poisson", ls.record.poisson}};
   j["platen_speed_m_s"] = ls.lab.platen_speed;
+  j["settle"] = {{"steps", ls.lab.settle_steps},
+                 {"cracks", run.settle_cracks},
+                 {"kinetic_J_at_end", run.settle_kinetic},
+                 {"note",
+                  "free cycles of the bonded specimen before the platens were placed touching "
+                  "its top and bottom; velocities zeroed, its cracks dropped from the counts"}};
+  j["platen_gap_at_start_mm"] = run.start_gap * 1e3;
   return j;
+}
+
+nlohmann::json fit_json(const FitWindow& w) {
+  return {{"window_of_peak", {w.lo, w.hi}},
+          {"stress_MPa", {w.stress_lo * 1e-6, w.stress_hi * 1e-6}},
+          {"axial_strain", {w.strain_lo, w.strain_hi}},
+          {"points", w.points}};
 }
 
 // The bond-strength seed calibrate() uses for the same specimen seed, so that a lab
@@ -124,14 +144,17 @@ int run_ucs_scene(const Config& cfg, const RunOptions& opt) {
   const Specimen sp = scene_specimen(cfg, "specimen.file", ls.spec, opt.out_dir);
   const UcsResult r = run_ucs(sp, ls.mat, ls.lab, lab_bond_seed(cfg));
   write_ucs_csv(r, opt.out_dir + "/stress_strain.csv");
-  nlohmann::json j =
-      lab_base(cfg, ls, sp, r.seconds, r.steps, r.discs, r.bonds, r.tensile, r.shear);
+  nlohmann::json j = lab_base(cfg, ls, sp, r.run, r.tensile, r.shear);
   j["ucs_MPa"] = r.ucs * 1e-6;
   j["E_GPa"] = r.E * 1e-9;
   j["poisson"] = r.nu;
+  j["E_fit"] = fit_json(r.E_fit);
+  j["E_fit"]["note"] = "least-squares slope of axial stress on axial strain over the window";
+  j["poisson_fit"] = fit_json(r.nu_fit);
+  j["poisson_fit"]["note"] = "least-squares slope of lateral on axial strain over the window";
   j["crack_initiation_MPa"] = r.sigma_ci * 1e-6;
   j["strain_at_peak"] = r.strain_at_peak;
-  j["settle_cracks"] = r.settle_cracks;
+  j["stress_at_first_step_MPa"] = r.run.initial_load * 1e-6;
   if (opt.sink) {
     PlotRequest pr;
     pr.file = opt.out_dir + "/stress_strain.png";
@@ -150,8 +173,8 @@ int run_ucs_scene(const Config& cfg, const RunOptions& opt) {
   }
   write_json(opt.out_dir, "summary.json", j);
   if (!opt.quiet)
-    std::printf("ucs: %zu discs: UCS %.1f MPa, E %.1f GPa, nu %.3f (%.1f s)\n", r.discs,
-                r.ucs * 1e-6, r.E * 1e-9, r.nu, r.seconds);
+    std::printf("ucs: %zu discs: UCS %.1f MPa, E %.1f GPa, nu %.3f (%.1f s)\n", r.run.discs,
+                r.ucs * 1e-6, r.E * 1e-9, r.nu, r.run.seconds);
   return 0;
 }
 
@@ -160,10 +183,10 @@ int run_brazilian_scene(const Config& cfg, const RunOptions& opt) {
   const Specimen sp = scene_specimen(cfg, "specimen.file", ls.spec, opt.out_dir);
   const BrazilianResult r = run_brazilian(sp, ls.mat, ls.lab, lab_bond_seed(cfg));
   write_brazilian_csv(r, opt.out_dir + "/force_displacement.csv");
-  nlohmann::json j =
-      lab_base(cfg, ls, sp, r.seconds, r.steps, r.discs, r.bonds, r.tensile, r.shear);
+  nlohmann::json j = lab_base(cfg, ls, sp, r.run, r.tensile, r.shear);
   j["tensile_MPa"] = r.sigma_t * 1e-6;
   j["peak_force_N"] = r.f_max;
+  j["force_at_first_step_N"] = r.run.initial_load;
   if (opt.sink) {
     PlotRequest pr;
     pr.file = opt.out_dir + "/force_displacement.png";
@@ -182,18 +205,20 @@ int run_brazilian_scene(const Config& cfg, const RunOptions& opt) {
   }
   write_json(opt.out_dir, "summary.json", j);
   if (!opt.quiet)
-    std::printf("brazilian: %zu discs: tensile strength %.2f MPa (%.1f s)\n", r.discs,
-                r.sigma_t * 1e-6, r.seconds);
+    std::printf("brazilian: %zu discs: tensile strength %.2f MPa (%.1f s)\n", r.run.discs,
+                r.sigma_t * 1e-6, r.run.seconds);
   return 0;
 }
 
 }  // namespace
 
 void register_lab_scenes() {
-  register_scene_type(
-      {"ucs", "uniaxial compression of a rectangular specimen", lab_schema(true), run_ucs_scene});
-  register_scene_type(
-      {"brazilian", "Brazilian test of a disc specimen", lab_schema(false), run_brazilian_scene});
+  // A lab test runs in seconds and writes no checkpoint: those keys would do nothing.
+  const std::vector<std::string> unused = {"output.checkpoint_every", "output.checkpoint_every_s"};
+  register_scene_type({"ucs", "uniaxial compression of a rectangular specimen", lab_schema(true),
+                       run_ucs_scene, unused});
+  register_scene_type({"brazilian", "Brazilian test of a disc specimen", lab_schema(false),
+                       run_brazilian_scene, unused});
 }
 
 }  // namespace rockcut

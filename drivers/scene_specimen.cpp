@@ -36,4 +36,14 @@ Specimen scene_specimen(const Config& cfg, const std::string& cache_key, const S
   return sp;
 }
 
+nlohmann::json specimen_equilibrium_json(const Specimen& s) {
+  const SpecimenReport& r = s.report;
+  return {{"target_ubf_ratio", s.spec.ubf_ratio},
+          {"ubf_ratio", r.ubf_ratio},
+          {"ubf_ratio_when_cycling_stopped",
+           r.ubf_cycled >= 0 ? nlohmann::json(r.ubf_cycled) : nlohmann::json()},
+          {"reached", specimen_in_equilibrium(s)},
+          {"note", specimen_equilibrium_note(s)}};
+}
+
 }  // namespace rockcut

@@ -120,13 +120,24 @@ double isotropic_stress(const Model& m, double area) {
   return s / (2.0 * area * m.params.sim.thickness);
 }
 
+// Where the last cycling stopped: its unbalanced force ratio, and whether at the cap.
+struct CyclingEnd {
+  double ubf = -1.0;
+  int capped = -1;
+};
+
 // Cycles in blocks until the unbalanced force ratio is below the threshold.
-int equilibrate(Engine& e, double tol, int max_cycles) {
+int equilibrate(Engine& e, double tol, int max_cycles, CyclingEnd& end) {
   int done = 0;
   while (done < max_cycles) {
     e.run(100);
     done += 100;
-    if (ubf_ratio(e.model()) < tol) break;
+    end.ubf = ubf_ratio(e.model());
+    end.capped = 1;
+    if (end.ubf < tol) {
+      end.capped = 0;
+      break;
+    }
   }
   return done;
 }
@@ -179,7 +190,7 @@ int grow_floaters(Model& m, const std::vector<int>& counts, double rho, double e
 // Shrinks all radii uniformly until the isotropic stress is below the set level.
 // The strain estimate uses a bulk modulus of ~0.15 kn / t (measured on these
 // frictionless packings near jamming; a hexagonal lattice would give 0.43 kn / t).
-int relax_stress(Engine& e, const SpecimenSpec& s, double area, int budget) {
+int relax_stress(Engine& e, const SpecimenSpec& s, double area, int budget, CyclingEnd& end) {
   Model& m = e.model();
   int cycles = 0;
   for (int round = 0; round < 8 && cycles < budget; ++round) {
@@ -190,7 +201,7 @@ int relax_stress(Engine& e, const SpecimenSpec& s, double area, int budget) {
     for (size_t k = 0; k < m.p.size(); ++k)
       set_radius(m.p, k, m.p.r[k] * (1.0 - eps), s.density, m.params.sim.thickness);
     e.invalidate();
-    cycles += equilibrate(e, s.ubf_ratio, std::min(1000, budget - cycles));
+    cycles += equilibrate(e, s.ubf_ratio, std::min(1000, budget - cycles), end);
     if (std::getenv("ROCKCUT_SPECIMEN_DEBUG"))
       std::fprintf(stderr, "relax round %d: stress %.4g -> %.4g MPa, shrink %.3g, ubf %.3g\n",
                    round, sig * 1e-6, isotropic_stress(m, area) * 1e-6, eps, ubf_ratio(m));
@@ -244,11 +255,12 @@ Specimen make_specimen(const SpecimenSpec& spec, uint64_t seed) {
     cycles += 150;
   }
   const double area = box_area(spec);
-  cycles += equilibrate(e, spec.ubf_ratio, spec.max_cycles / 4);
+  CyclingEnd end;
+  cycles += equilibrate(e, spec.ubf_ratio, spec.max_cycles / 4, end);
   if (std::getenv("ROCKCUT_SPECIMEN_DEBUG"))
     std::fprintf(stderr, "expanded: %d cycles, stress %.4g MPa, ubf %.3g\n", cycles,
                  isotropic_stress(m, area) * 1e-6, ubf_ratio(m));
-  cycles += relax_stress(e, spec, area, spec.max_cycles / 2);
+  cycles += relax_stress(e, spec, area, spec.max_cycles / 2, end);
 
   Specimen out;
   out.spec = spec;
@@ -271,8 +283,8 @@ Specimen make_specimen(const SpecimenSpec& spec, uint64_t seed) {
     if (g == 0) break;
     grown += g;
     e.invalidate();
-    cycles += 1 + equilibrate(e, spec.ubf_ratio, 800);
-    cycles += relax_stress(e, spec, area, 3000);
+    cycles += 1 + equilibrate(e, spec.ubf_ratio, 800, end);
+    cycles += relax_stress(e, spec, area, 3000, end);
   }
   // Final pass without cycling: each remaining floater grows to touch its third
   // nearest body (so it is bonded at three points); one that would need more than
@@ -304,6 +316,8 @@ Specimen make_specimen(const SpecimenSpec& spec, uint64_t seed) {
   }
   out.report.residual_stress = isotropic_stress(m, area);
   out.report.ubf_ratio = ubf_ratio(m);
+  out.report.ubf_cycled = end.ubf;
+  out.report.cycling_capped = end.capped;
   out.x = m.p.x;
   out.y = m.p.y;
   out.r = m.p.r;
@@ -345,6 +359,37 @@ std::string specimen_report(const Specimen& s) {
                 r.discs, r.porosity, s.spec.porosity, r.coordination, r.rmin * 1e3, r.rmax * 1e3,
                 r.rmean * 1e3, r.residual_stress * 1e-6, r.ubf_ratio, r.cycles, r.floaters_grown,
                 r.floaters_removed, r.seconds);
+  return std::string(buf) + "; equilibrium " + specimen_equilibrium_note(s);
+}
+
+bool specimen_in_equilibrium(const Specimen& s) { return s.report.ubf_ratio < s.spec.ubf_ratio; }
+
+std::string specimen_equilibrium_note(const Specimen& s) {
+  const SpecimenReport& r = s.report;
+  char buf[512];
+  if (specimen_in_equilibrium(s)) {
+    std::snprintf(buf, sizeof buf, "reached: unbalanced-force ratio %.3g below the target %.3g",
+                  r.ubf_ratio, s.spec.ubf_ratio);
+  } else if (r.cycling_capped < 0) {
+    std::snprintf(buf, sizeof buf,
+                  "not reached: unbalanced-force ratio %.3g against the target %.3g (a specimen "
+                  "file without the record of its cycling)",
+                  r.ubf_ratio, s.spec.ubf_ratio);
+  } else if (r.cycling_capped == 1) {
+    std::snprintf(buf, sizeof buf,
+                  "not reached: the last cycling ran out of its cycles at a ratio of %.3g "
+                  "against the target %.3g (%d cycles in all), and the final floater pass (%d "
+                  "grown, %d removed, without cycling) left %.3g",
+                  r.ubf_cycled, s.spec.ubf_ratio, r.cycles, r.floaters_grown, r.floaters_removed,
+                  r.ubf_ratio);
+  } else {
+    std::snprintf(buf, sizeof buf,
+                  "not reached at the end: the cycling reached a ratio of %.3g (target %.3g), "
+                  "then the final floater pass grew or removed discs without cycling (%d grown, "
+                  "%d removed in all), which left %.3g",
+                  r.ubf_cycled, s.spec.ubf_ratio, r.floaters_grown, r.floaters_removed,
+                  r.ubf_ratio);
+  }
   return buf;
 }
 
@@ -380,6 +425,8 @@ void save_specimen(const Specimen& s, const std::string& path) {
   kv("coordination", r.coordination);
   kv("residual_stress", r.residual_stress);
   kv("ubf_ratio", r.ubf_ratio);
+  kv("ubf_cycled", r.ubf_cycled);
+  kv("cycling_capped", r.cycling_capped);
   kv("cycles", r.cycles);
   kv("floaters_grown", r.floaters_grown);
   kv("floaters_removed", r.floaters_removed);
@@ -437,6 +484,8 @@ void read_header_value(Specimen& s, const std::string& key, const std::string& v
                         {"coordination", &r.coordination, nullptr},
                         {"residual_stress", &r.residual_stress, nullptr},
                         {"ubf_ratio", &r.ubf_ratio, nullptr},
+                        {"ubf_cycled", &r.ubf_cycled, nullptr},
+                        {"cycling_capped", nullptr, &r.cycling_capped},
                         {"cycles", nullptr, &r.cycles},
                         {"floaters_grown", nullptr, &r.floaters_grown},
                         {"floaters_removed", nullptr, &r.floaters_removed},

@@ -42,6 +42,11 @@ struct SpecimenReport {
   double coordination = 0.0;     // mean contacts per disc (disc-disc, gap below tolerance)
   double residual_stress = 0.0;  // isotropic stress at the end [Pa]
   double ubf_ratio = 0.0;        // mean unbalanced force ratio at the end
+  // The ratio when the cycling last stopped (before the final floater pass, which grows and
+  // removes discs without cycling), and whether that cycling stopped at its cycle cap
+  // (1) or at the target (0); -1 where a specimen file predates them.
+  double ubf_cycled = -1.0;
+  int cycling_capped = -1;
   double rmin = 0.0, rmax = 0.0, rmean = 0.0;  // radii of the final discs [m]
   int cycles = 0;
   int floaters_grown = 0, floaters_removed = 0;
@@ -67,6 +72,11 @@ Specimen load_specimen(const std::string& path);
 
 // A short human-readable summary (porosity, coordination, count, radii, stress).
 std::string specimen_report(const Specimen& s);
+
+// Whether the packing reached its equilibrium target (unbalanced-force ratio below
+// spec.ubf_ratio at the end), and in words why not.
+bool specimen_in_equilibrium(const Specimen& s);
+std::string specimen_equilibrium_note(const Specimen& s);
 
 // Adds the specimen's discs to a model with material index mat (thickness and
 // density from the model's params / the material).

@@ -64,7 +64,7 @@ TEST(LabTests, HexLatticeModulusAndPoisson) {
   o.gap_tol = 1e-6 * R;
   o.max_steps = 40000;
   const UcsResult r = run_ucs(s, mat, o, 1);
-  EXPECT_EQ(r.bonds, size_t((nx - 1) * ny + (2 * nx - 1) * (ny - 1)));
+  EXPECT_EQ(r.run.bonds, size_t((nx - 1) * ny + (2 * nx - 1) * (ny - 1)));
   const double Kn = 0.5 * mat.kn, Ks = 0.5 * mat.ks, t = 1.0;
   const double E = 2.0 * std::sqrt(3.0) * Kn * (Kn + Ks) / ((3.0 * Kn + Ks) * t);
   const double nu = (Kn - Ks) / (3.0 * Kn + Ks);
@@ -129,4 +129,65 @@ TEST(LabTests, ScenesLoadAsCalibrationDoes) {
     if (k.key == "lab.platen_speed_m_s") speed = std::stod(k.def);
   EXPECT_DOUBLE_EQ(speed, LabOptions{}.platen_speed);
   EXPECT_DOUBLE_EQ(SpecimenSpec{}.kn, kGenerationKn);
+}
+
+// Loading starts from the specimen settled free of walls, with the platens placed touching
+// it: no preload (the generation box's walls left 11 MPa, 7 % of UCS, on rock 5). The
+// fit windows of E and nu are recorded; the platen forces are in the curve.
+TEST(LabTests, UcsStartsWithoutPreloadAndRecordsItsFits) {
+  SpecimenSpec sp;
+  sp.width = 0.012;
+  sp.height = 0.024;
+  const Specimen s = make_specimen(sp, 5);
+  Material mat;
+  mat.kn = 4e10;
+  mat.ks = mat.kn / 1.7;
+  mat.bond = BondModel::kContact;
+  mat.tn_mean = 3e4;
+  mat.tn_std = 7.5e3;
+  mat.ts_mean = 6e4;
+  mat.ts_std = 1.5e4;
+  LabOptions o;
+  o.platen_speed = 0.2;
+  const UcsResult u = run_ucs(s, mat, o, 1);
+  EXPECT_LT(std::fabs(u.run.initial_load), 1e-6 * u.ucs) << "preload " << u.run.initial_load;
+  EXPECT_GT(u.run.start_gap, 0.98 * sp.height);
+  EXPECT_LT(u.run.start_gap, 1.02 * sp.height);
+  EXPECT_GT(u.run.time, 0.0);
+  EXPECT_GT(u.run.dt, 0.0);
+  EXPECT_EQ(u.run.walls, 2u);
+  EXPECT_GT(u.E_fit.points, 2u);
+  EXPECT_DOUBLE_EQ(u.E_fit.lo, o.fit_lo);
+  EXPECT_GE(u.E_fit.stress_lo, o.fit_lo * u.ucs);
+  EXPECT_LE(u.E_fit.stress_hi, o.fit_hi * u.ucs);
+  EXPECT_LT(u.E_fit.strain_lo, u.E_fit.strain_hi);
+  EXPECT_GE(u.nu_fit.stress_lo, o.nu_fit_lo * u.ucs);
+  EXPECT_GT(u.nu_fit.points, 2u);
+  // The stress is the mean of the two platens' forces over the width.
+  const UcsRow& row = u.curve[u.curve.size() / 2];
+  EXPECT_NEAR(row.stress, 0.5 * (row.force_top - row.force_bottom) / sp.width, 1e-9 * row.stress);
+}
+
+// The integration settings (the scenes' sim.* keys) act on a lab test: a smaller timestep
+// is a different run (it was bit-identical before they were passed on).
+TEST(LabTests, SimKeysAct) {
+  SpecimenSpec sp;
+  sp.width = 0.01;
+  sp.height = 0.02;
+  const Specimen s = make_specimen(sp, 3);
+  Material mat;
+  mat.kn = 4e10;
+  mat.ks = mat.kn / 1.7;
+  mat.bond = BondModel::kContact;
+  mat.tn_mean = mat.ts_mean = 1e12;
+  LabOptions o;
+  o.platen_speed = 0.2;
+  o.settle_steps = 200;
+  o.stop_stress = 5e6;
+  const UcsResult a = run_ucs(s, mat, o, 1);
+  o.sim.dt_safety = 0.4;
+  const UcsResult b = run_ucs(s, mat, o, 1);
+  EXPECT_NEAR(b.run.dt / a.run.dt, 0.5, 0.05);
+  EXPECT_NE(a.E, b.E);
+  EXPECT_GT(b.run.steps, a.run.steps);
 }

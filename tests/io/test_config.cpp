@@ -2,6 +2,7 @@
 // that names the file, the key and the value. Also: docs/scene-keys.md and the parser agree.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -142,9 +143,11 @@ TEST(Config, EverySchemaKeyOfEverySceneTypeParses) {
     std::ostringstream t;
     t << "scene = \"" << type << "\"\n";
     size_t keys = 1;
+    const std::vector<std::string>& unused = unused_common_keys(type);
     for (const Schema* s : {&common_schema(), &schema_for(type, "test")})
       for (const KeySpec& ks : *s) {
         if (ks.key == "scene") continue;
+        if (std::find(unused.begin(), unused.end(), ks.key) != unused.end()) continue;
         t << ks.key << " = " << toml_value(ks.type, ks.def) << "\n";
         ++keys;
       }
@@ -186,8 +189,11 @@ TEST(Config, SceneKeysDocumentMatchesTheParser) {
     // A scene holding every documented key, at its documented default, parses.
     std::vector<std::string> documented;
     std::string text = "scene = \"" + type + "\"\n";
+    const std::vector<std::string>& unused = unused_common_keys(type);
     for (const auto* list : {&keys[""], &keys[type]})
       for (const DocKey& d : *list) {
+        if (list == &keys[""] && std::find(unused.begin(), unused.end(), d.key) != unused.end())
+          continue;
         documented.push_back(d.key);
         if (d.key != "scene")
           text += d.key + " = " + (d.type == "string" ? "\"" + d.def + "\"" : d.def) + "\n";
@@ -195,7 +201,9 @@ TEST(Config, SceneKeysDocumentMatchesTheParser) {
     EXPECT_NO_THROW(load_config_text(text, "doc-" + type + ".toml", {})) << text;
     std::vector<std::string> schema;
     for (const Schema* s : {&common_schema(), &schema_for(type, "test")})
-      for (const KeySpec& ks : *s) schema.push_back(ks.key);
+      for (const KeySpec& ks : *s)
+        if (std::find(unused.begin(), unused.end(), ks.key) == unused.end())
+          schema.push_back(ks.key);
     std::sort(documented.begin(), documented.end());
     std::sort(schema.begin(), schema.end());
     EXPECT_EQ(documented, schema)
@@ -267,4 +275,17 @@ TEST(Config, TableListRowsAreCheckedAndRoundTrip) {
   expect_names(error_of(base, {"disc[1].x_mm=1"}), {"--set", "disc[1].x_mm", "1..0"});
   expect_names(error_of(base, {"material[1].colour=red"}), {"--set", "material[1].colour"});
   expect_names(error_of(base, {"disc=[]"}), {"--set", "disc", "[[disc]]"});
+}
+
+// A key a scene type does not use is refused, in the file and with --set, so that a run
+// never echoes a setting it did not apply (the lab scenes write no checkpoints).
+TEST(Config, KeysASceneDoesNotUseAreRefused) {
+  expect_names(error_of("scene = \"ucs\"\n[output]\ncheckpoint_every = 10\n"),
+               {"bad.toml", "output.checkpoint_every", "not used by scene type 'ucs'"});
+  expect_names(error_of("scene = \"brazilian\"\n", {"output.checkpoint_every_s=5"}),
+               {"--set", "output.checkpoint_every_s", "brazilian"});
+  const Config c = load_config_text("scene = \"ucs\"\n", "ucs.toml", {});
+  EXPECT_FALSE(c.to_json().contains("output.checkpoint_every"));  // not echoed either
+  EXPECT_TRUE(c.to_json().contains("sim.dt_safety"));             // acts (labtests: SimKeysAct)
+  EXPECT_NO_THROW(load_config_text("scene = \"cut\"\noutput.checkpoint_every = 10\n", "c", {}));
 }

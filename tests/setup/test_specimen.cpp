@@ -144,3 +144,29 @@ TEST(Specimen, FileRoundTripAndErrors) {
   EXPECT_THROW(load_specimen(path), std::runtime_error);
   std::remove(path.c_str());
 }
+
+// The report says whether the packing reached its equilibrium target and, if not, why
+// (the file used to record a ratio of 1.27 against 0.001 without a word); the record of
+// the cycling survives the specimen file.
+TEST(Specimen, ReportSaysWhetherEquilibriumWasReached) {
+  SpecimenSpec sp;
+  sp.width = sp.height = 0.008;
+  const Specimen s = make_specimen(sp, 3);
+  EXPECT_GE(s.report.ubf_cycled, 0.0);
+  EXPECT_TRUE(s.report.cycling_capped == 0 || s.report.cycling_capped == 1);
+  const std::string note = specimen_equilibrium_note(s);
+  EXPECT_EQ(specimen_in_equilibrium(s), s.report.ubf_ratio < sp.ubf_ratio);
+  if (!specimen_in_equilibrium(s)) {
+    EXPECT_NE(note.find("not reached"), std::string::npos) << note;
+    EXPECT_NE(note.find(s.report.cycling_capped ? "ran out of its cycles" : "floater pass"),
+              std::string::npos)
+        << note;
+  }
+  EXPECT_NE(specimen_report(s).find(note), std::string::npos);
+  const std::string path = ::testing::TempDir() + "rockcut_specimen_equilibrium.txt";
+  save_specimen(s, path);
+  const Specimen back = load_specimen(path);
+  EXPECT_EQ(back.report.ubf_cycled, s.report.ubf_cycled);
+  EXPECT_EQ(back.report.cycling_capped, s.report.cycling_capped);
+  EXPECT_EQ(specimen_equilibrium_note(back), note);
+}
