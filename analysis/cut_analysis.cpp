@@ -281,6 +281,7 @@ CutAnalysis analyse_cut(const ParticleState& p, const BondState& bonds,
   const double nan = std::numeric_limits<double>::quiet_NaN();
 
   a.work = cutting_work(force, cp.max_penetration, &a.travel);
+  if (cp.work >= 0) a.work = cp.work;
   a.mean_force = a.travel > 0 ? a.work / a.travel : nan;
   a.se_crack_proxy = s > 0 ? (a.tensile + a.shear) / (s * 1e6) : nan;
   a.se_work = s > 0 && a.travel > 0 ? a.work / (s * cp.thickness) : nan;

@@ -34,6 +34,9 @@ struct CutAnalysisParams {
   double thickness = 1.0;             // t [m]
   double max_penetration =
       std::numeric_limits<double>::infinity();  // later cracks/forces ignored [m]
+  // The work when the caller summed it step by step [J] (the cut driver does); < 0 takes
+  // the trapezoid integral of the force history over penetration.
+  double work = -1;
 };
 
 // SI units throughout; to_json converts to the mm-based report keys.

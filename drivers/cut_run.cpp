@@ -30,7 +30,8 @@ constexpr size_t kChipColumns = 7;  // penetration ... crushed discs in chip_his
 
 // The driver's own state, checkpointed beside the Model as JSON.
 struct CutState {
-  double work = 0;  // integral of F_c along the travel [J]
+  double work = 0;                      // integral of F_c along the travel, step by step [J]
+  double peak_fc = 0, peak_fc_pen = 0;  // largest F_c of any step [N], its penetration [m]
   size_t next_map = 0;
   double next_movie = 0, next_hist = 0, next_frag = 0;
   double acc_fc = 0, acc_fn = 0;  // sums since the last history row
@@ -53,6 +54,8 @@ struct CutState {
 
   nlohmann::json to_json() const {
     return {{"work", work},
+            {"peak_fc", peak_fc},
+            {"peak_fc_pen", peak_fc_pen},
             {"next_map", next_map},
             {"next_movie", next_movie},
             {"next_hist", next_hist},
@@ -75,6 +78,9 @@ struct CutState {
   }
   void from_json(const nlohmann::json& j) {
     work = j.at("work");
+    // A checkpoint from before the per-step peak: the peak since the resume.
+    peak_fc = j.value("peak_fc", 0.0);
+    peak_fc_pen = j.value("peak_fc_pen", 0.0);
     next_map = j.at("next_map");
     next_movie = j.at("next_movie");
     next_hist = j.at("next_hist");
@@ -281,6 +287,7 @@ struct CutRunner {
       ++st.steps;
       const double fc = -m.walls.group_fx[pick], fn = m.walls.group_fy[pick];
       st.work += fc * s.speed * (m.time - t_before);
+      if (fc > st.peak_fc) st.peak_fc = fc, st.peak_fc_pen = penetration();
       st.acc_fc += fc;
       st.acc_fn += fn;
       ++st.acc_n;
@@ -330,6 +337,8 @@ struct CutRunner {
 
   int finish(double wall, bool interrupted) {
     const double total = st.wall_s + wall;
+    // A last history row at the final step, so that its work is the summary's.
+    if (!interrupted && st.acc_n > 0) history_row(penetration());
     // A last check on the final state, so that every chip in the summary has its time.
     if (s.fragments_every > 0 &&
         (st.chip_hist.empty() || st.chip_hist.back()[0] < penetration() * 1e3)) {

@@ -80,6 +80,7 @@ nlohmann::json cut_summary(const Config& cfg, const CutSetup& s, Model& m, const
   cp.porosity = s.spec.porosity;
   cp.cut_depth = s.pick.cut_depth;
   cp.thickness = m.params.sim.thickness;
+  cp.work = st.at("work").get<double>();  // the per-step sum, as history.csv's work_J
   const double travel = s.speed * m.time;
   const CutAnalysis a = analyse_cut(m.p, m.bonds, m.cracks, fr, initial,
                                     pick_tip_point(s.pick, travel), fh, cp, &boundary);
@@ -98,6 +99,13 @@ nlohmann::json cut_summary(const Config& cfg, const CutSetup& s, Model& m, const
                                  cut_penetration(s, travel));
   j["peak_cutting_force_N"] = peak;
   j["peak_penetration_mm"] = peak_pen;
+  j["peak_cutting_force_per_step_N"] = st.value("peak_fc", 0.0);
+  j["peak_per_step_penetration_mm"] = st.value("peak_fc_pen", 0.0) * 1e3;
+  j["peak_definitions"] = {
+      {"peak_cutting_force_N",
+       "the largest mean of F_c over one history interval (output.history_every_mm of "
+       "penetration): the force curve of history.csv and force.png"},
+      {"peak_cutting_force_per_step_N", "the largest F_c of any single step"}};
   j["mean_cutting_force_N"] = a.mean_force;
   j["penetration_mm"] = cut_penetration(s, travel) * 1e3;
   j["travel_mm"] = travel * 1e3;

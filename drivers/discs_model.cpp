@@ -181,6 +181,9 @@ struct Builder {
       cfg.fail("lattice.fix", e.what());
     }
     const std::vector<double> xy = lattice_centres(ls, uint64_t(cfg.integer("seed")));
+    // Directions from their own stream, so that the jitter does not depend on the speeds.
+    std::mt19937_64 dir_rng(uint64_t(cfg.integer("seed")) ^ 0x5eed5eed5eed5eedull);
+    const double speed = cfg.num("lattice.random_speed_m_s");
     uint32_t id = next_id();
     for (size_t k = 0; k + 1 < xy.size(); k += 2) {
       DiscRecord d;
@@ -190,6 +193,11 @@ struct Builder {
       d.r = r;
       d.vx = v[0];
       d.vy = v[1];
+      if (speed > 0) {
+        const double a = 2 * M_PI * uniform01(dir_rng());
+        d.vx += speed * std::cos(a);
+        d.vy += speed * std::sin(a);
+      }
       d.fix = fix;
       add(d, mat);
     }

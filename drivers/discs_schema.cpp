@@ -146,6 +146,8 @@ Schema discs_schema() {
        "initial velocity of every "
        "lattice disc",
        -1e6, 1e6},
+      {"lattice.random_speed_m_s", KeyType::kFloat, "0", "m/s",
+       "add this speed to every lattice disc, each in a random direction (seeded)", 0, 1e6},
       {"lattice.material", KeyType::kString, "", "", "material name; empty for the first"},
       {"lattice.fix", KeyType::kString, "none", "",
        "fixed degrees of freedom of every lattice disc (x, y, r or all), as a disc's fix"},

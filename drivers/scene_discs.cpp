@@ -21,7 +21,19 @@ namespace rockcut {
 namespace {
 
 std::vector<std::string> history_names() {
-  return {"step", "time_s", "dt_s", "kinetic_J", "strain_J", "contacts", "tensile", "shear"};
+  return {
+      "step",     "time_s",   "dt_s",    "kinetic_J", "kinetic_translation_J", "kinetic_rotation_J",
+      "strain_J", "contacts", "tensile", "shear"};
+}
+
+// Kinetic energy of translation and of rotation [J], from the half-step velocities.
+std::pair<double, double> kinetic_parts(const ParticleState& p) {
+  double tr = 0, rot = 0;
+  for (size_t q = 0; q < p.size(); ++q) {
+    tr += 0.5 * p.m[q] * (p.vx[q] * p.vx[q] + p.vy[q] * p.vy[q]);
+    rot += 0.5 * p.inertia[q] * p.w[q] * p.w[q];
+  }
+  return {tr, rot};
 }
 
 std::vector<std::string> trajectory_names() {
@@ -135,7 +147,8 @@ struct DiscsRunner {
     size_t tens = 0, active = 0;
     for (const CrackEvent& c : m.cracks) tens += c.type == CrackType::kTensile;
     for (double k : m.contacts.kn) active += k > 0;
-    return {double(m.step),   m.time,         m.dt,         kinetic_energy(m.p),
+    const auto [tr, rot] = kinetic_parts(m.p);
+    return {double(m.step),   m.time,         m.dt,         kinetic_energy(m.p),           tr, rot,
             strain_energy(m), double(active), double(tens), double(m.cracks.size() - tens)};
   }
 

@@ -1,8 +1,9 @@
 # Files in and out: scene files, atomic writes, checkpoints, HDF5 results, provenance,
 # progress, signals, and the interface through which a run asks for pictures.
 add_library(rockcut_io STATIC
-  atomic_file.cpp checkpoint.cpp config.cpp config_write.cpp csv_table.cpp h5file.cpp progress.cpp provenance.cpp
-  results_h5.cpp signals.cpp)
+  atomic_file.cpp checkpoint.cpp config.cpp config_write.cpp csv_table.cpp h5file.cpp lammps_export.cpp progress.cpp
+  provenance.cpp
+  results_h5.cpp results_read.cpp results_xdmf.cpp signals.cpp wall_outline.cpp)
 target_include_directories(rockcut_io PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(rockcut_io PUBLIC rockcut_engine tomlplusplus::tomlplusplus
   nlohmann_json::nlohmann_json ${HDF5_C_LIBRARIES})

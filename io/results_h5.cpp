@@ -10,25 +10,14 @@
 
 #include "io/h5file.hpp"
 #include "io/provenance.hpp"
+#include "io/results_layout.hpp"
+#include "io/wall_outline.hpp"
 
 namespace rockcut {
 
 namespace {
 
-const std::string kRock = "/particles/rock";
-const char* const kCrackCols[] = {"step", "time", "x", "y",      "angle",      "length",
-                                  "type", "i",    "j", "energy", "penetration"};
-const char* const kWallCols =
-    "shape group ax ay bx by cx cy rho a0 a1";  // documented in walls/value's "columns"
-
-bool is_int_crack_column(const std::string& c) {
-  return c == "step" || c == "type" || c == "i" || c == "j";
-}
-
-std::string base_name(const std::string& p) {
-  size_t s = p.rfind('/');
-  return s == std::string::npos ? p : p.substr(s + 1);
-}
+using namespace results_layout;
 
 // H5MD time-dependent element: step, time and value with frame_dims after the frame axis.
 template <class T>
@@ -135,12 +124,23 @@ void ResultsWriter::reopen(const std::string& scene_toml, uint64_t seed, const M
       f.resize_series(kRock + "/" + g + d, frames_);
   for (const char* d : {"/step", "/time", "/value"})
     f.resize_series(std::string("/walls") + d, frames_);
+  // Files from before the line cells of results.xdmf cannot be continued (resume()
+  // then starts a new one).
+  if (!f.is_dataset("/lines/cracks/nodes") || (walls_ > 0 && !f.is_dataset("/lines/walls/nodes")))
+    throw std::runtime_error("'" + tmp + "' lacks the crack and wall line cells (an older file)");
+  if (walls_ > 0) {
+    f.resize_series("/lines/walls/nodes", frames_);
+    outline_ = {size_t(f.shape("/lines/walls/group").at(0)),
+                size_t(f.shape("/lines/walls/nodes").at(1))};
+  }
   times_ = f.read<double>(kRock + "/position/time");
   // Cracks are written in log order: keep those of the checkpoint's log.
   const std::vector<int64_t> cs = f.read<int64_t>("/cracks/step");
   size_t keep = 0;
   while (keep < cs.size() && keep < m.cracks.size() && cs[keep] <= m.step) ++keep;
   for (const char* c : kCrackCols) f.resize_series(std::string("/cracks/") + c, keep);
+  f.resize_series("/lines/cracks/nodes", 2 * keep);
+  f.resize_series("/lines/cracks/connectivity", keep);
   cracks_written_ = keep;
   history_names_ = f.list("/observables/history");
   for (const auto& n : history_names_) f.resize_series("/observables/history/" + n, 0);
@@ -201,6 +201,14 @@ void ResultsWriter::write_static(const Model& m) {
   f.set_attr("/walls/value", "columns", std::string(kWallCols));
   f.set_attr("/walls", "group_names",
              m.walls.group_names.empty() ? std::vector<std::string>{""} : m.walls.group_names);
+  // The walls as line cells for results.xdmf: fixed cells, nodes per frame.
+  if (walls_ > 0) {
+    const WallOutline wo = wall_outline_layout(m.walls.walls);
+    f.write("/lines/walls/connectivity", {wo.group.size(), 2}, wo.connectivity);
+    f.write("/lines/walls/group", {wo.group.size()}, wo.group);
+    f.create_series<double>("/lines/walls/nodes", {wo.nodes, 2});
+    outline_ = {wo.group.size(), wo.nodes};
+  }
   const BondState& b = m.bonds;
   size_t nb = b.size();
   f.write("/bonds/i", {nb}, b.i);
@@ -216,6 +224,9 @@ void ResultsWriter::write_static(const Model& m) {
     else
       f.create_series<double>(col, {});
   }
+  // Each crack as a line cell (its two ends) for results.xdmf.
+  f.create_series<double>("/lines/cracks/nodes", {2});
+  f.create_series<int64_t>("/lines/cracks/connectivity", {2});
   f.ensure_group("/observables/history");
   static_done_ = true;
   f.flush();
@@ -241,6 +252,7 @@ void ResultsWriter::write_walls(const Model& m) {
          {double(w.shape), double(w.group), w.ax, w.ay, w.bx, w.by, w.cx, w.cy, w.rho, w.a0, w.a1})
       v.push_back(x);
   append_element(*file_, "/walls", m.step, m.time, v);
+  if (walls_ > 0) file_->append("/lines/walls/nodes", wall_outline_nodes(m.walls.walls));
 }
 
 void ResultsWriter::append_frame(const Model& m, const std::vector<int32_t>& fragment_id) {
@@ -328,6 +340,20 @@ void ResultsWriter::write_cracks(const std::vector<CrackEvent>& c) {
   f.append_rows("/cracks/j", j.data(), n);
   f.append_rows("/cracks/energy", energy.data(), n);
   f.append_rows("/cracks/penetration", pen.data(), n);
+  // The crack line: length R_A + R_B through the contact point, along `angle`.
+  std::vector<double> nodes(4 * n);
+  std::vector<int64_t> conn(2 * n);
+  for (size_t k = 0; k < n; ++k) {
+    const double hx = 0.5 * len[k] * std::cos(angle[k]), hy = 0.5 * len[k] * std::sin(angle[k]);
+    nodes[4 * k] = x[k] - hx;
+    nodes[4 * k + 1] = y[k] - hy;
+    nodes[4 * k + 2] = x[k] + hx;
+    nodes[4 * k + 3] = y[k] + hy;
+    conn[2 * k] = int64_t(2 * (cracks_written_ + k));
+    conn[2 * k + 1] = conn[2 * k] + 1;
+  }
+  f.append_rows("/lines/cracks/nodes", nodes.data(), 4 * n);  // values, two per node
+  f.append_rows("/lines/cracks/connectivity", conn.data(), 2 * n);
   cracks_written_ = c.size();
   f.flush();
 }
@@ -367,322 +393,22 @@ void ResultsWriter::write_history(const std::vector<std::string>& names,
   file_->flush();
 }
 
-std::string ResultsWriter::xdmf_text() const {
-  const std::string h5 = base_name(path_);
-  std::ostringstream o;
-  o.precision(17);
-  o << "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
-    << "<Xdmf Version=\"2.0\">\n <Domain>\n"
-    << "  <Grid Name=\"rock\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-  // A hyperslab picking frame k of a [F][N](...) series.
-  auto slab = [&](const std::string& ds, int64_t k, int comps, const char* type, int prec) {
-    std::ostringstream s;
-    std::string fd = comps > 1 ? " " + std::to_string(comps) : "";
-    std::string start = comps > 1 ? " 0" : "", stride = comps > 1 ? " 1" : "";
-    s << "     <DataItem ItemType=\"HyperSlab\" Dimensions=\"" << n_ << fd
-      << "\" Type=\"HyperSlab\">\n"
-      << "      <DataItem Dimensions=\"3 " << (comps > 1 ? 3 : 2) << "\" Format=\"XML\">" << k
-      << " 0" << start << " 1 1" << stride << " 1 " << n_ << fd << "</DataItem>\n"
-      << "      <DataItem Dimensions=\"" << frames_ << " " << n_ << fd << "\" NumberType=\"" << type
-      << "\" Precision=\"" << prec << "\" Format=\"HDF\">" << h5 << ":" << ds << "</DataItem>\n"
-      << "     </DataItem>\n";
-    return s.str();
-  };
-  for (int64_t k = 0; k < frames_; ++k) {
-    o << "   <Grid Name=\"frame" << k << "\" GridType=\"Uniform\">\n"
-      << "    <Time Value=\"" << times_[k] << "\"/>\n"
-      << "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n_
-      << "\" NodesPerElement=\"1\"/>\n"
-      << "    <Geometry GeometryType=\"XY\">\n"
-      << slab(kRock + "/position/value", k, 2, "Float", 8) << "    </Geometry>\n"
-      << "    <Attribute Name=\"radius\" AttributeType=\"Scalar\" Center=\"Node\">\n"
-      << "     <DataItem Dimensions=\"" << n_
-      << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << h5 << ":" << kRock
-      << "/radius</DataItem>\n    </Attribute>\n"
-      << "    <Attribute Name=\"fragment_id\" AttributeType=\"Scalar\" Center=\"Node\">\n"
-      << slab(kRock + "/fragment_id/value", k, 1, "Int", 4) << "    </Attribute>\n"
-      << "    <Attribute Name=\"speed\" AttributeType=\"Scalar\" Center=\"Node\">\n"
-      << slab(kRock + "/speed/value", k, 1, "Float", 8) << "    </Attribute>\n"
-      << "   </Grid>\n";
-  }
-  o << "  </Grid>\n </Domain>\n</Xdmf>\n";
-  return o.str();
-}
-
 void ResultsWriter::close() {
   if (!file_) throw std::runtime_error(path_ + ": closed twice");
   if (!static_done_) {
     Model empty;
     write_static(empty);
   }
+  // Per frame, the cracks logged by then (the log and the frames both run in step order).
+  const std::vector<int64_t> cs = file_->read<int64_t>("/cracks/step");
+  const std::vector<int64_t> fs = file_->read<int64_t>(kRock + "/position/step");
+  frame_cracks_.clear();
+  for (int64_t st : fs)
+    frame_cracks_.push_back(size_t(std::upper_bound(cs.begin(), cs.end(), st) - cs.begin()));
   file_->close();
   file_.reset();
   h5tmp_.commit();
   write_file_atomic(xdmf_path_for(path_), xdmf_text());
-}
-
-// ---------------------------------------------------------------------------------------------
-// Reading back.
-
-ResultsReader::ResultsReader(const std::string& path)
-    : file_(std::make_unique<h5::File>(h5::File::open_read(path))) {
-  validate();
-}
-
-ResultsReader::~ResultsReader() = default;
-
-void ResultsReader::validate() {
-  h5::File& f = *file_;
-  auto bad = [&](const std::string& what) {
-    throw std::runtime_error("results file '" + f.path() + "': " + what);
-  };
-  if (!f.exists("/h5md/creator"))
-    bad("no /h5md/creator group: not an H5MD file written by rockcut");
-  std::string creator =
-      f.has_attr("/h5md/creator", "name") ? f.attr_string("/h5md/creator", "name") : "";
-  if (creator != "rockcut") bad("written by '" + creator + "', not by rockcut");
-  if (!f.has_attr("/h5md", "version") ||
-      f.attr_ints("/h5md", "version") != std::vector<int32_t>{1, 1})
-    bad("H5MD version attribute missing or not [1, 1]");
-  auto need = [&](const std::string& ds) -> h5::Dims {
-    if (!f.is_dataset(ds)) bad("dataset " + ds + " missing (incomplete file?)");
-    return f.shape(ds);
-  };
-  h5::Dims rad = need(kRock + "/radius");
-  if (rad.size() != 1) bad(kRock + "/radius is not one-dimensional");
-  n_ = rad[0];
-  if (need(kRock + "/id") != h5::Dims{n_}) bad(kRock + "/id does not match radius in length");
-  h5::Dims st = need(kRock + "/position/step");
-  if (st.size() != 1) bad(kRock + "/position/step is not one-dimensional");
-  const hsize_t nf = st[0];
-  struct Elem {
-    std::string g;
-    h5::Dims frame;
-  };
-  const hsize_t nw = f.is_dataset("/walls/value") ? f.shape("/walls/value").at(1) : 0;
-  for (const Elem& e : {Elem{kRock + "/position", {n_, 2}}, Elem{kRock + "/velocity", {n_, 2}},
-                        Elem{kRock + "/angular_velocity", {n_}}, Elem{kRock + "/speed", {n_}},
-                        Elem{kRock + "/fragment_id", {n_}},
-                        Elem{"/walls", {nw, static_cast<hsize_t>(kWallColumns)}}}) {
-    h5::Dims v{nf};
-    v.insert(v.end(), e.frame.begin(), e.frame.end());
-    if (need(e.g + "/step") != h5::Dims{nf} || need(e.g + "/time") != h5::Dims{nf} ||
-        need(e.g + "/value") != v)
-      bad(e.g + ": step, time and value disagree in shape (" + std::to_string(nf) + " frames of " +
-          std::to_string(n_) + " discs expected)");
-  }
-  h5::Dims nb = need("/bonds/i");
-  for (const char* c : {"j", "tn", "ts", "intact", "break_step"})
-    if (need(std::string("/bonds/") + c) != nb)
-      bad(std::string("/bonds/") + c + " length differs from /bonds/i");
-  need("/bonds/model");
-  h5::Dims nc = need("/cracks/step");
-  for (const char* c : kCrackCols)
-    if (need(std::string("/cracks/") + c) != nc)
-      bad(std::string("/cracks/") + c + " length differs");
-  if (!f.has_attr("/parameters", "scene_toml") || !f.has_attr("/parameters", "seed"))
-    bad("/parameters lacks the scene_toml or seed attribute");
-  steps_ = f.read<int64_t>(kRock + "/position/step");
-  times_ = f.read<double>(kRock + "/position/time");
-  if (!f.exists("/observables/history")) bad("/observables/history group missing");
-  std::vector<std::string> h = history_names();
-  for (const auto& n : h)
-    if (need("/observables/history/" + n) != need("/observables/history/" + h[0]))
-      bad("history column '" + n + "' length differs from '" + h[0] + "'");
-}
-
-std::vector<CrackEvent> ResultsReader::cracks() const {
-  h5::File& f = *file_;
-  auto i64 = [&](const char* c) { return f.read<int64_t>(std::string("/cracks/") + c); };
-  auto dbl = [&](const char* c) { return f.read<double>(std::string("/cracks/") + c); };
-  auto step = i64("step"), type = i64("type"), i = i64("i"), j = i64("j");
-  auto t = dbl("time"), x = dbl("x"), y = dbl("y"), a = dbl("angle"), l = dbl("length"),
-       e = dbl("energy"), p = dbl("penetration");
-  std::vector<CrackEvent> out(step.size());
-  for (size_t k = 0; k < out.size(); ++k)
-    out[k] = CrackEvent{step[k],
-                        t[k],
-                        x[k],
-                        y[k],
-                        a[k],
-                        l[k],
-                        static_cast<CrackType>(type[k]),
-                        static_cast<uint32_t>(i[k]),
-                        static_cast<uint32_t>(j[k]),
-                        e[k],
-                        p[k]};
-  return out;
-}
-
-BondState ResultsReader::bonds() const {
-  h5::File& f = *file_;
-  BondState b;
-  b.i = f.read<uint32_t>("/bonds/i");
-  b.j = f.read<uint32_t>("/bonds/j");
-  b.tn = f.read<double>("/bonds/tn");
-  b.ts = f.read<double>("/bonds/ts");
-  b.intact = f.read<uint8_t>("/bonds/intact");
-  b.break_step = f.read<int64_t>("/bonds/break_step");
-  std::vector<int32_t> model = f.read<int32_t>("/bonds/model");
-  b.model = model.empty() ? BondModel::kNone : static_cast<BondModel>(model[0]);
-  return b;
-}
-
-ResultsFrame ResultsReader::frame(size_t k) const {
-  h5::File& f = *file_;
-  if (k >= frames())
-    throw std::runtime_error("results file '" + f.path() + "': frame " + std::to_string(k) +
-                             " requested, file has " + std::to_string(frames()));
-  ResultsFrame fr;
-  fr.step = steps_[k];
-  fr.time = times_[k];
-  fr.id = f.read<uint32_t>(kRock + "/id");
-  fr.r = f.read<double>(kRock + "/radius");
-  std::vector<double> pos = f.read_frame<double>(kRock + "/position/value", k);
-  std::vector<double> vel = f.read_frame<double>(kRock + "/velocity/value", k);
-  fr.x.resize(n_);
-  fr.y.resize(n_);
-  fr.vx.resize(n_);
-  fr.vy.resize(n_);
-  for (size_t s = 0; s < n_; ++s) {
-    fr.x[s] = pos[2 * s];
-    fr.y[s] = pos[2 * s + 1];
-    fr.vx[s] = vel[2 * s];
-    fr.vy[s] = vel[2 * s + 1];
-  }
-  fr.w = f.read_frame<double>(kRock + "/angular_velocity/value", k);
-  fr.fragment_id = f.read_frame<int32_t>(kRock + "/fragment_id/value", k);
-  std::vector<double> wv = f.read_frame<double>("/walls/value", k);
-  for (size_t r = 0; r + kWallColumns <= wv.size(); r += kWallColumns) {
-    const double* c = &wv[r];
-    Wall w;
-    w.shape = static_cast<WallShape>(static_cast<int>(c[0]));
-    w.group = static_cast<int>(c[1]);
-    w.ax = c[2];
-    w.ay = c[3];
-    w.bx = c[4];
-    w.by = c[5];
-    w.cx = c[6];
-    w.cy = c[7];
-    w.rho = c[8];
-    w.a0 = c[9];
-    w.a1 = c[10];
-    fr.walls.push_back(w);
-  }
-  for (const CrackEvent& e : cracks())
-    if (e.step <= fr.step) fr.cracks.push_back(e);
-  // A bond holds at this frame unless it broke at or before the frame's step.
-  BondState b = bonds();
-  fr.bond_intact.resize(b.size());
-  for (size_t q = 0; q < b.size(); ++q)
-    fr.bond_intact[q] = b.break_step[q] < 0 || b.break_step[q] > fr.step;
-  return fr;
-}
-
-std::vector<uint8_t> ResultsReader::fixity() const {
-  // Files from before the fixity dataset: every disc free.
-  if (!file_->is_dataset(kRock + "/fixity")) return std::vector<uint8_t>(n_, 0);
-  std::vector<uint8_t> f = file_->read<uint8_t>(kRock + "/fixity");
-  if (f.size() != n_)
-    throw std::runtime_error("results file '" + file_->path() + "': " + kRock +
-                             "/fixity does not match radius in length");
-  return f;
-}
-
-std::vector<int32_t> ResultsReader::material() const {
-  std::vector<int32_t> m = file_->read<int32_t>(kRock + "/material");
-  if (m.size() != n_)
-    throw std::runtime_error("results file '" + file_->path() + "': " + kRock +
-                             "/material does not match radius in length");
-  return m;
-}
-
-std::vector<std::string> ResultsReader::material_names() const {
-  const std::string ds = kRock + "/material";
-  return file_->has_attr(ds, "names") ? file_->attr_strings(ds, "names")
-                                      : std::vector<std::string>{};
-}
-
-std::vector<std::string> ResultsReader::history_names() const {
-  return file_->list("/observables/history");
-}
-
-std::vector<double> ResultsReader::history(const std::string& name) const {
-  return file_->read<double>("/observables/history/" + name);
-}
-
-std::string ResultsReader::scene_toml() const {
-  return file_->attr_string("/parameters", "scene_toml");
-}
-
-uint64_t ResultsReader::seed() const {
-  std::string s = file_->attr_string("/parameters", "seed");
-  try {
-    return std::stoull(s);
-  } catch (const std::exception&) {
-    throw std::runtime_error("results file '" + file_->path() + "': seed '" + s +
-                             "' is not a number");
-  }
-}
-
-std::string ResultsReader::creator_attr(const std::string& name) const {
-  return file_->has_attr("/h5md/creator", name) ? file_->attr_string("/h5md/creator", name) : "";
-}
-
-std::vector<std::string> ResultsReader::wall_group_names() const {
-  h5::File& f = *file_;
-  return f.has_attr("/walls", "group_names") ? f.attr_strings("/walls", "group_names")
-                                             : std::vector<std::string>{};
-}
-
-namespace {
-
-// Table headers and the scene's name/title keys, for a one-glance summary.
-std::string scene_summary(const std::string& toml) {
-  std::istringstream in(toml);
-  std::string line, tables, name;
-  size_t lines = 0;
-  while (std::getline(in, line)) {
-    ++lines;
-    size_t a = line.find_first_not_of(" \t");
-    if (a == std::string::npos) continue;
-    if (line[a] == '[')
-      tables += (tables.empty() ? "" : " ") + line.substr(a, line.find(']', a) - a + 1);
-    if (name.empty() && (line.compare(a, 4, "name") == 0 || line.compare(a, 5, "title") == 0) &&
-        line.find('=') != std::string::npos)
-      name = line.substr(line.find('=') + 1);
-  }
-  return std::to_string(lines) + " lines" + (name.empty() ? "" : ", name" + name) +
-         (tables.empty() ? "" : ", tables " + tables);
-}
-
-}  // namespace
-
-std::string describe(const std::string& path) {
-  ResultsReader r(path);
-  std::ostringstream o;
-  o << path << ": rockcut results (H5MD 1.1)\n"
-    << "  creator  rockcut " << r.creator_attr("version") << ", git " << r.creator_attr("git_hash")
-    << ", " << r.creator_attr("build_type") << ", " << r.creator_attr("date_utc") << " on "
-    << r.creator_attr("host") << "\n"
-    << "  scene    " << scene_summary(r.scene_toml()) << "; seed " << r.seed() << "\n"
-    << "  discs    " << r.discs() << "\n  frames   " << r.frames();
-  if (r.frames() > 0)
-    o << " (steps " << r.steps().front() << " .. " << r.steps().back()
-      << ", t = " << r.times().front() << " .. " << r.times().back() << " s)";
-  BondState b = r.bonds();
-  size_t intact = b.intact_count();
-  o << "\n  bonds    " << b.size() << " (" << intact << " intact, " << b.size() - intact
-    << " broken)\n";
-  size_t tensile = 0, shear = 0;
-  std::vector<CrackEvent> c = r.cracks();
-  for (const auto& e : c) (e.type == CrackType::kTensile ? tensile : shear)++;
-  o << "  cracks   " << c.size() << " (" << tensile << " tensile, " << shear << " shear)\n";
-  std::vector<std::string> h = r.history_names();
-  o << "  history  " << (h.empty() ? 0 : r.history(h[0]).size()) << " rows:";
-  for (const auto& n : h) o << " " << n;
-  o << "\n";
-  return o.str();
 }
 
 }  // namespace rockcut

@@ -80,6 +80,10 @@ class ResultsWriter {
   size_t history_rows_ = 0;
   int64_t frames_ = 0;
   std::vector<double> times_;
+  std::vector<size_t> frame_cracks_;  // cracks logged by each frame, for the XDMF
+  struct OutlineShape {
+    size_t cells = 0, nodes = 0;  // the walls as line cells
+  } outline_;
   std::vector<double> buf_;  // scratch for frame assembly
 };
 

@@ -287,3 +287,51 @@ TEST(ResultsH5, AppendSpeed) {
               100 * s, slurp(path).size() / 1e6);
   EXPECT_EQ(ResultsReader(path).frames(), 10u);
 }
+
+// results.xdmf draws the cracks and walls too: per frame, the cracks logged by then as line
+// cells (their two ends, R_A + R_B apart along the crack angle, with their type), and the
+// walls as line cells at that frame's positions.
+TEST(ResultsH5, XdmfHasCrackAndWallLineCells) {
+  std::string path = temp_dir() + "/results.h5";
+  const std::vector<Model> snaps = write_run(path);
+  const Model& m = snaps.back();
+  h5::File f = h5::File::open_read(path);
+  const std::vector<double> nodes = f.read<double>("/lines/cracks/nodes");
+  const std::vector<int64_t> conn = f.read<int64_t>("/lines/cracks/connectivity");
+  ASSERT_EQ(nodes.size(), 4 * m.cracks.size());
+  ASSERT_EQ(conn.size(), 2 * m.cracks.size());
+  for (size_t k = 0; k < m.cracks.size(); ++k) {
+    const CrackEvent& c = m.cracks[k];
+    EXPECT_EQ(conn[2 * k], int64_t(2 * k));
+    EXPECT_EQ(conn[2 * k + 1], int64_t(2 * k + 1));
+    const double ax = nodes[4 * k], ay = nodes[4 * k + 1], bx = nodes[4 * k + 2],
+                 by = nodes[4 * k + 3];
+    EXPECT_NEAR(std::hypot(bx - ax, by - ay), std::fabs(c.length), 1e-12);
+    EXPECT_NEAR(0.5 * (ax + bx), c.x, 1e-12);
+    EXPECT_NEAR(0.5 * (ay + by), c.y, 1e-12);
+    // Along the crack angle (either way round: the fixture's lengths may be negative).
+    EXPECT_NEAR((bx - ax) * std::sin(c.angle) - (by - ay) * std::cos(c.angle), 0.0, 1e-12);
+  }
+  // One outline row per frame, walls moved with the frame.
+  const h5::Dims outline = f.shape("/lines/walls/nodes");
+  ASSERT_EQ(outline.at(0), 3u);
+  const std::vector<double> last = f.read_frame<double>("/lines/walls/nodes", 2);
+  EXPECT_DOUBLE_EQ(last[1], m.walls.walls[0].ay);
+  const std::string x = slurp(xdmf_path_for(path));
+  // Frame k (step 100 k) holds the cracks logged by then: those of step <= 100 k.
+  for (int k = 0; k < 3; ++k) {
+    const std::string frame = "<Grid Name=\"frame" + std::to_string(k) + "\"";
+    const size_t at = x.find(frame), next = x.find("<Grid Name=\"frame", at + 1);
+    ASSERT_NE(at, std::string::npos);
+    const std::string body =
+        x.substr(at, next == std::string::npos ? std::string::npos : next - at);
+    size_t logged = 0;
+    for (const CrackEvent& c : m.cracks) logged += c.step <= 100 * k;
+    const std::string cells = "NumberOfElements=\"" + std::to_string(logged) + "\"";
+    EXPECT_NE(body.find("<Grid Name=\"cracks\""), std::string::npos) << k;
+    EXPECT_NE(body.find(cells), std::string::npos) << k << " " << cells;
+    EXPECT_NE(body.find("crack_type"), std::string::npos);
+    EXPECT_NE(body.find("<Grid Name=\"walls\""), std::string::npos);
+    EXPECT_NE(body.find("/lines/walls/nodes"), std::string::npos);
+  }
+}

@@ -67,6 +67,30 @@ TEST(CutScene, SummaryKeysPresentAndConsistent) {
   EXPECT_EQ(s["cracks"]["total"].get<int>(), tensile + shear);
 }
 
+// The summary names both peaks (the largest 0.01 mm average, the force curve's, and the
+// largest single step's), and its work is history.csv's: they were 0.1 % apart (a trapezoid
+// over the averages against the step sum).
+TEST(CutScene, PeaksAreNamedAndTheWorkIsTheHistorys) {
+  const std::string out = run_small_cut(fs::temp_directory_path() / "rockcut_cut_peaks", "");
+  std::ifstream in(out + "/summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  ASSERT_TRUE(s.contains("peak_cutting_force_per_step_N"));
+  const double avg = s["peak_cutting_force_N"], step = s["peak_cutting_force_per_step_N"];
+  EXPECT_GT(step, avg);  // a mean over many steps is below their largest
+  EXPECT_LT(step, 1.5 * avg);
+  ASSERT_TRUE(s.contains("peak_definitions"));
+  EXPECT_TRUE(s["peak_definitions"].contains("peak_cutting_force_N"));
+  EXPECT_TRUE(s["peak_definitions"].contains("peak_cutting_force_per_step_N"));
+  std::ifstream h(out + "/history.csv");
+  std::string line, last;
+  std::getline(h, line);
+  ASSERT_EQ(line.substr(line.rfind(',') + 1), "work_J");
+  while (std::getline(h, line)) last = line;
+  const double work = std::stod(last.substr(last.rfind(',') + 1));
+  EXPECT_NEAR(s["work_J"].get<double>(), work, 1e-9 * work);  // history.csv has 10 digits
+  EXPECT_NEAR(std::stod(last), s["penetration_mm"].get<double>(), 1e-9);  // a row at the end
+}
+
 TEST(CutScene, SameSeedSameResultOnOneAndTwoThreads) {
   const std::string a =
       run_small_cut(fs::temp_directory_path() / "rockcut_cut_t2", "--set output.results_h5=false");
