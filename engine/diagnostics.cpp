@@ -1,6 +1,7 @@
 // rockcut: stability guard, energies and the state hash.
 #include "engine/diagnostics.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <sstream>
@@ -99,26 +100,74 @@ double strain_energy(const Model& m) {
   return e;
 }
 
+std::vector<PairForce> pair_forces(const Model& m) {
+  const ContactList& c = m.contacts;
+  const std::vector<uint32_t>& id = m.p.id;
+  std::vector<PairForce> out;
+  for (size_t k = 0; k < c.size(); ++k) {
+    const int b = c.bond[k];
+    const bool bonded = b >= 0 && m.bonds.intact[b];
+    if (!bonded && c.fn[k] == 0.0 && c.fs[k] == 0.0) continue;
+    uint32_t lo = id[c.i[k]], hi = id[c.j[k]];
+    if (lo > hi) std::swap(lo, hi);
+    out.push_back({lo, hi, c.fn[k], c.fs[k], bonded});
+  }
+  std::sort(out.begin(), out.end(), [](const PairForce& a, const PairForce& b) {
+    return a.lo != b.lo ? a.lo < b.lo : a.hi < b.hi;
+  });
+  return out;
+}
+
 uint64_t state_hash(const Model& m) {
-  // FNV-1a over the raw bits, in index order.
+  // FNV-1a over the raw bits, discs in id order, pairs in (lo, hi) order.
   uint64_t h = 1469598103934665603ull;
-  auto mix = [&h](const std::vector<double>& v) {
-    for (double d : v) {
-      uint64_t b;
-      std::memcpy(&b, &d, sizeof b);
-      for (int s = 0; s < 64; s += 8) {
-        h ^= (b >> s) & 0xff;
-        h *= 1099511628211ull;
-      }
+  auto word = [&h](uint64_t b) {
+    for (int s = 0; s < 64; s += 8) {
+      h ^= (b >> s) & 0xff;
+      h *= 1099511628211ull;
     }
   };
-  mix(m.p.x);
-  mix(m.p.y);
-  mix(m.p.vx);
-  mix(m.p.vy);
-  mix(m.p.w);
-  mix(m.contacts.fn);
-  mix(m.contacts.fs);
+  auto num = [&word](double d) {
+    uint64_t b;
+    std::memcpy(&b, &d, sizeof b);
+    word(b);
+  };
+  const ParticleState& p = m.p;
+  std::vector<size_t> order(p.size());
+  for (size_t q = 0; q < order.size(); ++q) order[q] = q;
+  std::sort(order.begin(), order.end(), [&p](size_t a, size_t b) { return p.id[a] < p.id[b]; });
+  for (size_t q : order) {
+    word(p.id[q]);
+    for (double v : {p.x[q], p.y[q], p.vx[q], p.vy[q], p.w[q]}) num(v);
+  }
+  for (const PairForce& f : pair_forces(m)) {
+    word((uint64_t(f.lo) << 32) | f.hi);
+    num(f.fn);
+    num(f.fs);
+    word(f.bonded);
+  }
+  // Parallel-bond forces by the bond's disc ids.
+  std::vector<std::pair<uint64_t, size_t>> bonds;
+  for (size_t b = 0; b < m.bonds.size(); ++b) {
+    uint32_t lo = p.id[m.bonds.i[b]], hi = p.id[m.bonds.j[b]];
+    if (lo > hi) std::swap(lo, hi);
+    bonds.push_back({(uint64_t(lo) << 32) | hi, b});
+  }
+  std::sort(bonds.begin(), bonds.end());
+  for (const auto& [key, b] : bonds) {
+    word(key);
+    word(m.bonds.intact[b]);
+    num(m.bonds.pb_fn[b]);
+    num(m.bonds.pb_fs[b]);
+    num(m.bonds.pb_m[b]);
+  }
+  for (const CrackEvent& e : m.cracks) {
+    word(uint64_t(e.step));
+    const uint32_t a = e.i < p.size() ? p.id[e.i] : e.i, b = e.j < p.size() ? p.id[e.j] : e.j;
+    word((uint64_t(std::min(a, b)) << 32) | std::max(a, b));
+    word(uint64_t(e.type));
+    num(e.energy);
+  }
   return h;
 }
 

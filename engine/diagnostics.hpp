@@ -2,6 +2,7 @@
 #pragma once
 #include <cstdint>
 #include <stdexcept>
+#include <vector>
 
 #include "engine/model.hpp"
 
@@ -20,8 +21,19 @@ void check_stability(const Model& m);
 double kinetic_energy(const ParticleState& p);
 // Strain energy stored in the contact and wall springs and the parallel bonds [J].
 double strain_energy(const Model& m);
-// Order-fixed hash of positions, velocities and contact forces: equal hashes mean
-// bit-identical states.
+// One disc pair that carries force, named by the discs' ids (lo < hi).
+struct PairForce {
+  uint32_t lo, hi;  // ParticleState::id of the two discs
+  double fn, fs;    // contact normal and shear force [N]
+  bool bonded;      // an intact bond holds the pair
+};
+// Every pair of the model with a nonzero force or an intact bond, sorted by (lo, hi):
+// the same list whatever the engine's internal disc and pair order.
+std::vector<PairForce> pair_forces(const Model& m);
+
+// Hash of the physical state in the discs' id order (positions, velocities, spins, the
+// pair forces of pair_forces, parallel-bond forces, the crack log): equal hashes mean
+// bit-identical states, whatever the internal order of discs and pairs.
 uint64_t state_hash(const Model& m);
 
 }  // namespace rockcut
