@@ -8,6 +8,7 @@
 #include "analysis/fragments.hpp"
 #include "drivers/scene_specimen.hpp"
 #include "engine/engine.hpp"
+#include "engine/fields.hpp"
 #include "setup/bonds.hpp"
 
 namespace rockcut {
@@ -159,29 +160,6 @@ Wall fixed_segment(double ax, double ay, double bx, double by, const Material& m
   return w;
 }
 
-// The bonds flagged in keep, their discs renumbered by to[]; bond_to[b] is the new
-// index of bond b, or -1.
-BondState kept_bonds(const BondState& in, const std::vector<char>& keep,
-                     const std::vector<uint32_t>& to, std::vector<int32_t>& bond_to) {
-  BondState out;
-  out.model = in.model;
-  bond_to.assign(in.size(), -1);
-  for (size_t b = 0; b < in.size(); ++b) {
-    if (!keep[b]) continue;
-    bond_to[b] = int32_t(out.size());
-    out.i.push_back(to[in.i[b]]);
-    out.j.push_back(to[in.j[b]]);
-    out.tn.push_back(in.tn[b]);
-    out.ts.push_back(in.ts[b]);
-    out.intact.push_back(in.intact[b]);
-    out.break_step.push_back(in.break_step[b]);
-    out.pb_fn.push_back(in.pb_fn[b]);
-    out.pb_fs.push_back(in.pb_fs[b]);
-    out.pb_m.push_back(in.pb_m[b]);
-  }
-  return out;
-}
-
 // Removes the discs not flagged in keep, with their bonds and contacts; the others keep
 // their bonds, strengths and contact forces, renumbered in order (so the pairs stay
 // sorted by key). The pair list is rebuilt before the next step.
@@ -193,24 +171,28 @@ void remove_discs(Model& m, const std::vector<char>& keep) {
     if (keep[k]) to[k] = next++;
   if (next == n) return;
   m.p.compact(keep);
-  std::vector<char> keep_bond(m.bonds.size());
-  for (size_t b = 0; b < m.bonds.size(); ++b)
-    keep_bond[b] = keep[m.bonds.i[b]] && keep[m.bonds.j[b]];
-  std::vector<int32_t> bond_to;
-  BondState kept = kept_bonds(m.bonds, keep_bond, to, bond_to);
-  ContactList c;
-  for (size_t k = 0; k < m.contacts.size(); ++k) {
-    if (!keep[m.contacts.i[k]] || !keep[m.contacts.j[k]]) continue;
-    const int32_t b = m.contacts.bond[k];
-    c.resize(c.size() + 1);
-    c.i.back() = to[m.contacts.i[k]];
-    c.j.back() = to[m.contacts.j[k]];
-    c.fn.back() = m.contacts.fn[k];
-    c.fs.back() = m.contacts.fs[k];
-    c.bond.back() = b < 0 ? -1 : bond_to[b];
+  BondState& b = m.bonds;
+  std::vector<char> keep_bond(b.size());
+  std::vector<int32_t> bond_to(b.size(), -1);
+  int32_t kept = 0;
+  for (size_t q = 0; q < b.size(); ++q)
+    if ((keep_bond[q] = keep[b.i[q]] && keep[b.j[q]])) bond_to[q] = kept++;
+  fields::compact(b, keep_bond);
+  for (size_t q = 0; q < b.size(); ++q) b.i[q] = to[b.i[q]], b.j[q] = to[b.j[q]];
+  ContactList& c = m.contacts;
+  std::vector<char> keep_pair(c.size());
+  size_t bonded = 0;
+  for (size_t k = 0; k < c.size(); ++k) {
+    keep_pair[k] = keep[c.i[k]] && keep[c.j[k]];
+    bonded += k < c.bonded && keep_pair[k];
   }
-  m.bonds = std::move(kept);
-  m.contacts = std::move(c);
+  fields::compact(c, keep_pair);
+  c.bonded = bonded;
+  for (size_t k = 0; k < c.size(); ++k) {
+    c.i[k] = to[c.i[k]];
+    c.j[k] = to[c.j[k]];
+    c.bond[k] = c.bond[k] < 0 ? -1 : bond_to[c.bond[k]];
+  }
   m.need_rebuild = true;
 }
 
@@ -256,10 +238,11 @@ int drop_thrown_discs(Model& m) {
 // block. Their contacts stay (same forces: a broken bond acts as no bond).
 void drop_broken_bonds(Model& m) {
   std::vector<char> keep(m.bonds.intact.begin(), m.bonds.intact.end());
-  std::vector<uint32_t> to(m.p.size());
-  for (size_t k = 0; k < to.size(); ++k) to[k] = uint32_t(k);
-  std::vector<int32_t> bond_to;
-  m.bonds = kept_bonds(m.bonds, keep, to, bond_to);
+  std::vector<int32_t> bond_to(keep.size(), -1);
+  int32_t kept = 0;
+  for (size_t b = 0; b < keep.size(); ++b)
+    if (keep[b]) bond_to[b] = kept++;
+  fields::compact(m.bonds, keep);
   for (int32_t& b : m.contacts.bond)
     if (b >= 0) b = bond_to[b];
 }

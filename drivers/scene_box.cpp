@@ -133,15 +133,8 @@ void bond_box(const Config& cfg, Model& m) {
     const double gap = std::hypot(m.p.x[j] - m.p.x[i], m.p.y[j] - m.p.y[i]) - m.p.r[i] - m.p.r[j];
     if (gap > 1e-3 * std::min(m.p.r[i], m.p.r[j])) continue;
     c.bond[k] = static_cast<int32_t>(b.i.size());
-    b.i.push_back(i);
-    b.j.push_back(j);
-    b.tn.push_back(draw_positive(m.rng, cfg.num("box.tn_N"), cov * cfg.num("box.tn_N")));
-    b.ts.push_back(draw_positive(m.rng, cfg.num("box.ts_N"), cov * cfg.num("box.ts_N")));
-    b.intact.push_back(1);
-    b.break_step.push_back(-1);
-    b.pb_fn.push_back(0.0);
-    b.pb_fs.push_back(0.0);
-    b.pb_m.push_back(0.0);
+    const double tn = draw_positive(m.rng, cfg.num("box.tn_N"), cov * cfg.num("box.tn_N"));
+    b.add(i, j, tn, draw_positive(m.rng, cfg.num("box.ts_N"), cov * cfg.num("box.ts_N")));
   }
 }
 

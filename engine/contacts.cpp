@@ -1,13 +1,15 @@
 // rockcut: bookkeeping of the contact lists.
 #include "engine/contacts.hpp"
 
+#include "engine/fields.hpp"
+
 namespace rockcut {
 
 void ContactList::resize(size_t n) {
-  i.resize(n);
-  j.resize(n);
-  for (auto* v : {&fn, &fs, &fx, &fy, &ti, &tj, &kn}) v->resize(n, 0.0);
-  bond.resize(n, -1);
+  const size_t old = size();
+  fields::resize(*this, n);
+  for (size_t k = old; k < n; ++k) bond[k] = -1;
+  if (bonded > n) bonded = n;
 }
 
 }  // namespace rockcut

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <sstream>
 
+#include "engine/energy.hpp"
 #include "engine/forces.hpp"
 #include "kernels/contact_laws.hpp"
 
@@ -50,7 +51,7 @@ void check_stability(const Model& m_) {
          std::sqrt(vmax2) * m_.dt / (0.5 * m_.skin));
   const ContactList& c = m_.contacts;
   for (size_t k = 0; k < c.size(); ++k) {
-    if (c.kn[k] <= 0.0) continue;
+    if (!c.active(k)) continue;
     const uint32_t i = c.i[k], j = c.j[k];
     const double d = std::hypot(p.x[j] - p.x[i], p.y[j] - p.y[i]);
     const double overlap = p.r[i] + p.r[j] - d, rmin = std::min(p.r[i], p.r[j]);
@@ -63,39 +64,52 @@ void check_stability(const Model& m_) {
   }
 }
 
+std::vector<size_t> id_order(const ParticleState& p) {
+  std::vector<size_t> order(p.size());
+  for (size_t q = 0; q < order.size(); ++q) order[q] = q;
+  if (!std::is_sorted(p.id.begin(), p.id.end()))
+    std::sort(order.begin(), order.end(), [&p](size_t a, size_t b) { return p.id[a] < p.id[b]; });
+  return order;
+}
+
 double kinetic_energy(const ParticleState& p) {
   double e = 0.0;
-  for (size_t q = 0; q < p.size(); ++q)
+  for (size_t q : id_order(p))
     e += 0.5 * p.m[q] * (p.vx[q] * p.vx[q] + p.vy[q] * p.vy[q]) +
          0.5 * p.inertia[q] * p.w[q] * p.w[q];
   return e;
 }
 
+std::vector<size_t> pair_order(const Model& m) {
+  const ContactList& c = m.contacts;
+  const std::vector<uint32_t>& id = m.p.id;
+  std::vector<size_t> order(c.size());
+  for (size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    return id[c.i[a]] != id[c.i[b]] ? id[c.i[a]] < id[c.i[b]] : id[c.j[a]] < id[c.j[b]];
+  });
+  return order;
+}
+
 double strain_energy(const Model& m) {
   const ParticleState& p = m.p;
   const ContactList& c = m.contacts;
-  auto table = material_table(m.params);
+  const MaterialTable mt = material_table(m.params);
   double e = 0.0;
-  for (size_t k = 0; k < c.size(); ++k) {
-    if (c.kn[k] <= 0.0) continue;
-    const uint16_t mi = p.mat[c.i[k]], mj = p.mat[c.j[k]];
-    e += kernels::spring_energy(kernels::series(table.kn[mi], table.kn[mj]),
-                                kernels::series(table.ks[mi], table.ks[mj]), c.fn[k], c.fs[k]);
-    const int b = c.bond[k];
-    if (m.bonds.model == BondModel::kParallel && b >= 0 && m.bonds.intact[b]) {
-      const auto g = kernels::parallel_bond_geom(table.pb_lambda[mi], p.r[c.i[k]], p.r[c.j[k]],
-                                                 m.params.sim.thickness);
-      e += kernels::parallel_bond_energy(g, table.pb_kn[mi], table.pb_ks[mi], m.bonds.pb_fn[b],
-                                         m.bonds.pb_fs[b], m.bonds.pb_m[b]);
-    }
+  for (size_t k : pair_order(m)) {
+    if (!c.active(k)) continue;
+    const size_t pm = mt.pair(p.mat[c.i[k]], p.mat[c.j[k]]);
+    e += kernels::spring_energy(mt.kn_pair[pm], mt.ks_pair[pm], c.fn[k], c.fs[k]);
+    if (m.bonds.model == BondModel::kParallel && k < c.bonded)
+      e += kernels::parallel_bond_energy(parallel_bond_consts(m, mt, c.i[k], c.j[k]), c.pb_fn[k],
+                                         c.pb_fs[k], c.pb_m[k]);
   }
   for (size_t q = 0; q < m.wall_contacts.size(); ++q) {
     if (m.wall_contacts.fn[q] <= 0.0) continue;
     const Wall& w = m.walls.walls[m.wall_contacts.w[q]];
     const uint16_t mi = p.mat[m.wall_contacts.p[q]];
-    e += kernels::spring_energy(kernels::series(table.kn[mi], w.kn),
-                                kernels::series(table.ks[mi], w.ks), m.wall_contacts.fn[q],
-                                m.wall_contacts.fs[q]);
+    e += kernels::spring_energy(kernels::series(mt.kn[mi], w.kn), kernels::series(mt.ks[mi], w.ks),
+                                m.wall_contacts.fn[q], m.wall_contacts.fs[q]);
   }
   return e;
 }
@@ -105,8 +119,7 @@ std::vector<PairForce> pair_forces(const Model& m) {
   const std::vector<uint32_t>& id = m.p.id;
   std::vector<PairForce> out;
   for (size_t k = 0; k < c.size(); ++k) {
-    const int b = c.bond[k];
-    const bool bonded = b >= 0 && m.bonds.intact[b];
+    const bool bonded = k < c.bonded;
     if (!bonded && c.fn[k] == 0.0 && c.fs[k] == 0.0) continue;
     uint32_t lo = id[c.i[k]], hi = id[c.j[k]];
     if (lo > hi) std::swap(lo, hi);
@@ -133,10 +146,7 @@ uint64_t state_hash(const Model& m) {
     word(b);
   };
   const ParticleState& p = m.p;
-  std::vector<size_t> order(p.size());
-  for (size_t q = 0; q < order.size(); ++q) order[q] = q;
-  std::sort(order.begin(), order.end(), [&p](size_t a, size_t b) { return p.id[a] < p.id[b]; });
-  for (size_t q : order) {
+  for (size_t q : id_order(p)) {
     word(p.id[q]);
     for (double v : {p.x[q], p.y[q], p.vx[q], p.vy[q], p.w[q]}) num(v);
   }
@@ -146,7 +156,13 @@ uint64_t state_hash(const Model& m) {
     num(f.fs);
     word(f.bonded);
   }
-  // Parallel-bond forces by the bond's disc ids.
+  // Parallel-bond forces by the bond's disc ids (a broken bond carries none).
+  const ContactList& c = m.contacts;
+  std::vector<size_t> entry(m.bonds.size(), SIZE_MAX);
+  for (size_t k = 0; k < c.bonded; ++k) entry[c.bond[k]] = k;
+  auto pb = [&](const std::vector<double>& v, size_t b) {
+    return entry[b] == SIZE_MAX ? 0.0 : v[entry[b]];
+  };
   std::vector<std::pair<uint64_t, size_t>> bonds;
   for (size_t b = 0; b < m.bonds.size(); ++b) {
     uint32_t lo = p.id[m.bonds.i[b]], hi = p.id[m.bonds.j[b]];
@@ -157,9 +173,9 @@ uint64_t state_hash(const Model& m) {
   for (const auto& [key, b] : bonds) {
     word(key);
     word(m.bonds.intact[b]);
-    num(m.bonds.pb_fn[b]);
-    num(m.bonds.pb_fs[b]);
-    num(m.bonds.pb_m[b]);
+    num(pb(c.pb_fn, b));
+    num(pb(c.pb_fs, b));
+    num(pb(c.pb_m, b));
   }
   for (const CrackEvent& e : m.cracks) {
     word(uint64_t(e.step));

@@ -17,6 +17,13 @@ struct Unstable : std::runtime_error {
 // stable timestep) if the state is not finite or has run away.
 void check_stability(const Model& m);
 
+// Disc indices in ascending id: the order of every sum over discs that a result shows.
+std::vector<size_t> id_order(const ParticleState& p);
+
+// Pair indices in ascending (id of i, id of j): the order of every sum over pairs that a
+// result shows.
+std::vector<size_t> pair_order(const Model& m);
+
 // Kinetic energy of the discs (translation and rotation) [J], from the half-step velocities.
 double kinetic_energy(const ParticleState& p);
 // Strain energy stored in the contact and wall springs and the parallel bonds [J].

@@ -3,43 +3,48 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
-#include <sstream>
 
+#include "engine/fields.hpp"
 #include "engine/neighbor.hpp"
 #include "engine/parallel.hpp"
 #include "kernels/contact_laws.hpp"
-#include "kernels/motion.hpp"
 
 namespace rockcut {
 
-Engine::Engine(Model& m) : m_(m) {
+namespace {
+
+// True when the bond list holds exactly the intact bonds (a list edited by hand, or
+// bonds installed since the last rebuild, is re-partitioned).
+bool partitioned(const ContactList& c, const BondState& b) {
+  for (size_t k = 0; k < c.size(); ++k) {
+    const bool held = c.bond[k] >= 0 && size_t(c.bond[k]) < b.size() && b.intact[c.bond[k]];
+    if (held != (k < c.bonded)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+Engine::Engine(Model& m) : m_(m), kernels_(simd::kernels()) {
   plan_ = plan_for(m_);
   mt_ = material_table(m_.params);
-  const size_t n = m_.p.size();
-  s_.wfx.assign(n, 0.0);
-  s_.wfy.assign(n, 0.0);
-  s_.wt.assign(n, 0.0);
-  s_.ksum.assign(n, 0.0);
   if (m_.skin <= 0.0) {
     double rmax = 0.0;
     for (double r : m_.p.r) rmax = std::max(rmax, r);
     m_.skin = m_.params.sim.skin_fraction * rmax;
   }
-  if (m_.bonds.pb_fn.size() != m_.bonds.size()) {
-    m_.bonds.pb_fn.resize(m_.bonds.size(), 0.0);
-    m_.bonds.pb_fs.resize(m_.bonds.size(), 0.0);
-    m_.bonds.pb_m.resize(m_.bonds.size(), 0.0);
-  }
-  // A model restored from a checkpoint keeps its lists as they were, so that a
-  // resumed run rebuilds (and re-estimates dt) at exactly the same steps.
-  if (m_.need_rebuild || m_.contacts.adj_start.size() != n + 1) {
+  // A model restored from a checkpoint keeps its lists as they were, so that a resumed
+  // run rebuilds (and re-estimates dt) at exactly the same steps.
+  if (!partitioned(m_.contacts, m_.bonds)) partition_bonds(m_);
+  if (m_.need_rebuild) {
     rebuild_neighbours(m_, s_);
   } else if (!m_.walls.empty()) {
     link_wall_ends(m_.walls, s_);
   }
+  plan_pairs(m_, plan_, mt_, s_);
   if (m_.dt <= 0.0) update_timestep();
 }
 
@@ -61,9 +66,27 @@ void Engine::update_timestep() {
   }
 }
 
+// The stiffness pair k counts in the estimate: what its last evaluation carried, or
+// where it has not been evaluated since the rebuild, what its geometry says it will.
+double Engine::pair_stiffness(size_t k) const {
+  const ContactList& c = m_.contacts;
+  const ParticleState& p = m_.p;
+  const uint32_t i = c.i[k], j = c.j[k];
+  const size_t pm = mt_.pair(p.mat[i], p.mat[j]);
+  const uint8_t st = c.state[k];
+  if (st != kPairIdle) {
+    double kk = (st & kPairTouching) ? mt_.kn_pair[pm] : 0.0;
+    if (st & kPairBondStiff) kk += parallel_bond_consts(m_, mt_, i, j).kn_area;
+    return kk;
+  }
+  const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], rs = p.r[i] + p.r[j];
+  return k < c.bonded || dx * dx + dy * dy < rs * rs ? mt_.kn_pair[pm] : 0.0;
+}
+
 double Engine::estimate_critical_dt() {
   const ParticleState& p = m_.p;
   const ContactList& c = m_.contacts;
+  const GatherPlan& g = s_.plan;
   const long n = static_cast<long>(p.size());
   std::vector<double>& wall_k = s_.ksum;  // reused: no allocation per estimate
   wall_k.assign(n, 0.0);
@@ -93,19 +116,12 @@ double Engine::estimate_critical_dt() {
               : v2max) if (n > kParallelMinDiscs)
   for (long q = 0; q < n; ++q) {
     double kn_sum = wall_k[q], ks_sum = wall_k[q];
-    for (uint32_t a = c.adj_start[q]; a < c.adj_start[q + 1]; ++a) {
-      const uint32_t k = c.adj_idx[a], i = c.i[k], j = c.j[k];
-      const size_t pm = p.mat[i] * mt_.count + p.mat[j];
-      double kk = c.kn[k];
-      // Not evaluated yet (a fresh list): rate it by geometry, as the kernel will.
-      if (kk <= 0.0) {
-        const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], rs = p.r[i] + p.r[j];
-        const bool bonded = c.bond[k] >= 0 && m_.bonds.intact[c.bond[k]];
-        if (bonded || dx * dx + dy * dy < rs * rs) kk = mt_.kn_pair[pm];
-      }
+    for (uint32_t a = g.start[q]; a < g.start[q + 1]; ++a) {
+      const uint32_t k = g.adj[a];
+      const double kk = pair_stiffness(k);
       if (kk <= 0.0) continue;
       kn_sum += kk;
-      ks_sum += mt_.ks_pair[pm];
+      ks_sum += mt_.ks_pair[mt_.pair(p.mat[c.i[k]], p.mat[c.j[k]])];
     }
     if (kn_sum <= 0.0) {
       kn_sum = mt_.kn[p.mat[q]];
@@ -122,114 +138,77 @@ double Engine::estimate_critical_dt() {
   return dt < 1e300 ? dt : 1.0;
 }
 
-namespace {
-
-// Sum of the contact forces on each disc, damping and the centred-difference update,
-// one pass over the discs. kWalls adds the wall forces; kDamp applies local damping;
-// kGravity adds m g. Returns the largest squared displacement since the rebuild.
-template <bool kWalls, bool kDamp, bool kGravity>
-double gather_kernel(Model& m_, Scratch& s_, double alpha) {
-  ParticleState& p = m_.p;
-  const ContactList& c = m_.contacts;
-  const double dt = m_.dt, gx = m_.params.sim.gx, gy = m_.params.sim.gy;
-  const long n = static_cast<long>(p.size());
-  // Raw restrict pointers: the arrays never alias, and the compiler then keeps the
-  // bases in registers instead of reloading them through the vectors after each store.
-  const uint32_t* __restrict row = s_.row.data();
-  const uint32_t* __restrict col = s_.col.data();
-  const uint32_t* __restrict col_idx = s_.col_idx.data();
-  const double* __restrict cfx = c.fx.data();
-  const double* __restrict cfy = c.fy.data();
-  const double* __restrict cti = c.ti.data();
-  const double* __restrict ctj = c.tj.data();
-  double* __restrict wfx = s_.wfx.data();
-  double* __restrict wfy = s_.wfy.data();
-  double* __restrict wt = s_.wt.data();
-  double* __restrict x = p.x.data();
-  double* __restrict y = p.y.data();
-  double* __restrict th = p.theta.data();
-  double* __restrict vx = p.vx.data();
-  double* __restrict vy = p.vy.data();
-  double* __restrict w = p.w.data();
-  double* __restrict pfx = p.fx.data();
-  double* __restrict pfy = p.fy.data();
-  double* __restrict pt = p.t.data();
-  const double* __restrict mass = p.m.data();
-  const double* __restrict inv_m = p.inv_m.data();
-  const double* __restrict inv_i = p.inv_i.data();
-  const uint8_t* __restrict fixity = p.fix.data();
-  const double* __restrict xr = m_.x_ref.data();
-  const double* __restrict yr = m_.y_ref.data();
-  double maxd2 = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : maxd2) if (n > kParallelMinDiscs)
-  for (long q = 0; q < n; ++q) {
-    double fx = 0.0, fy = 0.0, t = 0.0;
-    if (kGravity) fx = mass[q] * gx, fy = mass[q] * gy;
-    if (kWalls) {
-      fx += wfx[q];
-      fy += wfy[q];
-      t += wt[q];
-      wfx[q] = wfy[q] = wt[q] = 0.0;
-    }
-    // Contacts where q is j (force +f), then where q is i (force -f): the CSR order.
-    for (uint32_t a = col[q]; a < col[q + 1]; ++a) {
-      const uint32_t k = col_idx[a];
-      fx += cfx[k];
-      fy += cfy[k];
-      t += ctj[k];
-    }
-    for (uint32_t k = row[q]; k < row[q + 1]; ++k) {
-      fx -= cfx[k];
-      fy -= cfy[k];
-      t += cti[k];
-    }
-    pfx[q] = fx;
-    pfy[q] = fy;
-    pt[q] = t;
-    double ux = vx[q], uy = vy[q], uw = w[q];
-    if (kDamp) {
-      fx = kernels::local_damping(fx, ux, alpha);
-      fy = kernels::local_damping(fy, uy, alpha);
-      t = kernels::local_damping(t, uw, alpha);
-    }
-    const uint8_t fix = fixity[q];
-    if (!(fix & kFixX)) ux = kernels::advance_velocity(ux, fx, inv_m[q], dt);
-    if (!(fix & kFixY)) uy = kernels::advance_velocity(uy, fy, inv_m[q], dt);
-    if (!(fix & kFixRot)) uw = kernels::advance_velocity(uw, t, inv_i[q], dt);
-    vx[q] = ux;
-    vy[q] = uy;
-    w[q] = uw;
-    const double nx = x[q] + ux * dt, ny = y[q] + uy * dt;
-    x[q] = nx;
-    y[q] = ny;
-    th[q] += uw * dt;
-    const double ddx = nx - xr[q], ddy = ny - yr[q];
-    maxd2 = std::max(maxd2, ddx * ddx + ddy * ddy);
+// The pair kernels over the bond list and the unbonded list; returns the bonds broken.
+size_t Engine::pair_forces() {
+  const simd::DiscArrays d = disc_arrays(m_);
+  const simd::PairArrays pa = pair_arrays(m_, s_);
+  const simd::PairLaw law = pair_law(m_, mt_, s_);
+  const simd::PairEnergy en{plan_.energy ? s_.e_friction.data() : nullptr,
+                            plan_.energy && plan_.viscous ? s_.e_viscous.data() : nullptr};
+  const simd::PairVariant v{mt_.count == 1, plan_.viscous, plan_.energy};
+  const size_t nb = m_.contacts.bonded, n = m_.contacts.size();
+  size_t broken = 0;
+  if (plan_.bonds == BondModel::kContact) broken = kernels_.contact_bonds(d, pa, law, en, 0, nb, v);
+  if (plan_.bonds == BondModel::kParallel)
+    broken = kernels_.parallel_bonds(d, pa, law, en, 0, nb, v);
+  kernels_.contacts(d, pa, law, en, nb, n, v);
+  if (plan_.energy) {
+    double f = 0.0, vis = 0.0;
+    for (size_t k = 0; k < s_.e_friction.size(); ++k) f += s_.e_friction[k];
+    for (size_t k = 0; k < s_.e_viscous.size(); ++k) vis += s_.e_viscous[k];
+    m_.energy.friction += f;
+    m_.energy.viscous += vis;
   }
-  return maxd2;
+  return broken;
 }
-
-template <bool kWalls, bool kDamp>
-double gather_gravity(Model& m, Scratch& s, double alpha, bool gravity) {
-  return gravity ? gather_kernel<kWalls, kDamp, true>(m, s, alpha)
-                 : gather_kernel<kWalls, kDamp, false>(m, s, alpha);
-}
-
-}  // namespace
 
 double Engine::gather_and_integrate() {
-  const size_t n = m_.p.size();
-  // Someone changed the contact list by hand since the rebuild: re-derive the plan.
-  if (s_.row.size() != n + 1 || s_.row[n] != m_.contacts.size() ||
-      s_.col_idx.size() != m_.contacts.size())
-    build_gather_plan(n, m_.contacts, s_);
-  const double alpha = plan_.damping == DampingKind::kLocal ? m_.params.sim.local_damping : 0.0;
-  const bool g = m_.params.sim.gx != 0.0 || m_.params.sim.gy != 0.0;
-  if (plan_.walls)
-    return alpha > 0.0 ? gather_gravity<true, true>(m_, s_, alpha, g)
-                       : gather_gravity<true, false>(m_, s_, alpha, g);
-  return alpha > 0.0 ? gather_gravity<false, true>(m_, s_, alpha, g)
-                     : gather_gravity<false, false>(m_, s_, alpha, g);
+  ParticleState& p = m_.p;
+  const ContactList& c = m_.contacts;
+  simd::DiscUpdate u{};
+  u.start = s_.plan.start.data();
+  u.mid = s_.plan.mid.data();
+  u.adj = s_.plan.adj.data();
+  u.cfx = c.fx.data();
+  u.cfy = c.fy.data();
+  u.cti = c.ti.data();
+  u.ctj = c.tj.data();
+  u.wfx = s_.wfx.data();
+  u.wfy = s_.wfy.data();
+  u.wt = s_.wt.data();
+  u.x = p.x.data();
+  u.y = p.y.data();
+  u.theta = p.theta.data();
+  u.vx = p.vx.data();
+  u.vy = p.vy.data();
+  u.w = p.w.data();
+  u.fx = p.fx.data();
+  u.fy = p.fy.data();
+  u.t = p.t.data();
+  u.m = p.m.data();
+  u.inv_m = p.inv_m.data();
+  u.inv_i = p.inv_i.data();
+  u.fix = p.fix.data();
+  u.x_ref = m_.x_ref.data();
+  u.y_ref = m_.y_ref.data();
+  u.dt = m_.dt;
+  u.gx = m_.params.sim.gx;
+  u.gy = m_.params.sim.gy;
+  u.alpha = plan_.damping == DampingKind::kLocal ? m_.params.sim.local_damping : 0.0;
+  u.damping_work = s_.e_damping.data();
+  u.body_work = s_.e_body.data();
+  const simd::DiscVariant v{plan_.walls, u.alpha > 0.0, plan_.gravity, plan_.energy};
+  const size_t n = p.size();
+  kernels_.gather(u, 0, n, v);
+  const double maxd2 = kernels_.integrate(u, 0, n, v);
+  if (plan_.energy) {
+    double dmp = 0.0, body = 0.0;
+    for (size_t q = 0; q < s_.e_damping.size(); ++q) dmp += s_.e_damping[q];
+    for (size_t q = 0; q < s_.e_body.size(); ++q) body += s_.e_body[q];
+    m_.energy.local_damping += dmp;
+    m_.energy.body_work += body;
+  }
+  return maxd2;
 }
 
 void Engine::step() {
@@ -237,6 +216,7 @@ void Engine::step() {
   double t0 = omp_get_wtime();
   if (m_.need_rebuild) {
     rebuild_neighbours(m_, s_);
+    plan_pairs(m_, plan_, mt_, s_);
     ++times_.rebuilds;
     update_timestep();
   } else if (sp.dt_every > 0 && m_.step % sp.dt_every == 0) {
@@ -244,13 +224,13 @@ void Engine::step() {
   }
   double t1 = omp_get_wtime();
   times_.neighbour += t1 - t0;
-  contact_forces(m_, s_, plan_, mt_);
+  const size_t broken = pair_forces();
   double t2 = omp_get_wtime();
   times_.contacts += t2 - t1;
-  if (plan_.bonds != BondModel::kNone) record_breaks(m_, s_, mt_);
+  if (broken > 0) record_breaks(m_, s_, plan_, mt_);
   double t3 = omp_get_wtime();
   times_.breaks += t3 - t2;
-  if (plan_.walls) wall_forces(m_, s_, mt_);
+  if (plan_.walls) wall_forces(m_, s_, plan_, mt_);
   double t4 = omp_get_wtime();
   times_.walls += t4 - t3;
   const double maxd2 = gather_and_integrate();
@@ -269,30 +249,24 @@ void Engine::step() {
   times_.guard += omp_get_wtime() - t5;
 }
 
-namespace {
-template <class T>
-size_t cap(const std::vector<T>& v) {
-  return v.capacity() * sizeof(T);
-}
-}  // namespace
-
 size_t Engine::memory_bytes() const {
-  const ParticleState& p = m_.p;
-  size_t b = cap(p.x) + cap(p.y) + cap(p.vx) + cap(p.vy) + cap(p.w) + cap(p.theta) + cap(p.fx) +
-             cap(p.fy) + cap(p.t) + cap(p.r) + cap(p.inv_m) + cap(p.inv_i) + cap(p.m) +
-             cap(p.inertia) + cap(p.x0) + cap(p.y0) + cap(p.mat) + cap(p.fix) + cap(p.id);
-  const BondState& bs = m_.bonds;
-  b += cap(bs.i) + cap(bs.j) + cap(bs.tn) + cap(bs.ts) + cap(bs.intact) + cap(bs.break_step) +
-       cap(bs.pb_fn) + cap(bs.pb_fs) + cap(bs.pb_m);
-  const ContactList& c = m_.contacts;
-  b += cap(c.i) + cap(c.j) + cap(c.fn) + cap(c.fs) + cap(c.bond) + cap(c.fx) + cap(c.fy) +
-       cap(c.ti) + cap(c.tj) + cap(c.kn) + cap(c.adj_start) + cap(c.adj_idx) + cap(c.adj_sign);
-  const WallContactList& wc = m_.wall_contacts;
-  b += cap(wc.p) + cap(wc.w) + cap(wc.fn) + cap(wc.fs) + cap(m_.x_ref) + cap(m_.y_ref);
-  b += cap(s_.cell_start) + cap(s_.cell_items) + cap(s_.ksum) + cap(s_.wfx) + cap(s_.wfy) +
-       cap(s_.wt) + cap(s_.own_a) + cap(s_.own_b);
-  for (const auto& v : s_.pairs) b += cap(v);
-  for (const auto& v : s_.breaks) b += cap(v);
+  size_t b = fields::bytes(m_.p) + fields::bytes(m_.bonds) + fields::bytes(m_.contacts) +
+             fields::bytes(m_.wall_contacts);
+  auto cap = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+  b += cap(m_.x_ref) + cap(m_.y_ref);
+  const Scratch& s = s_;
+  for (const auto* v :
+       {&s.cell_start, &s.cell_items, &s.cell_of, &s.plan.start, &s.plan.mid, &s.plan.adj})
+    b += cap(*v);
+  for (const auto* v :
+       {&s.law.kn,      &s.law.ks,      &s.law.mu,         &s.law.cn,    &s.law.cs,
+        &s.law.tn,      &s.law.ts,      &s.law.rbar,       &s.law.area,  &s.law.inertia,
+        &s.law.kn_area, &s.law.ks_area, &s.law.kn_inertia, &s.ksum,      &s.wfx,
+        &s.wfy,         &s.wt,          &s.e_friction,     &s.e_viscous, &s.e_damping,
+        &s.e_body})
+    b += cap(*v);
+  b += cap(s.candidates) + cap(s.broke) + cap(s.own_a) + cap(s.own_b) + cap(s.breaks);
+  for (const auto& v : s.pairs) b += cap(v);
   return b;
 }
 

@@ -1,11 +1,13 @@
 // rockcut: the time step, assembled from the stages a scene needs.
 //
-//   step():  [rebuild neighbours if the skin is used up]
+//   step():  [rebuild neighbours and plan if the skin is used up]
 //            [re-estimate the critical timestep every dt_every steps]
-//            contact + bond forces  (parallel over contacts; per-contact results)
-//            bond breaks -> crack log  (serial, contact order)          if bonds
-//            wall forces             (serial, (disc, wall) order)       if walls
-//            gather + damping + integrate (parallel over discs, CSR order)
+//            bond forces             (SIMD over the bond list)           if bonds
+//            contact forces          (SIMD over the unbonded list)
+//            bond breaks -> crack log  (serial, id order; moved pairs)  if any broke
+//            wall forces             (serial, (disc id, wall) order)    if walls
+//            gather                  (per disc, ascending partner id)
+//            damping + integrate     (SIMD over the discs)
 //            move walls                                                 if walls
 //            stability guard every guard_every steps
 #pragma once
@@ -16,6 +18,7 @@
 #include "engine/forces.hpp"
 #include "engine/model.hpp"
 #include "engine/scratch.hpp"
+#include "engine/step_kernels.hpp"
 
 namespace rockcut {
 
@@ -52,9 +55,12 @@ class Engine {
 
  private:
   void update_timestep();
+  double pair_stiffness(size_t k) const;
+  size_t pair_forces();
   double gather_and_integrate();
 
   Model& m_;
+  const simd::KernelSet& kernels_;
   Scratch s_;
   StepPlan plan_;
   MaterialTable mt_;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "engine/contacts.hpp"
+#include "engine/energy.hpp"
 #include "engine/params.hpp"
 #include "engine/state.hpp"
 #include "engine/walls.hpp"
@@ -29,6 +30,7 @@ struct Model {
   double wall_travel = 0.0;  // largest wall displacement since the last rebuild [m]
   double skin = 0.0;         // [m]
   bool need_rebuild = true;
+  EnergyLedger energy;  // filled while params.sim.energy is on
   std::mt19937_64 rng;
 };
 

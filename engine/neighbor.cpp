@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/fields.hpp"
 #include "engine/parallel.hpp"
 #include "kernels/wall_geometry.hpp"
 
@@ -41,23 +42,29 @@ void build_cells(const ParticleState& p, double skin, Scratch& s) {
   const size_t nc = size_t(s.nx) * s.ny;
   s.cell_start.assign(nc + 1, 0);
   s.cell_items.resize(n);
-  std::vector<uint32_t> cell_of(n);
+  s.cell_of.resize(n);
   for (size_t k = 0; k < n; ++k) {
-    int cx = std::min(s.nx - 1, static_cast<int>((p.x[k] - s.ox) / s.cell));
-    int cy = std::min(s.ny - 1, static_cast<int>((p.y[k] - s.oy) / s.cell));
-    cell_of[k] = uint32_t(cy) * s.nx + cx;
-    ++s.cell_start[cell_of[k] + 1];
+    const int cx = std::min(s.nx - 1, static_cast<int>((p.x[k] - s.ox) / s.cell));
+    const int cy = std::min(s.ny - 1, static_cast<int>((p.y[k] - s.oy) / s.cell));
+    s.cell_of[k] = uint32_t(cy) * s.nx + cx;
+    ++s.cell_start[s.cell_of[k] + 1];
   }
   for (size_t c = 0; c < nc; ++c) s.cell_start[c + 1] += s.cell_start[c];
   std::vector<uint32_t> fill(s.cell_start.begin(), s.cell_start.end() - 1);
-  for (size_t k = 0; k < n; ++k) s.cell_items[fill[cell_of[k]]++] = static_cast<uint32_t>(k);
+  for (size_t k = 0; k < n; ++k) s.cell_items[fill[s.cell_of[k]]++] = static_cast<uint32_t>(k);
 }
 
-// Candidate pairs i < j within r_i + r_j + skin, sorted by key.
+// Candidate keys (i, j) within r_i + r_j + skin, i the disc of the lower id, sorted:
+// disc i scans the 9 cells around it for partners of higher id, so each row is one
+// disc's and the rows come in index order.
 void candidate_pairs(const ParticleState& p, double skin, Scratch& s, std::vector<uint64_t>& out) {
   const int nthreads = omp_get_max_threads();
   s.pairs.resize(nthreads);
   const long n = static_cast<long>(p.size());
+  const double* __restrict x = p.x.data();
+  const double* __restrict y = p.y.data();
+  const double* __restrict r = p.r.data();
+  const uint32_t* __restrict id = p.id.data();
 #pragma omp parallel if (n > kParallelMinDiscs)
   {
     std::vector<uint64_t>& mine = s.pairs[omp_get_thread_num()];
@@ -65,78 +72,92 @@ void candidate_pairs(const ParticleState& p, double skin, Scratch& s, std::vecto
 #pragma omp for schedule(static)
     for (long i = 0; i < n; ++i) {
       const size_t first = mine.size();
-      const int cx = std::min(s.nx - 1, static_cast<int>((p.x[i] - s.ox) / s.cell));
-      const int cy = std::min(s.ny - 1, static_cast<int>((p.y[i] - s.oy) / s.cell));
-      for (int gy = std::max(0, cy - 1); gy <= std::min(s.ny - 1, cy + 1); ++gy)
-        for (int gx = std::max(0, cx - 1); gx <= std::min(s.nx - 1, cx + 1); ++gx) {
-          const uint32_t c = uint32_t(gy) * s.nx + gx;
-          for (uint32_t q = s.cell_start[c]; q < s.cell_start[c + 1]; ++q) {
-            const uint32_t j = s.cell_items[q];
-            if (j <= static_cast<uint32_t>(i)) continue;
-            const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i];
-            const double cut = p.r[i] + p.r[j] + skin;
-            if (dx * dx + dy * dy < cut * cut) mine.push_back(pair_key(uint32_t(i), j));
-          }
+      const uint32_t c0 = s.cell_of[i];
+      const int cx = int(c0 % uint32_t(s.nx)), cy = int(c0 / uint32_t(s.nx));
+      const double xi = x[i], yi = y[i], ri = r[i];
+      const uint32_t idi = id[i];
+      for (int gy = std::max(0, cy - 1); gy <= std::min(s.ny - 1, cy + 1); ++gy) {
+        const uint32_t row = uint32_t(gy) * s.nx;
+        const uint32_t a = s.cell_start[row + std::max(0, cx - 1)];
+        const uint32_t b = s.cell_start[row + std::min(s.nx - 1, cx + 1) + 1];
+        // The three cells of a row are contiguous in cell_items.
+        for (uint32_t q = a; q < b; ++q) {
+          const uint32_t j = s.cell_items[q];
+          const double dx = x[j] - xi, dy = y[j] - yi, cut = ri + r[j] + skin;
+          if (id[j] > idi && dx * dx + dy * dy < cut * cut)
+            mine.push_back(pair_key(uint32_t(i), j));
         }
-      std::sort(mine.begin() + first, mine.end());
+      }
+      // Rows are short: insertion sort.
+      for (size_t u = first + 1; u < mine.size(); ++u)
+        for (size_t v = u; v > first && mine[v - 1] > mine[v]; --v) std::swap(mine[v - 1], mine[v]);
     }
   }
   out.clear();
   for (auto& v : s.pairs) out.insert(out.end(), v.begin(), v.end());
 }
 
-// New list = candidates plus old intact-bonded pairs, with old state carried by key.
+uint64_t key_of(const ContactList& c, size_t k) { return pair_key(c.i[k], c.j[k]); }
+
+bool holds_bond(const ContactList& c, const BondState& b, size_t k) {
+  return c.bond[k] >= 0 && size_t(c.bond[k]) < b.size() && b.intact[c.bond[k]];
+}
+
+// The new list from the old one: the intact bonds (carried whole), then the candidates
+// that are not bonded, with the old forces of those the old list had.
 void merge_contacts(const std::vector<uint64_t>& cand, const BondState& b, ContactList& c) {
-  std::vector<uint64_t> keep;
+  // Old entries holding an intact bond: the bond list, and any pair bonded since (in
+  // the unbonded list until now). Both runs are sorted; merge them.
+  std::vector<uint32_t> bonded, fresh;
   for (size_t k = 0; k < c.size(); ++k)
-    if (c.bond[k] >= 0 && b.intact[c.bond[k]]) keep.push_back(pair_key(c.i[k], c.j[k]));
-  std::vector<uint64_t> keys;
-  keys.reserve(cand.size() + keep.size());
-  std::set_union(cand.begin(), cand.end(), keep.begin(), keep.end(), std::back_inserter(keys));
-  ContactList out;
-  out.resize(keys.size());
-  size_t o = 0;
-  for (size_t k = 0; k < keys.size(); ++k) {
-    out.i[k] = uint32_t(keys[k] >> 32);
-    out.j[k] = uint32_t(keys[k] & 0xffffffffu);
-    while (o < c.size() && pair_key(c.i[o], c.j[o]) < keys[k]) ++o;
-    if (o < c.size() && pair_key(c.i[o], c.j[o]) == keys[k]) {
-      out.fn[k] = c.fn[o];
-      out.fs[k] = c.fs[o];
-      out.bond[k] = c.bond[o];
-    }
+    if (holds_bond(c, b, k)) (k < c.bonded ? bonded : fresh).push_back(uint32_t(k));
+  std::vector<uint32_t> keep;
+  keep.reserve(bonded.size() + fresh.size());
+  std::merge(bonded.begin(), bonded.end(), fresh.begin(), fresh.end(), std::back_inserter(keep),
+             [&c](uint32_t u, uint32_t v) { return key_of(c, u) < key_of(c, v); });
+  // Candidates minus the bonded keys, each carried from the old unbonded list if there.
+  constexpr uint32_t kNone = UINT32_MAX;
+  std::vector<uint32_t> from(keep);
+  std::vector<uint64_t> fresh_keys;
+  from.reserve(keep.size() + cand.size());
+  size_t kb = 0, ko = c.bonded;
+  for (uint64_t key : cand) {
+    while (kb < keep.size() && key_of(c, keep[kb]) < key) ++kb;
+    if (kb < keep.size() && key_of(c, keep[kb]) == key) continue;
+    while (ko < c.size() && key_of(c, ko) < key) ++ko;
+    const bool carried = ko < c.size() && key_of(c, ko) == key && !holds_bond(c, b, ko);
+    from.push_back(carried ? uint32_t(ko) : kNone);
+    if (!carried) fresh_keys.push_back(key);
   }
+  ContactList out;
+  out.resize(from.size());
+  size_t f = 0;
+  for (size_t k = 0; k < from.size(); ++k) {
+    if (from[k] == kNone) {
+      out.i[k] = uint32_t(fresh_keys[f] >> 32);
+      out.j[k] = uint32_t(fresh_keys[f++] & 0xffffffffu);
+      continue;
+    }
+    const size_t o = from[k];
+    out.i[k] = c.i[o];
+    out.j[k] = c.j[o];
+    out.fn[k] = c.fn[o];
+    out.fs[k] = c.fs[o];
+    out.bond[k] = c.bond[o];
+    out.pb_fn[k] = c.pb_fn[o];
+    out.pb_fs[k] = c.pb_fs[o];
+    out.pb_m[k] = c.pb_m[o];
+  }
+  out.bonded = keep.size();
   c = std::move(out);
 }
 
-// CSR adjacency: contacts of each disc in contact order, so the gather sums in a
-// fixed order whatever the thread count.
-void build_adjacency(size_t n, ContactList& c) {
-  c.adj_start.assign(n + 1, 0);
-  for (size_t k = 0; k < c.size(); ++k) {
-    ++c.adj_start[c.i[k] + 1];
-    ++c.adj_start[c.j[k] + 1];
-  }
-  for (size_t q = 0; q < n; ++q) c.adj_start[q + 1] += c.adj_start[q];
-  c.adj_idx.resize(c.adj_start[n]);
-  c.adj_sign.resize(c.adj_start[n]);
-  std::vector<uint32_t> fill(c.adj_start.begin(), c.adj_start.end() - 1);
-  for (size_t k = 0; k < c.size(); ++k) {
-    uint32_t a = fill[c.i[k]]++, bq = fill[c.j[k]]++;
-    c.adj_idx[a] = static_cast<uint32_t>(k);
-    c.adj_sign[a] = -1;
-    c.adj_idx[bq] = static_cast<uint32_t>(k);
-    c.adj_sign[bq] = 1;
-  }
-}
-
-// Disc-wall candidates within r + skin, old shear history carried by key.
+// Disc-wall candidates within r + skin, sorted by (disc id, wall), old forces carried.
 void rebuild_wall_contacts(Model& m) {
   const ParticleState& p = m.p;
-  WallContactList out;
-  size_t o = 0;
   const WallContactList& old = m.wall_contacts;
-  for (size_t k = 0; k < p.size(); ++k) {
+  std::vector<uint64_t> keys;
+  for (size_t k = 0; k < p.size(); ++k)
     for (size_t w = 0; w < m.walls.walls.size(); ++w) {
       const Wall& wl = m.walls.walls[w];
       const kernels::Closest q =
@@ -144,14 +165,26 @@ void rebuild_wall_contacts(Model& m) {
               ? kernels::closest_on_segment(p.x[k], p.y[k], wl.ax, wl.ay, wl.bx, wl.by)
               : kernels::closest_on_arc(p.x[k], p.y[k], wl.cx, wl.cy, wl.rho, wl.a0, wl.a1);
       const double cut = p.r[k] + m.skin;
-      if (q.d2 >= cut * cut) continue;
-      const uint64_t key = pair_key(uint32_t(k), uint32_t(w));
-      while (o < old.size() && pair_key(old.p[o], old.w[o]) < key) ++o;
-      const bool found = o < old.size() && pair_key(old.p[o], old.w[o]) == key;
-      out.p.push_back(uint32_t(k));
-      out.w.push_back(uint32_t(w));
-      out.fn.push_back(found ? old.fn[o] : 0.0);
-      out.fs.push_back(found ? old.fs[o] : 0.0);
+      if (q.d2 < cut * cut) keys.push_back(pair_key(p.id[k], uint32_t(w)));
+    }
+  std::sort(keys.begin(), keys.end());
+  // Disc index by id, for the keys' discs.
+  std::vector<std::pair<uint32_t, uint32_t>> index;
+  index.reserve(p.size());
+  for (size_t k = 0; k < p.size(); ++k) index.push_back({p.id[k], uint32_t(k)});
+  std::sort(index.begin(), index.end());
+  WallContactList out;
+  fields::resize(out, keys.size());
+  size_t o = 0, at = 0;
+  for (size_t k = 0; k < keys.size(); ++k) {
+    const uint32_t id = uint32_t(keys[k] >> 32);
+    while (index[at].first < id) ++at;
+    out.p[k] = index[at].second;
+    out.w[k] = uint32_t(keys[k] & 0xffffffffu);
+    while (o < old.size() && pair_key(p.id[old.p[o]], old.w[o]) < keys[k]) ++o;
+    if (o < old.size() && pair_key(p.id[old.p[o]], old.w[o]) == keys[k]) {
+      out.fn[k] = old.fn[o];
+      out.fs[k] = old.fs[o];
     }
   }
   m.wall_contacts = std::move(out);
@@ -194,32 +227,35 @@ void link_wall_ends(const WallSet& ws, Scratch& s) {
     }
 }
 
-void build_gather_plan(size_t n, const ContactList& c, Scratch& s) {
-  s.row.assign(n + 1, 0);
-  s.col.assign(n + 1, 0);
-  for (size_t k = 0; k < c.size(); ++k) {
-    ++s.row[c.i[k] + 1];
-    ++s.col[c.j[k] + 1];
-  }
-  for (size_t q = 0; q < n; ++q) {
-    s.row[q + 1] += s.row[q];
-    s.col[q + 1] += s.col[q];
-  }
-  s.col_idx.resize(c.size());
-  std::vector<uint32_t>& fill = s.pairs_fill;
-  fill.assign(s.col.begin(), s.col.end() - 1);
-  for (size_t k = 0; k < c.size(); ++k) s.col_idx[fill[c.j[k]]++] = static_cast<uint32_t>(k);
+void partition_bonds(Model& m) {
+  ContactList& c = m.contacts;
+  const BondState& b = m.bonds;
+  std::vector<uint32_t> bonded, loose;
+  for (uint32_t k = 0; k < c.size(); ++k) (holds_bond(c, b, k) ? bonded : loose).push_back(k);
+  // Each list keeps its key order: merge the runs that came from either segment.
+  auto by_key = [&c](uint32_t u, uint32_t v) { return key_of(c, u) < key_of(c, v); };
+  std::inplace_merge(
+      bonded.begin(),
+      std::partition_point(bonded.begin(), bonded.end(), [&c](uint32_t k) { return k < c.bonded; }),
+      bonded.end(), by_key);
+  std::inplace_merge(
+      loose.begin(),
+      std::partition_point(loose.begin(), loose.end(), [&c](uint32_t k) { return k < c.bonded; }),
+      loose.end(), by_key);
+  std::vector<uint32_t> from(bonded);
+  from.insert(from.end(), loose.begin(), loose.end());
+  fields::gather(c, from);
+  c.bonded = bonded.size();
 }
 
 void rebuild_neighbours(Model& m, Scratch& s) {
-  std::vector<uint64_t> cand;
+  std::vector<uint64_t>& cand = s.candidates;
+  cand.clear();
   if (m.p.size() > 0) {
     build_cells(m.p, m.skin, s);
     candidate_pairs(m.p, m.skin, s, cand);
   }
   merge_contacts(cand, m.bonds, m.contacts);
-  build_adjacency(m.p.size(), m.contacts);
-  build_gather_plan(m.p.size(), m.contacts, s);
   if (!m.walls.empty()) {
     link_wall_ends(m.walls, s);
     rebuild_wall_contacts(m);
@@ -238,11 +274,13 @@ bool needs_rebuild(const Model& m, double max_disp2) {
 std::vector<uint64_t> brute_force_pairs(const ParticleState& p, double skin) {
   std::vector<uint64_t> out;
   for (uint32_t i = 0; i < p.size(); ++i)
-    for (uint32_t j = i + 1; j < p.size(); ++j) {
+    for (uint32_t j = 0; j < p.size(); ++j) {
+      if (p.id[j] <= p.id[i]) continue;
       const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i];
       const double cut = p.r[i] + p.r[j] + skin;
       if (dx * dx + dy * dy < cut * cut) out.push_back(pair_key(i, j));
     }
+  std::sort(out.begin(), out.end());
   return out;
 }
 

@@ -40,6 +40,7 @@ struct SimParams {
   int guard_every = 100;       // steps between stability checks
   double guard_overlap = 0.5;  // largest overlap allowed, fraction of the smaller radius
   int threads = 0;             // 0: OpenMP default
+  bool energy = false;         // keep the energy ledger (engine/energy.hpp)
 };
 
 struct Params {

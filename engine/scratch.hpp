@@ -6,33 +6,50 @@
 
 namespace rockcut {
 
-// A bond break found by the contact kernel, turned into a CrackEvent after it.
+// A bond break found by a bond kernel, turned into a CrackEvent after it.
 struct BreakEvent {
-  uint32_t contact;
-  int kind;       // kernels::BreakKind
-  double energy;  // [J]
+  uint32_t contact;  // index in the ContactList's bond list
+  int kind;          // kernels::BreakKind
+};
+
+// Constants of the pair laws per entry of the ContactList, derived at each plan (a
+// rebuild, or a step that broke bonds) so the kernels do no table lookup or division
+// for them. Empty arrays where the scene does not need them.
+struct PairConstants {
+  std::vector<double> kn, ks, mu;  // series stiffnesses, friction: more than one material
+  std::vector<double> cn, cs;      // viscous dashpots 2 beta sqrt(m k): viscous damping
+  std::vector<double> tn, ts;      // bond strengths of the bond list [0, bonded)
+  // Parallel bonds of the bond list: kernels::ParallelBondConsts as arrays.
+  std::vector<double> rbar, area, inertia, kn_area, ks_area, kn_inertia;
+};
+
+// The gather's plan: the pairs of each disc in ascending partner id (see
+// simd::DiscUpdate), built at each plan.
+struct GatherPlan {
+  std::vector<uint32_t> start, mid, adj;
 };
 
 struct Scratch {
   // Cell list over the disc bounding box.
   double cell = 0, ox = 0, oy = 0;
   int nx = 0, ny = 0;
-  std::vector<uint32_t> cell_start, cell_items;
+  std::vector<uint32_t> cell_start, cell_items, cell_of;
   // Per-thread buffers (static schedule: thread t owns a contiguous chunk, so
   // concatenating in thread order keeps the global order fixed).
   std::vector<std::vector<uint64_t>> pairs;
-  std::vector<std::vector<BreakEvent>> breaks;
+  std::vector<uint64_t> candidates;
+  PairConstants law;
+  GatherPlan plan;
+  std::vector<uint8_t> broke;  // per bond-list entry: kernels::BreakKind of this step
+  std::vector<BreakEvent> breaks;
   // Per wall: whether it owns its end A / end B (a shared vertex belongs to one wall).
   std::vector<uint8_t> own_a, own_b;
   // Per disc: sum of active contact stiffness, for the timestep estimate.
   std::vector<double> ksum;
   // Per disc: force and torque from walls this step, read (and cleared) by the gather.
   std::vector<double> wfx, wfy, wt;
-  // Gather plan, built with the adjacency: contacts are sorted by (i, j), so those
-  // where disc q is i are the contiguous range [row[q], row[q+1]); those where q is
-  // j are listed in col_idx[col[q] .. col[q+1]), in contact order. Same summation
-  // order as ContactList's CSR, without its sign array and branch.
-  std::vector<uint32_t> row, col, col_idx, pairs_fill;
+  // Energy accounting (sized only when it is on): per pair and per disc terms of a step.
+  std::vector<double> e_friction, e_viscous, e_damping, e_body;
 };
 
 }  // namespace rockcut

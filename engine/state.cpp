@@ -4,16 +4,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/fields.hpp"
+
 namespace rockcut {
 
-void ParticleState::resize(size_t n) {
-  for (auto* v :
-       {&x, &y, &vx, &vy, &w, &theta, &fx, &fy, &t, &r, &inv_m, &inv_i, &m, &inertia, &x0, &y0})
-    v->resize(n, 0.0);
-  mat.resize(n, 0);
-  fix.resize(n, kFree);
-  id.resize(n, 0);
-}
+void ParticleState::resize(size_t n) { fields::resize(*this, n); }
 
 size_t ParticleState::add(double px, double py, double radius, double density, double thickness,
                           uint16_t material) {
@@ -28,27 +23,24 @@ size_t ParticleState::add(double px, double py, double radius, double density, d
   inv_m[k] = 1.0 / mass;
   inv_i[k] = 1.0 / inertia[k];
   mat[k] = material;
+  fix[k] = kFree;
   id[k] = static_cast<uint32_t>(k);
   return k;
 }
 
-void ParticleState::compact(const std::vector<char>& keep) {
-  size_t out = 0;
-  for (size_t k = 0; k < size(); ++k) {
-    if (!keep[k]) continue;
-    for (auto* v :
-         {&x, &y, &vx, &vy, &w, &theta, &fx, &fy, &t, &r, &inv_m, &inv_i, &m, &inertia, &x0, &y0})
-      (*v)[out] = (*v)[k];
-    mat[out] = mat[k];
-    fix[out] = fix[k];
-    id[out] = id[k];
-    ++out;
-  }
-  resize(out);
-}
+void ParticleState::compact(const std::vector<char>& keep) { fields::compact(*this, keep); }
 
 size_t BondState::intact_count() const {
   return static_cast<size_t>(std::count(intact.begin(), intact.end(), 1));
+}
+
+void BondState::add(uint32_t a, uint32_t b, double tn_, double ts_) {
+  i.push_back(a);
+  j.push_back(b);
+  tn.push_back(tn_);
+  ts.push_back(ts_);
+  intact.push_back(1);
+  break_step.push_back(-1);
 }
 
 }  // namespace rockcut

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstddef>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -14,28 +15,31 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "engine/fields.hpp"
 #include "io/atomic_file.hpp"
 
 namespace rockcut {
 
-// A field added to the data model must be added here too: these sizes catch that.
+// The structure-of-arrays containers write every array their for_each_field() lists;
+// the plain structs below are written field by field, and these sizes catch a field
+// added to them but not here.
 #if defined(__x86_64__) && defined(__GLIBCXX__)
-static_assert(sizeof(ParticleState) == 19 * sizeof(std::vector<double>), "update checkpoint.cpp");
-static_assert(sizeof(BondState) == 9 * sizeof(std::vector<double>) + 8, "update checkpoint.cpp");
-static_assert(sizeof(ContactList) == 13 * sizeof(std::vector<double>), "update checkpoint.cpp");
-static_assert(sizeof(WallContactList) == 4 * sizeof(std::vector<double>), "update checkpoint.cpp");
 static_assert(sizeof(WallSet) == 7 * sizeof(std::vector<double>), "update checkpoint.cpp");
 static_assert(sizeof(Wall) == 152, "update checkpoint.cpp");
 static_assert(sizeof(CrackEvent) == 80, "update checkpoint.cpp");
 static_assert(sizeof(Material) == 32 + 16 * 8, "update checkpoint.cpp");
-static_assert(sizeof(SimParams) == 13 * 8, "update checkpoint.cpp");
+static_assert(sizeof(SimParams) == 13 * 8 && offsetof(SimParams, energy) == 12 * 8 + 4,
+              "update checkpoint.cpp");
+static_assert(sizeof(EnergyLedger) == 6 * 8, "update checkpoint.cpp");
 #endif
 
 namespace {
 
 constexpr char kMagic[8] = {'R', 'O', 'C', 'K', 'C', 'K', 'P', 'T'};
 // 2: the Model no longer holds the cut's penetration (it is the cut driver's).
-constexpr uint32_t kVersion = 2;
+// 3: bonds and unbonded pairs as two lists in one ContactList (which holds the parallel
+//    bonds' forces), the energy ledger; written by each container's field list.
+constexpr uint32_t kVersion = 3;
 constexpr uint32_t kByteOrder = 0x01020304;
 
 // Appends plain values and arrays to a byte string.
@@ -110,6 +114,7 @@ void io_params(IO& io, M& prm) {
   io.pod(s.guard_every);
   io.pod(s.guard_overlap);
   io.pod(s.threads);
+  io.pod(s.energy);
   uint64_t n = prm.materials.size();
   io.pod(n);
   if constexpr (std::is_same_v<IO, In>) {
@@ -137,47 +142,31 @@ void io_params(IO& io, M& prm) {
   }
 }
 
-template <class IO, class P>
-void io_particles(IO& io, P& p) {
-  for (auto* v : {&p.x, &p.y, &p.vx, &p.vy, &p.w, &p.theta, &p.fx, &p.fy, &p.t, &p.r, &p.inv_m,
-                  &p.inv_i, &p.m, &p.inertia, &p.x0, &p.y0})
-    io.vec(*v);
-  io.vec(p.mat);
-  io.vec(p.fix);
-  io.vec(p.id);
+// Every array of a structure-of-arrays container, in its field order.
+template <class IO, class C>
+void io_fields(IO& io, C& c) {
+  c.for_each_field([&io](const char*, auto& v) { io.vec(v); });
 }
 
 template <class IO, class B>
 void io_bonds(IO& io, B& b) {
-  io.vec(b.i);
-  io.vec(b.j);
-  io.vec(b.tn);
-  io.vec(b.ts);
-  io.vec(b.intact);
-  io.vec(b.break_step);
-  io.vec(b.pb_fn);
-  io.vec(b.pb_fs);
-  io.vec(b.pb_m);
+  io_fields(io, b);
   io.pod(b.model);
 }
 
 template <class IO, class C>
 void io_contacts(IO& io, C& c) {
-  io.vec(c.i);
-  io.vec(c.j);
-  io.vec(c.fn);
-  io.vec(c.fs);
-  io.vec(c.bond);
-  // Per-step scratch and adjacency too: harmless, and bit-identity cannot depend on
-  // whether the engine happens to read them before writing.
-  io.vec(c.fx);
-  io.vec(c.fy);
-  io.vec(c.ti);
-  io.vec(c.tj);
-  io.vec(c.kn);
-  io.vec(c.adj_start);
-  io.vec(c.adj_idx);
-  io.vec(c.adj_sign);
+  // The last evaluation's outputs too: the timestep estimate reads the pairs' state,
+  // and bit-identity cannot depend on whether the engine reads them before writing.
+  io_fields(io, c);
+  uint64_t bonded = c.bonded;
+  io.pod(bonded);
+  if constexpr (std::is_same_v<IO, In>) {
+    if (bonded > c.size())
+      io.fail("bond list of " + std::to_string(bonded) + " pairs in a list of " +
+              std::to_string(c.size()));
+    c.bonded = bonded;
+  }
 }
 
 template <class IO, class W>
@@ -211,10 +200,7 @@ void io_walls(IO& io, W& ws) {
 
 template <class IO, class M>
 void io_run(IO& io, M& m) {
-  io.vec(m.wall_contacts.p);
-  io.vec(m.wall_contacts.w);
-  io.vec(m.wall_contacts.fn);
-  io.vec(m.wall_contacts.fs);
+  io_fields(io, m.wall_contacts);
   uint64_t n = m.cracks.size();
   io.pod(n);
   if constexpr (std::is_same_v<IO, In>) {
@@ -243,6 +229,7 @@ void io_run(IO& io, M& m) {
   io.pod(m.wall_travel);
   io.pod(m.skin);
   io.pod(m.need_rebuild);
+  io.pod(m.energy);
 }
 
 // Sections in file order; the tag is the index, the name appears in error messages.
@@ -263,7 +250,7 @@ void section(Out& o, uint32_t tag, Fill&& fill) {
 
 void model_sections(Out& o, const Model& m) {
   section(o, 0, [&](Out& s) { io_params(s, m.params); });
-  section(o, 1, [&](Out& s) { io_particles(s, m.p); });
+  section(o, 1, [&](Out& s) { io_fields(s, m.p); });
   section(o, 2, [&](Out& s) { io_bonds(s, m.bonds); });
   section(o, 3, [&](Out& s) { io_contacts(s, m.contacts); });
   section(o, 4, [&](Out& s) { io_walls(s, m.walls); });
@@ -275,9 +262,8 @@ void model_sections(Out& o, const Model& m) {
 
 // Bytes of the big arrays, to reserve the buffer once.
 size_t size_hint(const Model& m) {
-  size_t n = m.p.size() * (16 * 8 + 2 + 1 + 4) + m.bonds.size() * (4 * 8 + 8 + 1 + 8 + 24) +
-             m.contacts.size() * (8 + 8 * 8 + 4) + m.contacts.adj_idx.size() * 5 +
-             m.cracks.size() * 80 + m.x_ref.size() * 16 + m.wall_contacts.size() * 24;
+  size_t n = fields::bytes(m.p) + fields::bytes(m.bonds) + fields::bytes(m.contacts) +
+             fields::bytes(m.wall_contacts) + m.cracks.size() * 80 + m.x_ref.size() * 16;
   return n + 65536;
 }
 
@@ -369,7 +355,7 @@ void parse_checkpoint(const std::string& bytes, const std::string& what, Model& 
         io_params(s, m.params);
         break;
       case 1:
-        io_particles(s, m.p);
+        io_fields(s, m.p);
         break;
       case 2:
         io_bonds(s, m.bonds);

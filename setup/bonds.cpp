@@ -62,15 +62,8 @@ size_t install_bonds(Model& m, const Material& mat, double gap_tol, uint64_t see
     const double gap = std::hypot(p.x[j] - p.x[i], p.y[j] - p.y[i]) - p.r[i] - p.r[j];
     if (gap >= gap_tol) continue;
     c.bond[k] = int32_t(b.size());
-    b.i.push_back(i);
-    b.j.push_back(j);
-    b.tn.push_back(truncated_normal(tn_mean, tn_std, next_mt, &rng));
-    b.ts.push_back(truncated_normal(ts_mean, ts_std, next_mt, &rng));
-    b.intact.push_back(1);
-    b.break_step.push_back(-1);
-    b.pb_fn.push_back(0.0);
-    b.pb_fs.push_back(0.0);
-    b.pb_m.push_back(0.0);
+    const double tn = truncated_normal(tn_mean, tn_std, next_mt, &rng);
+    b.add(i, j, tn, truncated_normal(ts_mean, ts_std, next_mt, &rng));
     ++added;
   }
   // Walls added after this, or a new Engine, must see a fresh list.

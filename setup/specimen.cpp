@@ -100,7 +100,7 @@ double ubf_ratio(const Model& m) {
   size_t nc = 0;
   for (size_t k = 0; k < m.p.size(); ++k) fsum += std::hypot(m.p.fx[k], m.p.fy[k]);
   for (size_t k = 0; k < m.contacts.size(); ++k)
-    if (m.contacts.kn[k] > 0.0) {
+    if (m.contacts.active(k)) {
       csum += std::fabs(m.contacts.fn[k]);
       ++nc;
     }
@@ -113,7 +113,7 @@ double isotropic_stress(const Model& m, double area) {
   double s = 0.0;
   const ContactList& c = m.contacts;
   for (size_t k = 0; k < c.size(); ++k) {
-    if (c.kn[k] <= 0.0) continue;
+    if (!c.active(k)) continue;
     const double lx = m.p.x[c.j[k]] - m.p.x[c.i[k]], ly = m.p.y[c.j[k]] - m.p.y[c.i[k]];
     s += c.fx[k] * lx + c.fy[k] * ly;
   }

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "engine/fields.hpp"
 #include "io/checkpoint.hpp"
 #include "tests/support/h5_fixture.hpp"
 
@@ -49,6 +50,7 @@ void expect_equal(const Model& a, const Model& b) {
   EXPECT_EQ(s.guard_every, t.guard_every);
   EXPECT_EQ(s.guard_overlap, t.guard_overlap);
   EXPECT_EQ(s.threads, t.threads);
+  EXPECT_EQ(s.energy, t.energy);
   ASSERT_EQ(a.params.materials.size(), b.params.materials.size());
   for (size_t k = 0; k < a.params.materials.size(); ++k) {
     const Material &m = a.params.materials[k], &n = b.params.materials[k];
@@ -70,51 +72,13 @@ void expect_equal(const Model& a, const Model& b) {
     EXPECT_EQ(m.pb_ts_mean, n.pb_ts_mean);
     EXPECT_EQ(m.pb_ts_std, n.pb_ts_std);
   }
-  const ParticleState &p = a.p, &q = b.p;
-  EXPECT_EQ(p.x, q.x);
-  EXPECT_EQ(p.y, q.y);
-  EXPECT_EQ(p.vx, q.vx);
-  EXPECT_EQ(p.vy, q.vy);
-  EXPECT_EQ(p.w, q.w);
-  EXPECT_EQ(p.theta, q.theta);
-  EXPECT_EQ(p.fx, q.fx);
-  EXPECT_EQ(p.fy, q.fy);
-  EXPECT_EQ(p.t, q.t);
-  EXPECT_EQ(p.r, q.r);
-  EXPECT_EQ(p.inv_m, q.inv_m);
-  EXPECT_EQ(p.inv_i, q.inv_i);
-  EXPECT_EQ(p.m, q.m);
-  EXPECT_EQ(p.inertia, q.inertia);
-  EXPECT_EQ(p.x0, q.x0);
-  EXPECT_EQ(p.y0, q.y0);
-  EXPECT_EQ(p.mat, q.mat);
-  EXPECT_EQ(p.fix, q.fix);
-  EXPECT_EQ(p.id, q.id);
-  const BondState &c = a.bonds, &d = b.bonds;
-  EXPECT_EQ(c.i, d.i);
-  EXPECT_EQ(c.j, d.j);
-  EXPECT_EQ(c.tn, d.tn);
-  EXPECT_EQ(c.ts, d.ts);
-  EXPECT_EQ(c.intact, d.intact);
-  EXPECT_EQ(c.break_step, d.break_step);
-  EXPECT_EQ(c.pb_fn, d.pb_fn);
-  EXPECT_EQ(c.pb_fs, d.pb_fs);
-  EXPECT_EQ(c.pb_m, d.pb_m);
-  EXPECT_EQ(c.model, d.model);
-  const ContactList &e = a.contacts, &f = b.contacts;
-  EXPECT_EQ(e.i, f.i);
-  EXPECT_EQ(e.j, f.j);
-  EXPECT_EQ(e.fn, f.fn);
-  EXPECT_EQ(e.fs, f.fs);
-  EXPECT_EQ(e.bond, f.bond);
-  EXPECT_EQ(e.fx, f.fx);
-  EXPECT_EQ(e.fy, f.fy);
-  EXPECT_EQ(e.ti, f.ti);
-  EXPECT_EQ(e.tj, f.tj);
-  EXPECT_EQ(e.kn, f.kn);
-  EXPECT_EQ(e.adj_start, f.adj_start);
-  EXPECT_EQ(e.adj_idx, f.adj_idx);
-  EXPECT_EQ(e.adj_sign, f.adj_sign);
+  // The containers, array by array (their field lists), bit for bit.
+  EXPECT_EQ(fields::first_difference(a.p, b.p), "");
+  EXPECT_EQ(fields::first_difference(a.bonds, b.bonds), "");
+  EXPECT_EQ(a.bonds.model, b.bonds.model);
+  EXPECT_EQ(fields::first_difference(a.contacts, b.contacts), "");
+  EXPECT_EQ(a.contacts.bonded, b.contacts.bonded);
+  EXPECT_EQ(fields::first_difference(a.wall_contacts, b.wall_contacts), "");
   ASSERT_EQ(a.walls.walls.size(), b.walls.walls.size());
   for (size_t k = 0; k < a.walls.walls.size(); ++k) {
     const Wall &w = a.walls.walls[k], &v = b.walls.walls[k];
@@ -144,10 +108,6 @@ void expect_equal(const Model& a, const Model& b) {
   EXPECT_EQ(a.walls.group_m, b.walls.group_m);
   EXPECT_EQ(a.walls.group_refx, b.walls.group_refx);
   EXPECT_EQ(a.walls.group_refy, b.walls.group_refy);
-  EXPECT_EQ(a.wall_contacts.p, b.wall_contacts.p);
-  EXPECT_EQ(a.wall_contacts.w, b.wall_contacts.w);
-  EXPECT_EQ(a.wall_contacts.fn, b.wall_contacts.fn);
-  EXPECT_EQ(a.wall_contacts.fs, b.wall_contacts.fs);
   ASSERT_EQ(a.cracks.size(), b.cracks.size());
   for (size_t k = 0; k < a.cracks.size(); ++k)
     EXPECT_EQ(std::memcmp(&a.cracks[k].step, &b.cracks[k].step, 48), 0) << "crack " << k;
@@ -167,6 +127,7 @@ void expect_equal(const Model& a, const Model& b) {
   EXPECT_EQ(a.wall_travel, b.wall_travel);
   EXPECT_EQ(a.skin, b.skin);
   EXPECT_EQ(a.need_rebuild, b.need_rebuild);
+  EXPECT_EQ(std::memcmp(&a.energy, &b.energy, sizeof a.energy), 0);
   EXPECT_TRUE(a.rng == b.rng);
 }
 

@@ -19,7 +19,7 @@ TEST(ContactLaws, TwoDiscCollisionPeriodAndRestitution) {
   double t_in = -1, t_out = -1;
   for (int s = 0; s < 100000 && t_out < 0; ++s) {
     e.step();
-    const bool touching = m.contacts.size() > 0 && m.contacts.kn[0] > 0.0;
+    const bool touching = m.contacts.size() > 0 && m.contacts.active(0);
     if (touching && t_in < 0) t_in = m.time;
     if (!touching && t_in >= 0) t_out = m.time;
   }

@@ -24,15 +24,7 @@ inline void bond_pair(Model& m, uint32_t i, uint32_t j, double tn, double ts,
   m.bonds.model = model;
   for (size_t k = 0; k < m.contacts.size(); ++k)
     if (m.contacts.i[k] == i && m.contacts.j[k] == j) m.contacts.bond[k] = int32_t(m.bonds.size());
-  m.bonds.i.push_back(i);
-  m.bonds.j.push_back(j);
-  m.bonds.tn.push_back(tn);
-  m.bonds.ts.push_back(ts);
-  m.bonds.intact.push_back(1);
-  m.bonds.break_step.push_back(-1);
-  m.bonds.pb_fn.push_back(0);
-  m.bonds.pb_fs.push_back(0);
-  m.bonds.pb_m.push_back(0);
+  m.bonds.add(i, j, tn, ts);
 }
 
 }  // namespace rockcut::test

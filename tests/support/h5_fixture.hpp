@@ -2,6 +2,7 @@
 #pragma once
 #include <random>
 #include <string>
+#include <type_traits>
 
 #include "engine/model.hpp"
 
@@ -32,14 +33,16 @@ inline Model random_model(uint64_t seed, size_t n = 50, size_t nb = 80, size_t n
     mat.pb_ts_std = u(g);
     m.params.materials.push_back(mat);
   }
+  // Every array of a container, from its field list: random bits of the right type.
+  auto fill_all = [&](auto& container, size_t k) {
+    container.for_each_field([&](const char*, auto& v) {
+      v.resize(k);
+      for (auto& x : v) x = static_cast<std::decay_t<decltype(x)>>(u(g) * 1000.0);
+    });
+  };
   ParticleState& p = m.p;
-  for (auto* v : {&p.x, &p.y, &p.vx, &p.vy, &p.w, &p.theta, &p.fx, &p.fy, &p.t, &p.r, &p.inv_m,
-                  &p.inv_i, &p.m, &p.inertia, &p.x0, &p.y0})
-    fill(*v, n);
-  for (auto& r : p.r) r = 0.001 + std::abs(r) * 0.002;
-  p.mat.resize(n);
-  p.fix.resize(n);
-  p.id.resize(n);
+  fill_all(p, n);
+  for (auto& r : p.r) r = 0.001 + std::abs(u(g)) * 0.002;
   for (size_t k = 0; k < n; ++k) {
     p.mat[k] = static_cast<uint16_t>(g() % 2);
     p.fix[k] = static_cast<uint8_t>(g() % 8);
@@ -47,30 +50,23 @@ inline Model random_model(uint64_t seed, size_t n = 50, size_t nb = 80, size_t n
   }
   BondState& b = m.bonds;
   b.model = BondModel::kParallel;
+  fill_all(b, nb);
   for (size_t k = 0; k < nb; ++k) {
-    b.i.push_back(static_cast<uint32_t>(g() % n));
-    b.j.push_back(static_cast<uint32_t>(g() % n));
-    b.intact.push_back(static_cast<uint8_t>(k % 3 != 0));
-    b.break_step.push_back(k % 3 != 0 ? -1 : static_cast<int64_t>(10 * k));
+    b.i[k] = static_cast<uint32_t>(g() % n);
+    b.j[k] = static_cast<uint32_t>(g() % n);
+    b.intact[k] = static_cast<uint8_t>(k % 3 != 0);
+    b.break_step[k] = k % 3 != 0 ? -1 : static_cast<int64_t>(10 * k);
   }
-  fill(b.tn, nb);
-  fill(b.ts, nb);
-  fill(b.pb_fn, nb);
-  fill(b.pb_fs, nb);
-  fill(b.pb_m, nb);
   ContactList& c = m.contacts;
-  size_t ncont = 2 * n;
+  const size_t ncont = 2 * n;
+  fill_all(c, ncont);
   for (size_t k = 0; k < ncont; ++k) {
-    c.i.push_back(static_cast<uint32_t>(g() % n));
-    c.j.push_back(static_cast<uint32_t>(g() % n));
-    c.bond.push_back(static_cast<int32_t>(g() % nb) - 1);
+    c.i[k] = static_cast<uint32_t>(g() % n);
+    c.j[k] = static_cast<uint32_t>(g() % n);
+    c.bond[k] = static_cast<int32_t>(g() % nb) - 1;
+    c.state[k] = static_cast<uint8_t>(g() % 4);
   }
-  for (auto* v : {&c.fn, &c.fs, &c.fx, &c.fy, &c.ti, &c.tj, &c.kn}) fill(*v, ncont);
-  for (size_t k = 0; k <= n; ++k) c.adj_start.push_back(static_cast<uint32_t>(2 * k));
-  for (size_t k = 0; k < 2 * n; ++k) {
-    c.adj_idx.push_back(static_cast<uint32_t>(g() % ncont));
-    c.adj_sign.push_back(k % 2 ? 1 : -1);
-  }
+  c.bonded = ncont / 3;
   m.walls.group_names = {"pick", "boundary"};
   for (size_t k = 0; k < nw; ++k) {
     Wall w;
@@ -98,12 +94,11 @@ inline Model random_model(uint64_t seed, size_t n = 50, size_t nb = 80, size_t n
   for (auto* v : {&m.walls.group_fx, &m.walls.group_fy, &m.walls.group_m, &m.walls.group_refx,
                   &m.walls.group_refy})
     fill(*v, 2);
+  fill_all(m.wall_contacts, n / 2);
   for (size_t k = 0; k < n / 2; ++k) {
-    m.wall_contacts.p.push_back(static_cast<uint32_t>(g() % n));
-    m.wall_contacts.w.push_back(static_cast<uint32_t>(g() % nw));
+    m.wall_contacts.p[k] = static_cast<uint32_t>(g() % n);
+    m.wall_contacts.w[k] = static_cast<uint32_t>(g() % nw);
   }
-  fill(m.wall_contacts.fn, n / 2);
-  fill(m.wall_contacts.fs, n / 2);
   for (size_t k = 0; k < nc; ++k)
     m.cracks.push_back(CrackEvent{static_cast<int64_t>(100 * k), 1e-6 * k, u(g), u(g), u(g), u(g),
                                   k % 2 ? CrackType::kShear : CrackType::kTensile,
@@ -118,6 +113,8 @@ inline Model random_model(uint64_t seed, size_t n = 50, size_t nb = 80, size_t n
   m.wall_travel = 1e-5;
   m.skin = 2e-4;
   m.need_rebuild = false;
+  m.energy = {u(g), u(g), u(g), u(g), u(g), u(g)};
+  m.params.sim.energy = true;
   m.rng.seed(seed * 7 + 1);
   for (int k = 0; k < 17; ++k) m.rng();  // a state that is not the seed's
   return m;

@@ -1,0 +1,160 @@
+// rockcut: what the kernels read, derived from the pair list after it changes.
+#include <algorithm>
+#include <cmath>
+
+#include "engine/forces.hpp"
+#include "kernels/contact_laws.hpp"
+
+namespace rockcut {
+
+kernels::ParallelBondConsts parallel_bond_consts(const Model& m, const MaterialTable& mt,
+                                                 uint32_t i, uint32_t j) {
+  const uint16_t mi = m.p.mat[i], mj = m.p.mat[j];
+  return kernels::parallel_bond_consts(mt.pb_lambda[mi], m.p.r[i], m.p.r[j], m.params.sim.thickness,
+                                       std::min(mt.pb_kn[mi], mt.pb_kn[mj]),
+                                       std::min(mt.pb_ks[mi], mt.pb_ks[mj]));
+}
+
+namespace {
+
+// Per-pair stiffness and friction (more than one material), dashpots (viscous).
+void law_constants(const Model& m, const StepPlan& plan, const MaterialTable& mt, Scratch& s) {
+  const ContactList& c = m.contacts;
+  const size_t n = c.size();
+  PairConstants& L = s.law;
+  const bool many = mt.count > 1;
+  L.kn.resize(many ? n : 0);
+  L.ks.resize(many ? n : 0);
+  L.mu.resize(many ? n : 0);
+  L.cn.resize(plan.viscous ? n : 0);
+  L.cs.resize(plan.viscous ? n : 0);
+  const double beta = m.params.sim.viscous_beta;
+  for (size_t k = 0; k < n; ++k) {
+    const size_t pm = mt.pair(m.p.mat[c.i[k]], m.p.mat[c.j[k]]);
+    if (many) {
+      L.kn[k] = mt.kn_pair[pm];
+      L.ks[k] = mt.ks_pair[pm];
+      L.mu[k] = mt.mu_pair[pm];
+    }
+    if (plan.viscous) {
+      const double meff = 1.0 / (m.p.inv_m[c.i[k]] + m.p.inv_m[c.j[k]]);
+      L.cn[k] = 2.0 * beta * std::sqrt(meff * mt.kn_pair[pm]);
+      L.cs[k] = 2.0 * beta * std::sqrt(meff * mt.ks_pair[pm]);
+    }
+  }
+  // The bond list: strengths, and the parallel bonds' geometry and stiffness products.
+  const size_t nb = c.bonded;
+  L.tn.resize(nb);
+  L.ts.resize(nb);
+  const bool pb = plan.bonds == BondModel::kParallel;
+  for (auto* v : {&L.rbar, &L.area, &L.inertia, &L.kn_area, &L.ks_area, &L.kn_inertia})
+    v->resize(pb ? nb : 0);
+  for (size_t k = 0; k < nb; ++k) {
+    L.tn[k] = m.bonds.tn[c.bond[k]];
+    L.ts[k] = m.bonds.ts[c.bond[k]];
+    if (!pb) continue;
+    const kernels::ParallelBondConsts b = parallel_bond_consts(m, mt, c.i[k], c.j[k]);
+    L.rbar[k] = b.rbar;
+    L.area[k] = b.area;
+    L.inertia[k] = b.inertia;
+    L.kn_area[k] = b.kn_area;
+    L.ks_area[k] = b.ks_area;
+    L.kn_inertia[k] = b.kn_inertia;
+  }
+}
+
+// Sorts adj[a, b) by the partner's id (runs are a few pairs long: insertion sort).
+void sort_run(std::vector<uint32_t>& adj, uint32_t a, uint32_t b,
+              const std::vector<uint32_t>& partner_of, const std::vector<uint32_t>& id) {
+  for (uint32_t u = a + 1; u < b; ++u)
+    for (uint32_t v = u; v > a && id[partner_of[adj[v - 1]]] > id[partner_of[adj[v]]]; --v)
+      std::swap(adj[v - 1], adj[v]);
+}
+
+// The gather plan: each disc's pairs in which it is j, then those in which it is i,
+// each run in ascending partner id. Every pair of the list takes part (as in 12f891a's
+// CSR), touching or not, so that the sums repeat its order exactly.
+void gather_plan(const Model& m, Scratch& s) {
+  const ContactList& c = m.contacts;
+  const size_t n = m.p.size(), np = c.size();
+  GatherPlan& g = s.plan;
+  std::vector<uint32_t> as_j(n + 1, 0), as_i(n + 1, 0);
+  for (size_t k = 0; k < np; ++k) {
+    ++as_j[c.j[k] + 1];
+    ++as_i[c.i[k] + 1];
+  }
+  g.start.assign(n + 1, 0);
+  g.mid.resize(n);
+  for (size_t q = 0; q < n; ++q) {
+    g.mid[q] = g.start[q] + as_j[q + 1];
+    g.start[q + 1] = g.mid[q] + as_i[q + 1];
+  }
+  g.adj.resize(2 * np);
+  std::vector<uint32_t> fill_j(g.start.begin(), g.start.end() - 1), fill_i(g.mid);
+  for (size_t k = 0; k < np; ++k) {
+    g.adj[fill_j[c.j[k]]++] = uint32_t(k);
+    g.adj[fill_i[c.i[k]]++] = uint32_t(k);
+  }
+  for (size_t q = 0; q < n; ++q) {
+    sort_run(g.adj, g.start[q], g.mid[q], c.i, m.p.id);
+    sort_run(g.adj, g.mid[q], g.start[q + 1], c.j, m.p.id);
+  }
+}
+
+}  // namespace
+
+void plan_pairs(const Model& m, const StepPlan& plan, const MaterialTable& mt, Scratch& s) {
+  law_constants(m, plan, mt, s);
+  gather_plan(m, s);
+  s.broke.assign(m.contacts.bonded, 0);
+  const size_t n = m.p.size(), np = m.contacts.size();
+  if (s.wfx.size() != n) {
+    s.wfx.assign(n, 0.0);
+    s.wfy.assign(n, 0.0);
+    s.wt.assign(n, 0.0);
+  }
+  s.e_friction.resize(plan.energy ? np : 0);
+  s.e_viscous.resize(plan.energy && plan.viscous ? np : 0);
+  s.e_damping.resize(plan.energy ? n : 0);
+  s.e_body.resize(plan.energy && plan.gravity ? n : 0);
+}
+
+simd::DiscArrays disc_arrays(const Model& m) {
+  const ParticleState& p = m.p;
+  return {p.x.data(), p.y.data(), p.vx.data(), p.vy.data(), p.w.data(), p.r.data()};
+}
+
+simd::PairArrays pair_arrays(Model& m, Scratch& s) {
+  ContactList& c = m.contacts;
+  return {c.i.data(),     c.j.data(),     c.fn.data(),   c.fs.data(), c.pb_fn.data(),
+          c.pb_fs.data(), c.pb_m.data(),  c.fx.data(),   c.fy.data(), c.ti.data(),
+          c.tj.data(),    c.state.data(), s.broke.data()};
+}
+
+simd::PairLaw pair_law(const Model& m, const MaterialTable& mt, const Scratch& s) {
+  simd::PairLaw law;
+  const PairConstants& L = s.law;
+  if (mt.count == 1) {
+    law.kn = mt.kn_pair[0];
+    law.ks = mt.ks_pair[0];
+    law.mu = mt.mu_pair[0];
+  } else {
+    law.kn_k = L.kn.data();
+    law.ks_k = L.ks.data();
+    law.mu_k = L.mu.data();
+  }
+  law.cn = L.cn.data();
+  law.cs = L.cs.data();
+  law.tn = L.tn.data();
+  law.ts = L.ts.data();
+  law.rbar = L.rbar.data();
+  law.area = L.area.data();
+  law.inertia = L.inertia.data();
+  law.kn_area = L.kn_area.data();
+  law.ks_area = L.ks_area.data();
+  law.kn_inertia = L.kn_inertia.data();
+  law.dt = m.dt;
+  return law;
+}
+
+}  // namespace rockcut

@@ -1,0 +1,95 @@
+// rockcut: the hot loops of a step over plain arrays: the pair kernels (unbonded
+// contacts, contact bonds, parallel bonds) and the gather + integration of the discs.
+//
+// engine/step_kernels.cpp is compiled once per instruction set (baseline x86-64, AVX2,
+// AVX-512; engine/CMakeLists.txt) and kernels() picks the widest the CPU has at the first
+// call, or the one ROCKCUT_ISA names (baseline, avx2, avx512). Every ISA computes the
+// same bits: the loops evaluate independent pairs or discs in SIMD lanes, with no FMA
+// contraction (-ffp-contract=off) and no reduction but max, so the vector width changes
+// no rounding. The arrays do not alias; no allocation or virtual call happens inside.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+
+namespace rockcut::simd {
+
+// Disc state read by the pair kernels.
+struct DiscArrays {
+  const double *x, *y, *vx, *vy, *w, *r;
+};
+
+// One range of the pair list: persistent forces, outputs, and per-pair constants.
+struct PairArrays {
+  const uint32_t *i, *j;
+  double *fn, *fs;               // linear springs (contact or contact bond) [N]
+  double *pb_fn, *pb_fs, *pb_m;  // parallel bond [N], [N m]
+  double *fx, *fy, *ti, *tj;     // force on j, torques on i and j [N], [N m]
+  uint8_t* state;                // PairState bits of this evaluation
+  uint8_t* broke;                // bond lists: kernels::BreakKind of this step
+};
+
+// Constants of the pair laws. One material: the scalars; else per-pair arrays.
+struct PairLaw {
+  double kn = 0, ks = 0, mu = 0;  // series stiffnesses [N/m], friction
+  const double *kn_k = nullptr, *ks_k = nullptr, *mu_k = nullptr;
+  const double *cn = nullptr, *cs = nullptr;  // viscous 2 beta sqrt(m k) [N s/m]
+  const double *tn = nullptr, *ts = nullptr;  // bond strengths [N] or [Pa]
+  // Parallel bonds: kernels::ParallelBondConsts per bond, as arrays.
+  const double *rbar = nullptr, *area = nullptr, *inertia = nullptr;
+  const double *kn_area = nullptr, *ks_area = nullptr, *kn_inertia = nullptr;
+  double dt = 0;  // [s]
+};
+
+// Per-pair energy of the step, written when accounting is on (else null) [J].
+struct PairEnergy {
+  double* friction = nullptr;  // slip, and shear springs let go when a contact opens
+  double* viscous = nullptr;   // contact dashpots
+};
+
+struct PairVariant {
+  bool one_material = true, viscous = false, energy = false;
+};
+
+// The gather and the centred-difference update of discs [begin, end).
+struct DiscUpdate {
+  // Contacts of disc q: adj[start[q] .. mid[q]) are pairs in which q is j (force +f,
+  // torque tj), adj[mid[q] .. start[q + 1]) pairs in which q is i (-f, ti); each run in
+  // ascending partner id, so every sum has one order whatever the disc order.
+  const uint32_t *start, *mid, *adj;
+  const double *cfx, *cfy, *cti, *ctj;  // pair outputs
+  double *wfx, *wfy, *wt;               // wall forces of the step, cleared here
+  double *x, *y, *theta, *vx, *vy, *w, *fx, *fy, *t;
+  const double *m, *inv_m, *inv_i;
+  const uint8_t* fix;
+  const double *x_ref, *y_ref;  // positions at the last rebuild
+  double dt, gx, gy, alpha;
+  double* damping_work = nullptr;  // per disc, when accounting is on [J]
+  double* body_work = nullptr;     // per disc, when accounting is on [J]
+};
+
+struct DiscVariant {
+  bool walls = false, damping = false, gravity = false, energy = false;
+};
+
+struct KernelSet {
+  const char* isa;
+  // Each returns the number of bonds that broke (contacts: 0).
+  size_t (*contacts)(const DiscArrays&, const PairArrays&, const PairLaw&, const PairEnergy&,
+                     size_t begin, size_t end, PairVariant);
+  size_t (*contact_bonds)(const DiscArrays&, const PairArrays&, const PairLaw&, const PairEnergy&,
+                          size_t begin, size_t end, PairVariant);
+  size_t (*parallel_bonds)(const DiscArrays&, const PairArrays&, const PairLaw&, const PairEnergy&,
+                           size_t begin, size_t end, PairVariant);
+  // Sums the forces of discs [begin, end) (into fx, fy, t) ...
+  void (*gather)(const DiscUpdate&, size_t begin, size_t end, DiscVariant);
+  // ... then damps and integrates them; returns the largest squared displacement since
+  // the rebuild.
+  double (*integrate)(const DiscUpdate&, size_t begin, size_t end, DiscVariant);
+};
+
+// The kernels for this CPU (or ROCKCUT_ISA), chosen once.
+const KernelSet& kernels();
+// The kernels of one ISA by name, or nullptr if this build or CPU lacks it.
+const KernelSet* kernels_for(const char* isa);
+
+}  // namespace rockcut::simd
