@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/state.hpp"
+
 namespace rockcut {
 
 // What the last force evaluation of a pair found, for the timestep estimate (bits).
@@ -14,13 +16,16 @@ enum PairState : uint8_t {
 };
 
 // Every disc pair the step evaluates, as two lists in one container:
-//   [0, bonded)       the intact bonds, sorted by (i, j): the bond kernel's list
+//   [0, bonded)       the bonds intact at the last rebuild, sorted by (i, j): the bond
+//                     kernel's list. A bond that breaks stays until the next rebuild,
+//                     its lane running the unbonded law (its strengths are NaN to the
+//                     kernel), so a break does not re-plan the step.
 //   [bonded, size())  unbonded pairs closer than r_i + r_j + skin at the last rebuild,
 //                     sorted by (i, j): the contact kernel's list
 // i is the disc with the lower ParticleState::id, so every pair has one orientation
 // whatever the internal disc order. The normal and shear force (and a parallel bond's
-// force and moment) persist from step to step; a broken bond's pair moves to the
-// unbonded list with its forces. fx ... state are the last evaluation's output.
+// force and moment) persist from step to step; a rebuild moves a broken bond's pair to
+// the unbonded list with its forces. fx ... state are the last evaluation's output.
 struct ContactList {
   std::vector<uint32_t> i, j;
   std::vector<double> fn;            // normal force, compression positive [N]
@@ -65,6 +70,11 @@ struct ContactList {
     f("state", s.state);
   }
 };
+
+// True when pair k holds an intact bond (every such pair is in the bond list).
+inline bool holds_bond(const ContactList& c, const BondState& b, size_t k) {
+  return c.bond[k] >= 0 && size_t(c.bond[k]) < b.size() && b.intact[c.bond[k]];
+}
 
 // Disc-wall pairs within the cutoff, sorted by (disc id, wall).
 struct WallContactList {

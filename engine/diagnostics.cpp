@@ -100,7 +100,7 @@ double strain_energy(const Model& m) {
     if (!c.active(k)) continue;
     const size_t pm = mt.pair(p.mat[c.i[k]], p.mat[c.j[k]]);
     e += kernels::spring_energy(mt.kn_pair[pm], mt.ks_pair[pm], c.fn[k], c.fs[k]);
-    if (m.bonds.model == BondModel::kParallel && k < c.bonded)
+    if (m.bonds.model == BondModel::kParallel && holds_bond(c, m.bonds, k))
       e += kernels::parallel_bond_energy(parallel_bond_consts(m, mt, c.i[k], c.j[k]), c.pb_fn[k],
                                          c.pb_fs[k], c.pb_m[k]);
   }
@@ -119,7 +119,7 @@ std::vector<PairForce> pair_forces(const Model& m) {
   const std::vector<uint32_t>& id = m.p.id;
   std::vector<PairForce> out;
   for (size_t k = 0; k < c.size(); ++k) {
-    const bool bonded = k < c.bonded;
+    const bool bonded = holds_bond(c, m.bonds, k);
     if (!bonded && c.fn[k] == 0.0 && c.fs[k] == 0.0) continue;
     uint32_t lo = id[c.i[k]], hi = id[c.j[k]];
     if (lo > hi) std::swap(lo, hi);
@@ -159,7 +159,8 @@ uint64_t state_hash(const Model& m) {
   // Parallel-bond forces by the bond's disc ids (a broken bond carries none).
   const ContactList& c = m.contacts;
   std::vector<size_t> entry(m.bonds.size(), SIZE_MAX);
-  for (size_t k = 0; k < c.bonded; ++k) entry[c.bond[k]] = k;
+  for (size_t k = 0; k < c.bonded; ++k)
+    if (holds_bond(c, m.bonds, k)) entry[c.bond[k]] = k;
   auto pb = [&](const std::vector<double>& v, size_t b) {
     return entry[b] == SIZE_MAX ? 0.0 : v[entry[b]];
   };

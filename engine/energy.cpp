@@ -20,7 +20,7 @@ StoredEnergy stored_energy(const Model& m) {
     if (!c.active(k)) continue;
     const size_t pm = mt.pair(p.mat[c.i[k]], p.mat[c.j[k]]);
     e.strain_contacts += kernels::spring_energy(mt.kn_pair[pm], mt.ks_pair[pm], c.fn[k], c.fs[k]);
-    if (m.bonds.model == BondModel::kParallel && k < c.bonded)
+    if (m.bonds.model == BondModel::kParallel && holds_bond(c, m.bonds, k))
       e.strain_bonds += kernels::parallel_bond_energy(parallel_bond_consts(m, mt, c.i[k], c.j[k]),
                                                       c.pb_fn[k], c.pb_fs[k], c.pb_m[k]);
   }

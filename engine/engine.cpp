@@ -16,13 +16,11 @@ namespace rockcut {
 
 namespace {
 
-// True when the bond list holds exactly the intact bonds (a list edited by hand, or
-// bonds installed since the last rebuild, is re-partitioned).
+// True when the bond list holds every intact bond and only bonds (a list edited by hand,
+// or bonds installed since the last rebuild, is re-partitioned).
 bool partitioned(const ContactList& c, const BondState& b) {
-  for (size_t k = 0; k < c.size(); ++k) {
-    const bool held = c.bond[k] >= 0 && size_t(c.bond[k]) < b.size() && b.intact[c.bond[k]];
-    if (held != (k < c.bonded)) return false;
-  }
+  for (size_t k = 0; k < c.size(); ++k)
+    if (k < c.bonded ? c.bond[k] < 0 : holds_bond(c, b, k)) return false;
   return true;
 }
 
@@ -80,7 +78,7 @@ double Engine::pair_stiffness(size_t k) const {
     return kk;
   }
   const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], rs = p.r[i] + p.r[j];
-  return k < c.bonded || dx * dx + dy * dy < rs * rs ? mt_.kn_pair[pm] : 0.0;
+  return holds_bond(c, m_.bonds, k) || dx * dx + dy * dy < rs * rs ? mt_.kn_pair[pm] : 0.0;
 }
 
 double Engine::estimate_critical_dt() {
@@ -140,7 +138,10 @@ double Engine::estimate_critical_dt() {
 
 // The pair kernels over the bond list and the unbonded list; returns the bonds broken.
 size_t Engine::pair_forces() {
-  const simd::DiscArrays d = disc_arrays(m_);
+  const size_t n_discs = m_.p.size();
+  s_.hot.resize(n_discs);
+  kernels_.pack(disc_source(m_), s_.hot.data(), 0, n_discs);
+  const simd::DiscArrays d{s_.hot.data()};
   const simd::PairArrays pa = pair_arrays(m_, s_);
   const simd::PairLaw law = pair_law(m_, mt_, s_);
   const simd::PairEnergy en{plan_.energy ? s_.e_friction.data() : nullptr,

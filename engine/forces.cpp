@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "engine/fields.hpp"
 #include "kernels/contact_laws.hpp"
@@ -91,32 +92,17 @@ double settle_contact_bond(Model& m, size_t k, int kind, double kn, double ks, d
   return crack;
 }
 
-// Moves the pairs flagged in gone from the bond list to the unbonded list, which stays
-// sorted by key.
-void move_to_unbonded(ContactList& c, const std::vector<char>& gone) {
-  std::vector<uint32_t> from;
-  from.reserve(c.size());
-  std::vector<uint32_t> moved;
-  for (uint32_t k = 0; k < c.bonded; ++k) (gone[k] ? moved : from).push_back(k);
-  const size_t nb = from.size();
-  auto key = [&c](uint32_t k) { return (uint64_t(c.i[k]) << 32) | c.j[k]; };
-  size_t a = 0;
-  for (uint32_t k = uint32_t(c.bonded); k < c.size(); ++k) {
-    while (a < moved.size() && key(moved[a]) < key(k)) from.push_back(moved[a++]);
-    from.push_back(k);
-  }
-  while (a < moved.size()) from.push_back(moved[a++]);
-  fields::gather(c, from);
-  c.bonded = nb;
-}
-
 }  // namespace
 
 void record_breaks(Model& m, Scratch& s, const StepPlan& plan, const MaterialTable& mt) {
   ContactList& c = m.contacts;
   s.breaks.clear();
+  // The kernels write a lane's kind only in a block where a bond broke: read and clear.
   for (uint32_t k = 0; k < c.bonded; ++k)
-    if (s.broke[k]) s.breaks.push_back({k, s.broke[k]});
+    if (s.broke[k]) {
+      s.breaks.push_back({k, s.broke[k]});
+      s.broke[k] = 0;
+    }
   if (s.breaks.empty()) return;
   // The crack log in the order of the discs' ids, whatever the internal order.
   const std::vector<uint32_t>& id = m.p.id;
@@ -124,7 +110,6 @@ void record_breaks(Model& m, Scratch& s, const StepPlan& plan, const MaterialTab
     const uint32_t ai = id[c.i[a.contact]], bi = id[c.i[b.contact]];
     return ai != bi ? ai < bi : id[c.j[a.contact]] < id[c.j[b.contact]];
   });
-  std::vector<char> gone(c.bonded, 0);
   double released = 0.0;
   for (const BreakEvent& e : s.breaks) {
     const size_t k = e.contact;
@@ -142,11 +127,11 @@ void record_breaks(Model& m, Scratch& s, const StepPlan& plan, const MaterialTab
     m.bonds.intact[c.bond[k]] = 0;
     m.bonds.break_step[c.bond[k]] = m.step;
     m.cracks.push_back(crack_of(m, k, e.kind, crack));
-    gone[k] = 1;
+    // Dead until the next rebuild moves the pair to the unbonded list: its lane runs the
+    // unbonded law from the next step on (no re-plan on a step that broke bonds).
+    s.law.tn[k] = s.law.ts[k] = std::numeric_limits<double>::quiet_NaN();
   }
   if (plan.energy) m.energy.bond_break += released;
-  move_to_unbonded(c, gone);
-  plan_pairs(m, plan, mt, s);
 }
 
 void wall_forces(Model& m, Scratch& s, const StepPlan& plan, const MaterialTable& mt) {

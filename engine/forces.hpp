@@ -38,13 +38,13 @@ kernels::ParallelBondConsts parallel_bond_consts(const Model& m, const MaterialT
 void plan_pairs(const Model& m, const StepPlan& plan, const MaterialTable& mt, Scratch& s);
 
 // The kernels' view of the model and the scratch.
-simd::DiscArrays disc_arrays(const Model& m);
+simd::DiscSource disc_source(const Model& m);
 simd::PairArrays pair_arrays(Model& m, Scratch& s);
 simd::PairLaw pair_law(const Model& m, const MaterialTable& mt, const Scratch& s);
 
 // Turns the bond kernel's breaks into CrackEvents (in the order of the discs' ids),
-// stores the forces after each break, adds the released energy to the ledger, and moves
-// the broken pairs to the unbonded list (re-planning). Serial.
+// stores the forces after each break, adds the released energy to the ledger, and marks
+// the broken pairs dead in the bond list (the next rebuild moves them). Serial.
 void record_breaks(Model& m, Scratch& s, const StepPlan& plan, const MaterialTable& mt);
 
 // Disc-wall forces, accumulated into s.wfx/wfy/wt, and per-group force and moment.

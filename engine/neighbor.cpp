@@ -99,9 +99,6 @@ void candidate_pairs(const ParticleState& p, double skin, Scratch& s, std::vecto
 
 uint64_t key_of(const ContactList& c, size_t k) { return pair_key(c.i[k], c.j[k]); }
 
-bool holds_bond(const ContactList& c, const BondState& b, size_t k) {
-  return c.bond[k] >= 0 && size_t(c.bond[k]) < b.size() && b.intact[c.bond[k]];
-}
 
 // The new list from the old one: the intact bonds (carried whole), then the candidates
 // that are not bonded, with the old forces of those the old list had.
@@ -115,18 +112,29 @@ void merge_contacts(const std::vector<uint64_t>& cand, const BondState& b, Conta
   keep.reserve(bonded.size() + fresh.size());
   std::merge(bonded.begin(), bonded.end(), fresh.begin(), fresh.end(), std::back_inserter(keep),
              [&c](uint32_t u, uint32_t v) { return key_of(c, u) < key_of(c, v); });
-  // Candidates minus the bonded keys, each carried from the old unbonded list if there.
+  // The old pairs without an intact bond: the unbonded list, and the bonds broken since
+  // the last rebuild (dead in the bond list). Both runs are sorted; merge them.
+  std::vector<uint32_t> loose, dead;
+  for (size_t k = 0; k < c.bonded; ++k)
+    if (!holds_bond(c, b, k)) dead.push_back(uint32_t(k));
+  loose.reserve(c.size() - c.bonded + dead.size());
+  std::vector<uint32_t> unbonded;
+  for (size_t k = c.bonded; k < c.size(); ++k)
+    if (!holds_bond(c, b, k)) unbonded.push_back(uint32_t(k));
+  std::merge(dead.begin(), dead.end(), unbonded.begin(), unbonded.end(), std::back_inserter(loose),
+             [&c](uint32_t u, uint32_t v) { return key_of(c, u) < key_of(c, v); });
+  // Candidates minus the bonded keys, each carried from an old loose pair if there.
   constexpr uint32_t kNone = UINT32_MAX;
   std::vector<uint32_t> from(keep);
   std::vector<uint64_t> fresh_keys;
   from.reserve(keep.size() + cand.size());
-  size_t kb = 0, ko = c.bonded;
+  size_t kb = 0, ko = 0;
   for (uint64_t key : cand) {
     while (kb < keep.size() && key_of(c, keep[kb]) < key) ++kb;
     if (kb < keep.size() && key_of(c, keep[kb]) == key) continue;
-    while (ko < c.size() && key_of(c, ko) < key) ++ko;
-    const bool carried = ko < c.size() && key_of(c, ko) == key && !holds_bond(c, b, ko);
-    from.push_back(carried ? uint32_t(ko) : kNone);
+    while (ko < loose.size() && key_of(c, loose[ko]) < key) ++ko;
+    const bool carried = ko < loose.size() && key_of(c, loose[ko]) == key;
+    from.push_back(carried ? loose[ko] : kNone);
     if (!carried) fresh_keys.push_back(key);
   }
   ContactList out;

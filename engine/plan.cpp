@@ -1,6 +1,7 @@
 // rockcut: what the kernels read, derived from the pair list after it changes.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "engine/forces.hpp"
 #include "kernels/contact_laws.hpp"
@@ -49,9 +50,12 @@ void law_constants(const Model& m, const StepPlan& plan, const MaterialTable& mt
   const bool pb = plan.bonds == BondModel::kParallel;
   for (auto* v : {&L.rbar, &L.area, &L.inertia, &L.kn_area, &L.ks_area, &L.kn_inertia})
     v->resize(pb ? nb : 0);
+  const double dead = std::numeric_limits<double>::quiet_NaN();
   for (size_t k = 0; k < nb; ++k) {
-    L.tn[k] = m.bonds.tn[c.bond[k]];
-    L.ts[k] = m.bonds.ts[c.bond[k]];
+    // A bond broken since the last rebuild: NaN strengths make its lane unbonded.
+    const bool intact = m.bonds.intact[c.bond[k]];
+    L.tn[k] = intact ? m.bonds.tn[c.bond[k]] : dead;
+    L.ts[k] = intact ? m.bonds.ts[c.bond[k]] : dead;
     if (!pb) continue;
     const kernels::ParallelBondConsts b = parallel_bond_consts(m, mt, c.i[k], c.j[k]);
     L.rbar[k] = b.rbar;
@@ -119,7 +123,7 @@ void plan_pairs(const Model& m, const StepPlan& plan, const MaterialTable& mt, S
   s.e_body.resize(plan.energy && plan.gravity ? n : 0);
 }
 
-simd::DiscArrays disc_arrays(const Model& m) {
+simd::DiscSource disc_source(const Model& m) {
   const ParticleState& p = m.p;
   return {p.x.data(), p.y.data(), p.vx.data(), p.vy.data(), p.w.data(), p.r.data()};
 }

@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/step_kernels.hpp"
+
 namespace rockcut {
 
 // A bond break found by a bond kernel, turned into a CrackEvent after it.
@@ -48,6 +50,8 @@ struct Scratch {
   std::vector<double> ksum;
   // Per disc: force and torque from walls this step, read (and cleared) by the gather.
   std::vector<double> wfx, wfy, wt;
+  // The pair kernels' packed disc records, refreshed every step.
+  std::vector<simd::DiscHot> hot;
   // Energy accounting (sized only when it is on): per pair and per disc terms of a step.
   std::vector<double> e_friction, e_viscous, e_damping, e_body;
 };

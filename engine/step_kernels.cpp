@@ -1,17 +1,24 @@
 // rockcut: the hot loops of a step (see step_kernels.hpp). This file is compiled once per
-// instruction set into namespace rockcut::simd::ROCKCUT_SIMD_NS; each loop is written
-// branch-free over restrict pointers so that `#pragma omp simd` turns it into vector code
-// (gathers for the two discs of a pair, masks and selects for contact, slip and breaks).
-// The expressions are those of kernels/contact_laws.hpp, operand for operand, so every
-// ISA and the scalar reference give the same bits.
+// instruction set into namespace rockcut::simd::ROCKCUT_SIMD_NS.
+//
+// The pair kernels run four pairs at a time in kernels::Vec4 lanes (GCC vector
+// extensions: AVX2 registers where the target has them, two SSE2 registers where not),
+// and the last few pairs one at a time, through one template body: T = Vec4 or double.
+// The two discs of each lane come from the packed DiscHot records (one 64-byte line a
+// disc) with two loads a disc and a transpose, where per-array gathers were slower (GCC
+// emulates them with scalar loads on this target, and the loop spilled). The laws are
+// kernels/contact_laws.hpp's, operand for operand, so every lane width, every ISA and
+// the scalar reference give the same bits.
 #include "engine/step_kernels.hpp"
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 #include "engine/contacts.hpp"
 #include "engine/state.hpp"
 #include "kernels/contact_laws.hpp"
+#include "kernels/lanes.hpp"
 #include "kernels/motion.hpp"
 
 #ifndef ROCKCUT_SIMD_NS
@@ -21,216 +28,357 @@
 namespace rockcut::simd::ROCKCUT_SIMD_NS {
 namespace {
 
-using kernels::kIntact;
+// The lane helpers must melt into the loops: a call passes Vec4 through memory.
+#define ROCKCUT_LANE inline __attribute__((always_inline))
 
-// The geometry of pair k shared by every law: normal, overlap, contact arms, relative
-// velocity along t at the contact point. (MEM: 12 gathered doubles; FLOPS: ~25)
-struct PairGeom {
-  double nx, ny, overlap, ai, aj, dvx, dvy, vs, d2, rsum;
+using kernels::Mask;
+using kernels::Mask4;
+using kernels::select;
+using kernels::Vec4;
+
+// Lane access: one value (double) or four (Vec4). (MEM: contiguous)
+template <class T>
+ROCKCUT_LANE T load(const double* p);
+template <>
+ROCKCUT_LANE double load<double>(const double* p) {
+  return *p;
+}
+template <>
+ROCKCUT_LANE Vec4 load<Vec4>(const double* p) {
+  Vec4 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+ROCKCUT_LANE void store(double* p, double v) { *p = v; }
+ROCKCUT_LANE void store(double* p, Vec4 v) { std::memcpy(p, &v, sizeof v); }
+ROCKCUT_LANE void store_byte(uint8_t* p, bool m, uint8_t yes, uint8_t no) { *p = m ? yes : no; }
+ROCKCUT_LANE int mask_bits(Mask4 m) {
+#if defined(__AVX__)
+  return __builtin_ia32_movmskpd256((Vec4)m);
+#else
+  return int(m[0] & 1) | int(m[1] & 2) | int(m[2] & 4) | int(m[3] & 8);
+#endif
+}
+// Lane l's byte is yes where m is set, else no: four bytes from a 16-entry table.
+ROCKCUT_LANE void store_byte(uint8_t* p, Mask4 m, uint8_t yes, uint8_t no) {
+  const int bits = mask_bits(m);
+  uint8_t b[4];
+  for (int l = 0; l < 4; ++l) b[l] = (bits >> l) & 1 ? yes : no;
+  std::memcpy(p, b, 4);
+}
+// The break kind of each lane (kernels::BreakKind; tensile and shear never both).
+ROCKCUT_LANE void store_kind(uint8_t* p, bool tensile, bool shear) {
+  *p = uint8_t(tensile ? kernels::kTensileBreak : (shear ? kernels::kShearBreak : 0));
+}
+ROCKCUT_LANE void store_kind(uint8_t* p, Mask4 tensile, Mask4 shear) {
+  const int t = mask_bits(tensile), s = mask_bits(shear);
+  for (int l = 0; l < 4; ++l)
+    p[l] = uint8_t((t >> l) & 1 ? kernels::kTensileBreak : ((s >> l) & 1 ? kernels::kShearBreak : 0));
+}
+template <class T>
+ROCKCUT_LANE void store_same(uint8_t* p, uint8_t v) {
+  std::memset(p, v, sizeof(T) / sizeof(double));
+}
+ROCKCUT_LANE bool select_mask(bool m, bool a, bool b) { return m ? a : b; }
+ROCKCUT_LANE Mask4 select_mask(Mask4 m, Mask4 a, Mask4 b) { return (m & a) | (~m & b); }
+ROCKCUT_LANE int64_t count(bool m) { return m ? 1 : 0; }
+ROCKCUT_LANE int64_t count(Mask4 m) { return __builtin_popcount(unsigned(mask_bits(m))); }
+
+// The discs of the lanes, idx[0 .. width), from their packed records.
+ROCKCUT_LANE void discs(const DiscHot* h, const uint32_t* idx, double& x, double& y, double& vx, double& vy,
+           double& w, double& r) {
+  const DiscHot& d = h[*idx];
+  x = d.x, y = d.y, vx = d.vx, vy = d.vy, w = d.w, r = d.r;
+}
+ROCKCUT_LANE void discs(const DiscHot* h, const uint32_t* idx, Vec4& x, Vec4& y, Vec4& vx,
+                        Vec4& vy, Vec4& w, Vec4& r) {
+  // Two aligned loads a disc (the records are 64-byte aligned): (x, y, vx, vy), (w, r, -, -).
+  const Vec4* a0 = reinterpret_cast<const Vec4*>(&h[idx[0]]);
+  const Vec4* a1 = reinterpret_cast<const Vec4*>(&h[idx[1]]);
+  const Vec4* a2 = reinterpret_cast<const Vec4*>(&h[idx[2]]);
+  const Vec4* a3 = reinterpret_cast<const Vec4*>(&h[idx[3]]);
+  // 4 x 4 transpose of the first halves.
+  const Vec4 t0 = __builtin_shuffle(a0[0], a1[0], Mask4{0, 4, 2, 6});  // x0 x1 vx0 vx1
+  const Vec4 t1 = __builtin_shuffle(a0[0], a1[0], Mask4{1, 5, 3, 7});  // y0 y1 vy0 vy1
+  const Vec4 t2 = __builtin_shuffle(a2[0], a3[0], Mask4{0, 4, 2, 6});
+  const Vec4 t3 = __builtin_shuffle(a2[0], a3[0], Mask4{1, 5, 3, 7});
+  x = __builtin_shuffle(t0, t2, Mask4{0, 1, 4, 5});
+  vx = __builtin_shuffle(t0, t2, Mask4{2, 3, 6, 7});
+  y = __builtin_shuffle(t1, t3, Mask4{0, 1, 4, 5});
+  vy = __builtin_shuffle(t1, t3, Mask4{2, 3, 6, 7});
+  // w and r from the second halves.
+  const Vec4 u0 = __builtin_shuffle(a0[1], a1[1], Mask4{0, 4, 2, 6});  // w0 w1 - -
+  const Vec4 u1 = __builtin_shuffle(a0[1], a1[1], Mask4{1, 5, 3, 7});  // r0 r1 - -
+  const Vec4 u2 = __builtin_shuffle(a2[1], a3[1], Mask4{0, 4, 2, 6});
+  const Vec4 u3 = __builtin_shuffle(a2[1], a3[1], Mask4{1, 5, 3, 7});
+  w = __builtin_shuffle(u0, u2, Mask4{0, 1, 4, 5});
+  r = __builtin_shuffle(u1, u3, Mask4{0, 1, 4, 5});
+}
+
+// The geometry of the lanes' pairs shared by every law: normal, overlap, contact arms,
+// relative velocity along t = (-ny, nx) at the contact point. (FLOPS: ~25)
+template <class T>
+struct Geom {
+  T nx, ny, overlap, ai, aj, dvx, dvy, vs, d2, rsum, wi, wj;
 };
 
-inline PairGeom geom(const DiscArrays& d, uint32_t i, uint32_t j) {
-  PairGeom g;
-  const double dx = d.x[j] - d.x[i], dy = d.y[j] - d.y[i];
+template <class T>
+ROCKCUT_LANE Geom<T> geom(const DiscHot* h, const uint32_t* i, const uint32_t* j) {
+  T xi, yi, vxi, vyi, wi, ri, xj, yj, vxj, vyj, wj, rj;
+  discs(h, i, xi, yi, vxi, vyi, wi, ri);
+  discs(h, j, xj, yj, vxj, vyj, wj, rj);
+  Geom<T> g;
+  const T dx = xj - xi, dy = yj - yi;
   g.d2 = dx * dx + dy * dy;
-  g.rsum = d.r[i] + d.r[j];
-  const double dd = std::sqrt(g.d2), inv_d = 1.0 / dd;
+  g.rsum = ri + rj;
+  const T dd = kernels::sqrt_of(g.d2), inv_d = 1.0 / dd;
   g.nx = dx * inv_d;
   g.ny = dy * inv_d;
   g.overlap = g.rsum - dd;
-  g.ai = d.r[i] - 0.5 * g.overlap;
-  g.aj = d.r[j] - 0.5 * g.overlap;
-  g.dvx = d.vx[j] - d.vx[i];
-  g.dvy = d.vy[j] - d.vy[i];
-  // t = (-ny, nx)
-  g.vs = g.dvx * -g.ny + g.dvy * g.nx - g.aj * d.w[j] - g.ai * d.w[i];
+  g.ai = ri - 0.5 * g.overlap;
+  g.aj = rj - 0.5 * g.overlap;
+  g.dvx = vxj - vxi;
+  g.dvy = vyj - vyi;
+  g.vs = g.dvx * -g.ny + g.dvy * g.nx - g.aj * wj - g.ai * wi;
+  g.wi = wi;
+  g.wj = wj;
   return g;
 }
 
 // Energy a linear contact's shear spring loses this step [J]: where the trial force
 // fs_old - ks dus passed the Coulomb limit, the slip (the displacement the spring did not
 // take) at the mean force; where the pair stopped touching, the spring's energy.
-inline double friction_work(double fs_old, double fs, double ks, double lim, double dus,
-                            bool touch) {
-  const double trial = fs_old - ks * dus;
-  const bool slipped = (trial > lim) | (trial < -lim);
-  const double slip = dus - (fs_old - fs) / ks;
-  const double slid = -0.5 * (fs_old + fs) * slip, let_go = 0.5 * fs_old * fs_old / ks;
-  return touch ? (slipped ? slid : 0.0) : let_go;
+template <class T>
+ROCKCUT_LANE T friction_work(T fs_old, T fs, T ks, T lim, T dus, Mask<T> touch) {
+  const T trial = fs_old - ks * dus;
+  const Mask<T> slipped = kernels::either(trial > lim, trial < -lim);
+  const T slip = dus - (fs_old - fs) / ks;
+  const T slid = -0.5 * (fs_old + fs) * slip, let_go = 0.5 * fs_old * fs_old / ks;
+  return select(touch, select(slipped, slid, T{}), let_go);
 }
 
-// Unbonded pairs: linear contact with Coulomb slip where they overlap, nothing where
-// they do not. (MEM: 2 indices, 12 gathers, 2 loads, 7 stores; FLOPS: ~40)
-template <bool kOneMat, bool kViscous, bool kEnergy>
-size_t contact_loop(const DiscArrays& d, const PairArrays& p, const PairLaw& law,
-                    const PairEnergy& en, size_t begin, size_t end) {
-  const uint32_t* __restrict I = p.i;
-  const uint32_t* __restrict J = p.j;
-  double* __restrict FN = p.fn;
-  double* __restrict FS = p.fs;
-  double* __restrict FX = p.fx;
-  double* __restrict FY = p.fy;
-  double* __restrict TI = p.ti;
-  double* __restrict TJ = p.tj;
-  uint8_t* __restrict ST = p.state;
-  double* __restrict EF = en.friction;
-  double* __restrict EV = en.viscous;
-  const double dt = law.dt;
-#pragma omp simd
-  for (size_t k = begin; k < end; ++k) {
-    const PairGeom g = geom(d, I[k], J[k]);
-    const double kn = kOneMat ? law.kn : law.kn_k[k];
-    const double ks = kOneMat ? law.ks : law.ks_k[k];
-    const double mu = kOneMat ? law.mu : law.mu_k[k];
-    const bool near = g.d2 < g.rsum * g.rsum;
-    const bool touch = near & (g.overlap > 0.0);  // & evaluates both: lane masks
-    const double fs_old = FS[k];
-    double fn = 0.0, fs = fs_old;
-    kernels::linear_contact(kn, ks, mu, g.overlap, g.vs * dt, fn, fs);
-    fn = touch ? fn : 0.0;
-    fs = touch ? fs : 0.0;
-    double ftn = fn + 0.0, fts = fs + 0.0;
-    const double vn = g.dvx * g.nx + g.dvy * g.ny;
-    if (kViscous) {
-      ftn -= law.cn[k] * vn;
-      fts -= law.cs[k] * g.vs;
-    }
-    const double fx = ftn * g.nx + fts * -g.ny, fy = ftn * g.ny + fts * g.nx;
-    const double ti = -g.ai * fts, tj = -g.aj * fts + 0.0;
-    FN[k] = near ? fn : 0.0;
-    FS[k] = near ? fs : 0.0;
-    FX[k] = near ? fx : 0.0;
-    FY[k] = near ? fy : 0.0;
-    TI[k] = near ? ti : 0.0;
-    TJ[k] = near ? tj : 0.0;
-    ST[k] = touch ? uint8_t(kPairTouching) : uint8_t(kPairIdle);
-    if (kEnergy) {
-      EF[k] = friction_work(fs_old, fs, ks, mu * fn, g.vs * dt, touch);
-      const double dash = kViscous ? (law.cn[k] * vn * vn + law.cs[k] * g.vs * g.vs) * dt : 0.0;
-      if (kViscous) EV[k] = near ? dash : 0.0;
-    }
+// The per-pair constants of the lanes: the one material's, or the pairs' own.
+template <class T, bool kOneMat>
+ROCKCUT_LANE void law_of(const PairLaw& law, size_t k, T& kn, T& ks, T& mu) {
+  if (kOneMat) {
+    kn = T{} + law.kn;  // hoisted out of the loop by the compiler: law is a local copy
+    ks = T{} + law.ks;
+    mu = T{} + law.mu;
+  } else {
+    kn = load<T>(law.kn_k + k);
+    ks = load<T>(law.ks_k + k);
+    mu = load<T>(law.mu_k + k);
   }
+}
+
+// Runs body<Vec4>(k) over blocks of four pairs, then body<double>(k) over the rest.
+template <class Body>
+ROCKCUT_LANE void over_lanes(size_t begin, size_t end, Body&& body) {
+  size_t k = begin;
+  for (; k + 4 <= end; k += 4) body(Vec4{}, k);
+  for (; k < end; ++k) body(0.0, k);
+}
+
+// What an unbonded pair's law gives for the lanes: linear contact with Coulomb slip
+// where they overlap, nothing where they are not near (the contact kernel's, and the
+// bond kernels' for a bond broken since the last rebuild).
+template <class T>
+struct Unbonded {
+  T fn, fs, fx, fy, ti, tj, friction, viscous;
+  Mask<T> near, touch;
+};
+
+template <class T, bool kViscous, bool kEnergy>
+ROCKCUT_LANE Unbonded<T> unbonded(const Geom<T>& g, T kn, T ks, T mu, T fs_old, T cn, T cs,
+                                  double dt) {
+  Unbonded<T> u;
+  u.near = g.d2 < g.rsum * g.rsum;
+  u.touch = kernels::both(u.near, g.overlap > T{});
+  const T dus = g.vs * dt;
+  T fn{}, fs = fs_old;
+  kernels::linear_contact(kn, ks, mu, g.overlap, dus, fn, fs);
+  fn = select(u.touch, fn, T{});
+  fs = select(u.touch, fs, T{});
+  T ftn = fn + 0.0, fts = fs + 0.0;
+  const T vn = g.dvx * g.nx + g.dvy * g.ny;
+  if (kViscous) {
+    ftn -= cn * vn;
+    fts -= cs * g.vs;
+  }
+  u.fn = select(u.near, fn, T{});
+  u.fs = select(u.near, fs, T{});
+  u.fx = select(u.near, ftn * g.nx + fts * -g.ny, T{});
+  u.fy = select(u.near, ftn * g.ny + fts * g.nx, T{});
+  u.ti = select(u.near, -g.ai * fts, T{});
+  u.tj = select(u.near, -g.aj * fts + 0.0, T{});
+  if (kEnergy) {
+    u.friction = friction_work(fs_old, fs, ks, mu * fn, dus, u.touch);
+    u.viscous = kViscous ? select(u.near, (cn * vn * vn + cs * g.vs * g.vs) * dt, T{}) : T{};
+  }
+  return u;
+}
+
+template <class T, bool kViscous>
+ROCKCUT_LANE void dashpots(const PairLaw& law, size_t k, T& cn, T& cs) {
+  cn = kViscous ? load<T>(law.cn + k) : T{};
+  cs = kViscous ? load<T>(law.cs + k) : T{};
+}
+
+// Unbonded pairs. (MEM: 2 indices, 2 disc lines a side, 2 loads, 7 stores; FLOPS: ~40)
+template <bool kOneMat, bool kViscous, bool kEnergy>
+size_t contact_loop(const DiscArrays& d_in, const PairArrays& p_in, const PairLaw& law_in,
+                    const PairEnergy& en_in, size_t begin, size_t end) {
+  // Local copies: their pointers then stay in registers (a store through a double* could
+  // otherwise have changed the caller's structs, and they would be reloaded every block).
+  const DiscArrays d = d_in;
+  const PairArrays p = p_in;
+  const PairLaw law = law_in;
+  const PairEnergy en = en_in;
+  over_lanes(begin, end, [&](auto lanes, size_t k) {
+    using T = decltype(lanes);
+    const Geom<T> g = geom<T>(d.hot, p.i + k, p.j + k);
+    T kn, ks, mu, cn, cs;
+    law_of<T, kOneMat>(law, k, kn, ks, mu);
+    dashpots<T, kViscous>(law, k, cn, cs);
+    const Unbonded<T> u =
+        unbonded<T, kViscous, kEnergy>(g, kn, ks, mu, load<T>(p.fs + k), cn, cs, law.dt);
+    store(p.fn + k, u.fn);
+    store(p.fs + k, u.fs);
+    store(p.fx + k, u.fx);
+    store(p.fy + k, u.fy);
+    store(p.ti + k, u.ti);
+    store(p.tj + k, u.tj);
+    store_byte(p.state + k, u.touch, kPairTouching, kPairIdle);
+    if (kEnergy) {
+      store(en.friction + k, u.friction);
+      if (kViscous) store(en.viscous + k, u.viscous);
+    }
+  });
   return 0;
 }
 
 // Contact bonds: tension carried, no slip; breaks flagged. A broken lane keeps its
 // forces at the break in fn, fs (for the released energy); the serial pass after the
-// loop (engine/forces.cpp) then stores the forces after the break.
+// loop (engine/forces.cpp) then stores the forces after the break, and marks the bond
+// dead (NaN strengths): until the next rebuild moves it to the unbonded list, its lane
+// runs the unbonded law. (FLOPS: ~30, and ~40 for the unbonded law of dead lanes)
 template <bool kOneMat, bool kViscous, bool kEnergy>
-size_t contact_bond_loop(const DiscArrays& d, const PairArrays& p, const PairLaw& law,
-                         const PairEnergy& en, size_t begin, size_t end) {
-  const uint32_t* __restrict I = p.i;
-  const uint32_t* __restrict J = p.j;
-  double* __restrict FN = p.fn;
-  double* __restrict FS = p.fs;
-  double* __restrict FX = p.fx;
-  double* __restrict FY = p.fy;
-  double* __restrict TI = p.ti;
-  double* __restrict TJ = p.tj;
-  uint8_t* __restrict ST = p.state;
-  uint8_t* __restrict BR = p.broke;
-  const double* __restrict TN = law.tn;
-  const double* __restrict TS = law.ts;
-  double* __restrict EV = en.viscous;
+size_t contact_bond_loop(const DiscArrays& d_in, const PairArrays& p_in, const PairLaw& law_in,
+                         const PairEnergy& en_in, size_t begin, size_t end) {
+  const DiscArrays d = d_in;
+  const PairArrays p = p_in;
+  const PairLaw law = law_in;
+  const PairEnergy en = en_in;
   const double dt = law.dt;
-  size_t broken = 0;
-#pragma omp simd reduction(+ : broken)
-  for (size_t k = begin; k < end; ++k) {
-    const PairGeom g = geom(d, I[k], J[k]);
-    const double kn = kOneMat ? law.kn : law.kn_k[k];
-    const double ks = kOneMat ? law.ks : law.ks_k[k];
-    const double mu = kOneMat ? law.mu : law.mu_k[k];
-    double fn = FN[k], fs = FS[k], fnb, fsb;
-    const int kind =
-        kernels::contact_bond(kn, ks, mu, TN[k], TS[k], g.overlap, g.vs * dt, fn, fs, fnb, fsb);
-    double ftn = fn + 0.0, fts = fs + 0.0;
-    const double vn = g.dvx * g.nx + g.dvy * g.ny;
+  int64_t broken = 0;
+  over_lanes(begin, end, [&](auto lanes, size_t k) {
+    using T = decltype(lanes);
+    const Geom<T> g = geom<T>(d.hot, p.i + k, p.j + k);
+    T kn, ks, mu, cn, cs;
+    law_of<T, kOneMat>(law, k, kn, ks, mu);
+    dashpots<T, kViscous>(law, k, cn, cs);
+    const T tn = load<T>(law.tn + k), fs_old = load<T>(p.fs + k);
+    const Mask<T> dead = tn != tn;
+    T fn = load<T>(p.fn + k), fs = fs_old, fnb, fsb;
+    Mask<T> tensile, shear;
+    kernels::contact_bond(kn, ks, mu, tn, load<T>(law.ts + k), g.overlap, g.vs * dt, fn, fs, fnb,
+                          fsb, tensile, shear);
+    T ftn = fn + 0.0, fts = fs + 0.0;
+    const T vn = g.dvx * g.nx + g.dvy * g.ny;
     if (kViscous) {
-      ftn -= law.cn[k] * vn;
-      fts -= law.cs[k] * g.vs;
+      ftn -= cn * vn;
+      fts -= cs * g.vs;
     }
-    const bool held = kind == kIntact;
-    FN[k] = held ? fn : fnb;
-    FS[k] = held ? fs : fsb;
-    FX[k] = ftn * g.nx + fts * -g.ny;
-    FY[k] = ftn * g.ny + fts * g.nx;
-    TI[k] = -g.ai * fts;
-    TJ[k] = -g.aj * fts + 0.0;
-    ST[k] = uint8_t(kPairTouching);
-    BR[k] = uint8_t(kind);
-    broken += held ? 0 : 1;
-    if (kEnergy && kViscous) EV[k] = (law.cn[k] * vn * vn + law.cs[k] * g.vs * g.vs) * dt;
-  }
-  return broken;
+    const Unbonded<T> u = unbonded<T, kViscous, kEnergy>(g, kn, ks, mu, fs_old, cn, cs, dt);
+    const Mask<T> broke = kernels::either(tensile, shear);
+    store(p.fn + k, select(dead, u.fn, select(broke, fnb, fn)));
+    store(p.fs + k, select(dead, u.fs, select(broke, fsb, fs)));
+    store(p.fx + k, select(dead, u.fx, ftn * g.nx + fts * -g.ny));
+    store(p.fy + k, select(dead, u.fy, ftn * g.ny + fts * g.nx));
+    store(p.ti + k, select(dead, u.ti, -g.ai * fts));
+    store(p.tj + k, select(dead, u.tj, -g.aj * fts + 0.0));
+    store_byte(p.state + k, kernels::either(u.touch, kernels::negate(dead)), kPairTouching,
+               kPairIdle);
+    // Rare: the kinds are written only where a lane broke (record_breaks clears them).
+    if (const int64_t n = count(broke)) {
+      store_kind(p.broke + k, tensile, shear);
+      broken += n;
+    }
+    if (kEnergy) {
+      store(en.friction + k, select(dead, u.friction, T{}));
+      if (kViscous) store(en.viscous + k, select(dead, u.viscous, (cn * vn * vn + cs * g.vs * g.vs) * dt));
+    }
+  });
+  return size_t(broken);
 }
 
 // Parallel bonds: the linear contact (with slip) where the discs overlap, plus the
-// cement's force and moment. A broken lane keeps the cement's forces at the break.
+// cement's force and moment. A broken lane keeps the cement's forces at the break; a
+// dead one (see contact_bond_loop) runs the unbonded law with no cement.
 template <bool kOneMat, bool kViscous, bool kEnergy>
-size_t parallel_bond_loop(const DiscArrays& d, const PairArrays& p, const PairLaw& law,
-                          const PairEnergy& en, size_t begin, size_t end) {
-  const uint32_t* __restrict I = p.i;
-  const uint32_t* __restrict J = p.j;
-  double* __restrict FN = p.fn;
-  double* __restrict FS = p.fs;
-  double* __restrict PN = p.pb_fn;
-  double* __restrict PS = p.pb_fs;
-  double* __restrict PM = p.pb_m;
-  double* __restrict FX = p.fx;
-  double* __restrict FY = p.fy;
-  double* __restrict TI = p.ti;
-  double* __restrict TJ = p.tj;
-  uint8_t* __restrict ST = p.state;
-  uint8_t* __restrict BR = p.broke;
-  const double* __restrict W = d.w;
-  double* __restrict EF = en.friction;
-  double* __restrict EV = en.viscous;
+size_t parallel_bond_loop(const DiscArrays& d_in, const PairArrays& p_in, const PairLaw& law_in,
+                          const PairEnergy& en_in, size_t begin, size_t end) {
+  const DiscArrays d = d_in;
+  const PairArrays p = p_in;
+  const PairLaw law = law_in;
+  const PairEnergy en = en_in;
   const double dt = law.dt;
-  size_t broken = 0;
-#pragma omp simd reduction(+ : broken)
-  for (size_t k = begin; k < end; ++k) {
-    const uint32_t i = I[k], j = J[k];
-    const PairGeom g = geom(d, i, j);
-    const double kn = kOneMat ? law.kn : law.kn_k[k];
-    const double ks = kOneMat ? law.ks : law.ks_k[k];
-    const double mu = kOneMat ? law.mu : law.mu_k[k];
-    const bool touch = g.overlap > 0.0;
-    const double fs_old = FS[k];
-    double fn = 0.0, fs = fs_old;
-    kernels::linear_contact(kn, ks, mu, g.overlap, g.vs * dt, fn, fs);
-    fn = touch ? fn : 0.0;
-    fs = touch ? fs : 0.0;
-    const kernels::ParallelBondConsts c{law.rbar[k],    law.area[k],    law.inertia[k],
-                                        law.kn_area[k], law.ks_area[k], law.kn_inertia[k]};
-    double fbn = PN[k], fbs = PS[k], mb = PM[k];
-    const double vn = g.dvx * g.nx + g.dvy * g.ny;
-    const int kind = kernels::parallel_bond(c, law.tn[k], law.ts[k], -vn * dt, g.vs * dt,
-                                            (W[j] - W[i]) * dt, fbn, fbs, mb);
-    const bool held = kind == kIntact;
-    PN[k] = fbn;
-    PS[k] = fbs;
-    PM[k] = mb;
-    const double bn = held ? fbn : 0.0, bs = held ? fbs : 0.0, bm = held ? mb : 0.0;
-    FN[k] = fn;
-    FS[k] = fs;
-    double ftn = fn + bn, fts = fs + bs;
+  int64_t broken = 0;
+  over_lanes(begin, end, [&](auto lanes, size_t k) {
+    using T = decltype(lanes);
+    const Geom<T> g = geom<T>(d.hot, p.i + k, p.j + k);
+    T kn, ks, mu, cn, cs;
+    law_of<T, kOneMat>(law, k, kn, ks, mu);
+    dashpots<T, kViscous>(law, k, cn, cs);
+    const T tn = load<T>(law.tn + k);
+    const Mask<T> dead = tn != tn;
+    const Mask<T> touch = g.overlap > T{};
+    const T fs_old = load<T>(p.fs + k), dus = g.vs * dt;
+    T fn{}, fs = fs_old;
+    kernels::linear_contact(kn, ks, mu, g.overlap, dus, fn, fs);
+    fn = select(touch, fn, T{});
+    fs = select(touch, fs, T{});
+    const kernels::ParallelBondConstsOf<T> c{
+        load<T>(law.rbar + k),    load<T>(law.area + k),    load<T>(law.inertia + k),
+        load<T>(law.kn_area + k), load<T>(law.ks_area + k), load<T>(law.kn_inertia + k)};
+    T fbn = load<T>(p.pb_fn + k), fbs = load<T>(p.pb_fs + k), mb = load<T>(p.pb_m + k);
+    const T vn = g.dvx * g.nx + g.dvy * g.ny;
+    Mask<T> tensile, shear;
+    kernels::parallel_bond(c, tn, load<T>(law.ts + k), -vn * dt, dus, (g.wj - g.wi) * dt, fbn,
+                           fbs, mb, tensile, shear);
+    const Mask<T> broke = kernels::either(tensile, shear);
+    store(p.pb_fn + k, select(dead, T{}, fbn));
+    store(p.pb_fs + k, select(dead, T{}, fbs));
+    store(p.pb_m + k, select(dead, T{}, mb));
+    const T bn = select(broke, T{}, fbn), bs = select(broke, T{}, fbs);
+    const T bm = select(broke, T{}, mb);
+    T ftn = fn + bn, fts = fs + bs;
     if (kViscous) {
-      ftn -= law.cn[k] * vn;
-      fts -= law.cs[k] * g.vs;
+      ftn -= cn * vn;
+      fts -= cs * g.vs;
     }
-    FX[k] = ftn * g.nx + fts * -g.ny;
-    FY[k] = ftn * g.ny + fts * g.nx;
-    TI[k] = -g.ai * fts - bm;
-    TJ[k] = -g.aj * fts + bm;
-    ST[k] = uint8_t((touch ? kPairTouching : kPairIdle) | kPairBondStiff);
-    BR[k] = uint8_t(kind);
-    broken += held ? 0 : 1;
+    const Unbonded<T> u = unbonded<T, kViscous, kEnergy>(g, kn, ks, mu, fs_old, cn, cs, dt);
+    store(p.fn + k, select(dead, u.fn, fn));
+    store(p.fs + k, select(dead, u.fs, fs));
+    store(p.fx + k, select(dead, u.fx, ftn * g.nx + fts * -g.ny));
+    store(p.fy + k, select(dead, u.fy, ftn * g.ny + fts * g.nx));
+    store(p.ti + k, select(dead, u.ti, -g.ai * fts - bm));
+    store(p.tj + k, select(dead, u.tj, -g.aj * fts + bm));
+    const Mask<T> touching = select_mask(dead, u.touch, touch);
+    uint8_t st[4];
+    store_byte(st, touching, kPairTouching, kPairIdle);
+    store_byte(p.state + k, dead, 0, kPairBondStiff);
+    for (size_t l = 0; l < sizeof(T) / sizeof(double); ++l) p.state[k + l] |= st[l];
+    if (const int64_t n = count(broke)) {
+      store_kind(p.broke + k, tensile, shear);
+      broken += n;
+    }
     if (kEnergy) {
-      EF[k] = friction_work(fs_old, fs, ks, mu * fn, g.vs * dt, touch);
-      if (kViscous) EV[k] = (law.cn[k] * vn * vn + law.cs[k] * g.vs * g.vs) * dt;
+      store(en.friction + k, select(dead, u.friction, friction_work(fs_old, fs, ks, mu * fn, dus, touch)));
+      if (kViscous) store(en.viscous + k, select(dead, u.viscous, (cn * vn * vn + cs * g.vs * g.vs) * dt));
     }
-  }
-  return broken;
+  });
+  return size_t(broken);
 }
 
 // Sum of the forces on discs [begin, end): gravity, walls, then the pairs in ascending
@@ -389,11 +537,23 @@ double integrate(const DiscUpdate& u, size_t b, size_t n, DiscVariant v) {
                    : integrate_loop<false, false, false>(u, b, n);
 }
 
+// The pair kernels' view of the discs. (MEM: 6 loads, 1 line stored a disc)
+void pack(const DiscSource& s, DiscHot* out, size_t begin, size_t end) {
+  const double* __restrict x = s.x;
+  const double* __restrict y = s.y;
+  const double* __restrict vx = s.vx;
+  const double* __restrict vy = s.vy;
+  const double* __restrict w = s.w;
+  const double* __restrict r = s.r;
+  DiscHot* __restrict h = out;
+  for (size_t q = begin; q < end; ++q) h[q] = DiscHot{x[q], y[q], vx[q], vy[q], w[q], r[q], 0.0, 0.0};
+}
+
 }  // namespace
 
 #define ROCKCUT_STR2(x) #x
 #define ROCKCUT_STR(x) ROCKCUT_STR2(x)
 extern const KernelSet kSet = {
-    ROCKCUT_STR(ROCKCUT_SIMD_NS), contacts, contact_bonds, parallel_bonds, gather, integrate};
+    ROCKCUT_STR(ROCKCUT_SIMD_NS), pack, contacts, contact_bonds, parallel_bonds, gather, integrate};
 
 }  // namespace rockcut::simd::ROCKCUT_SIMD_NS

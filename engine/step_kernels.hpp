@@ -13,8 +13,19 @@
 
 namespace rockcut::simd {
 
+// What the pair kernels read of a disc, packed into one cache line (refreshed from the
+// ParticleState arrays at the start of each step's force stage).
+struct alignas(64) DiscHot {
+  double x, y, vx, vy, w, r, pad0, pad1;
+};
+
 // Disc state read by the pair kernels.
 struct DiscArrays {
+  const DiscHot* hot;
+};
+
+// Packs discs [begin, end) of the ParticleState arrays into their DiscHot records.
+struct DiscSource {
   const double *x, *y, *vx, *vy, *w, *r;
 };
 
@@ -73,6 +84,7 @@ struct DiscVariant {
 
 struct KernelSet {
   const char* isa;
+  void (*pack)(const DiscSource&, DiscHot* out, size_t begin, size_t end);
   // Each returns the number of bonds that broke (contacts: 0).
   size_t (*contacts)(const DiscArrays&, const PairArrays&, const PairLaw&, const PairEnergy&,
                      size_t begin, size_t end, PairVariant);

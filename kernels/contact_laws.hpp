@@ -1,56 +1,63 @@
 // rockcut kernels: force-displacement laws of one contact, as small evaluators.
-// Shared by the scalar and vector paths of the engine and by the tests. Forces are
-// in the contact frame: n from disc A to disc B (or from wall to disc), t = (-n_y, n_x);
-// fn > 0 is compression, fs is the component along t of the force on B.
+// Shared by the scalar and vector paths of the engine and by the tests: each law is a
+// template over the number type, double (one contact) or Vec4 (four contacts in SIMD
+// lanes, kernels/lanes.hpp), with selects instead of branches. Forces are in the contact
+// frame: n from disc A to disc B (or from wall to disc), t = (-n_y, n_x); fn > 0 is
+// compression, fs is the component along t of the force on B.
 #pragma once
 #include <cmath>
+
+#include "kernels/lanes.hpp"
 
 namespace rockcut::kernels {
 
 // Two particle stiffnesses in series (K = k_A k_B / (k_A + k_B)).
-inline double series(double ka, double kb) { return ka * kb / (ka + kb); }
+static inline __attribute__((always_inline)) double series(double ka, double kb) { return ka * kb / (ka + kb); }
 
 // Outcome of a bond check.
 enum BreakKind : int { kIntact = 0, kTensileBreak = 1, kShearBreak = 2 };
 
 // Frictional linear contact (no bond): normal spring, incremental shear spring,
 // Coulomb slip. overlap > 0 in contact; dus the shear displacement increment of B
-// relative to A along t over the step. Selects, not branches: the engine evaluates it
-// in SIMD lanes. (FLOPS: ~6)
-inline void linear_contact(double kn, double ks, double mu, double overlap, double dus, double& fn,
-                           double& fs) {
+// relative to A along t over the step. (FLOPS: ~6)
+template <class T>
+static inline __attribute__((always_inline)) void linear_contact(T kn, T ks, T mu, T overlap, T dus, T& fn, T& fs) {
   fn = kn * overlap;
   fs -= ks * dus;
-  const double lim = mu * fn;
-  fs = fs > lim ? lim : fs;
-  fs = fs < -lim ? -lim : fs;
+  const T lim = mu * fn;
+  fs = select(fs > lim, lim, fs);
+  fs = select(fs < -lim, -lim, fs);
 }
 
 // Contact bond (PFC's linearcbond): tension allowed, no slip while intact.
 // Tensile test first, as PFC: -fn >= tn breaks in tension and zeroes both forces;
 // else |fs| >= ts breaks in shear and leaves a frictional contact if in overlap.
-// Returns the break kind; fn_break/fs_break are the forces at the break (for the
-// released energy). Branch-free, for SIMD lanes. (FLOPS: ~10)
-inline int contact_bond(double kn, double ks, double mu, double tn, double ts, double overlap,
-                        double dus, double& fn, double& fs, double& fn_break, double& fs_break) {
+// fn_break/fs_break are the forces at the break (for the released energy); tensile and
+// shear say which break happened. (FLOPS: ~10)
+template <class T>
+static inline __attribute__((always_inline)) void contact_bond(T kn, T ks, T mu, T tn, T ts, T overlap, T dus, T& fn, T& fs,
+                         T& fn_break, T& fs_break, Mask<T>& tensile, Mask<T>& shear) {
   fn = kn * overlap;
   fs -= ks * dus;
   fn_break = fn;
   fs_break = fs;
-  // Bitwise & and |, not && and ||: every comparison is evaluated, so that the
-  // compiler can turn them all into lane masks.
-  const bool tensile = -fn >= tn;
-  const bool shear = !tensile & (std::fabs(fs) >= ts);
-  const double lim = mu * fn;
-  const double slid = fs > lim ? lim : (fs < -lim ? -lim : fs);
-  const bool gone = tensile | (shear & !(overlap > 0.0));
-  fn = gone ? 0.0 : fn;
-  fs = gone ? 0.0 : (shear ? slid : fs);
+  tensile = -fn >= tn;
+  shear = both(negate(tensile), abs_of(fs) >= ts);
+  const T lim = mu * fn;
+  const T slid = select(fs > lim, lim, select(fs < -lim, -lim, fs));
+  const Mask<T> gone = either(tensile, both(shear, negate(overlap > T{})));
+  fn = select(gone, T{}, fn);
+  fs = select(gone, T{}, select(shear, slid, fs));
+}
+
+// The break kind of a scalar contact bond or parallel bond check.
+static inline __attribute__((always_inline)) int break_kind(bool tensile, bool shear) {
   return tensile ? kTensileBreak : (shear ? kShearBreak : kIntact);
 }
 
 // Strain energy stored in a contact's springs [J].
-inline double spring_energy(double kn, double ks, double fn, double fs) {
+template <class T>
+static inline __attribute__((always_inline)) T spring_energy(T kn, T ks, T fn, T fs) {
   return 0.5 * fn * fn / kn + 0.5 * fs * fs / ks;
 }
 
@@ -58,7 +65,7 @@ inline double spring_energy(double kn, double ks, double fn, double fs) {
 struct ParallelBondGeom {
   double rbar, area, inertia;  // half-width [m], 2 rbar t [m^2], 2 rbar^3 t / 3 [m^4]
 };
-inline ParallelBondGeom parallel_bond_geom(double lambda, double ra, double rb, double t) {
+static inline __attribute__((always_inline)) ParallelBondGeom parallel_bond_geom(double lambda, double ra, double rb, double t) {
   const double rbar = lambda * (ra < rb ? ra : rb);
   return {rbar, 2.0 * rbar * t, 2.0 * rbar * rbar * rbar * t / 3.0};
 }
@@ -66,11 +73,14 @@ inline ParallelBondGeom parallel_bond_geom(double lambda, double ra, double rb, 
 // What a parallel bond's law reads, fixed while it holds: its geometry and the products
 // of its stiffnesses per area kbn, kbs [Pa/m] with its area and second moment. The
 // engine derives them once per bond (at a rebuild), not every step.
-struct ParallelBondConsts {
-  double rbar, area, inertia;           // as ParallelBondGeom
-  double kn_area, ks_area, kn_inertia;  // kbn A, kbs A [N/m], kbn I [N m]
+template <class T>
+struct ParallelBondConstsOf {
+  T rbar, area, inertia;           // as ParallelBondGeom
+  T kn_area, ks_area, kn_inertia;  // kbn A, kbs A [N/m], kbn I [N m]
 };
-inline ParallelBondConsts parallel_bond_consts(double lambda, double ra, double rb, double t,
+using ParallelBondConsts = ParallelBondConstsOf<double>;
+
+static inline __attribute__((always_inline)) ParallelBondConsts parallel_bond_consts(double lambda, double ra, double rb, double t,
                                                double kbn, double kbs) {
   const ParallelBondGeom g = parallel_bond_geom(lambda, ra, rb, t);
   return {g.rbar, g.area, g.inertia, kbn * g.area, kbs * g.area, kbn * g.inertia};
@@ -79,20 +89,25 @@ inline ParallelBondConsts parallel_bond_consts(double lambda, double ra, double 
 // Parallel bond increments over one step: dun the normal approach (compression +),
 // dus the shear displacement of B along t, dtheta = (w_B - w_A) dt. Forces fbn
 // (compression +), fbs, moment mb on B. Tensile stress = -fbn/A + |mb| rbar / I; shear
-// stress = |fbs| / A (P&C 2004 eq. 9). Branch-free, for SIMD lanes. (FLOPS: ~14)
-inline int parallel_bond(const ParallelBondConsts& c, double sigma_c, double tau_c, double dun,
-                         double dus, double dtheta, double& fbn, double& fbs, double& mb) {
+// stress = |fbs| / A (P&C 2004 eq. 9); tensile and shear say which limit was reached.
+// (FLOPS: ~14)
+template <class T>
+static inline __attribute__((always_inline)) void parallel_bond(const ParallelBondConstsOf<T>& c, T sigma_c, T tau_c, T dun, T dus,
+                          T dtheta, T& fbn, T& fbs, T& mb, Mask<T>& tensile, Mask<T>& shear) {
   fbn += c.kn_area * dun;
   fbs -= c.ks_area * dus;
   mb -= c.kn_inertia * dtheta;
-  const double sigma = -fbn / c.area + std::fabs(mb) * c.rbar / c.inertia;
-  const double tau = std::fabs(fbs) / c.area;
-  return sigma >= sigma_c ? kTensileBreak : (tau >= tau_c ? kShearBreak : kIntact);
+  const T sigma = -fbn / c.area + abs_of(mb) * c.rbar / c.inertia;
+  const T tau = abs_of(fbs) / c.area;
+  tensile = sigma >= sigma_c;
+  shear = both(negate(tensile), tau >= tau_c);
 }
 
 // Energy stored in a parallel bond [J].
-inline double parallel_bond_energy(const ParallelBondConsts& c, double fbn, double fbs, double mb) {
-  return 0.5 * fbn * fbn / c.kn_area + 0.5 * fbs * fbs / c.ks_area + 0.5 * mb * mb / c.kn_inertia;
+template <class T>
+static inline __attribute__((always_inline)) T parallel_bond_energy(const ParallelBondConstsOf<T>& c, T fbn, T fbs, T mb) {
+  return 0.5 * fbn * fbn / c.kn_area + 0.5 * fbs * fbs / c.ks_area +
+         0.5 * mb * mb / c.kn_inertia;
 }
 
 }  // namespace rockcut::kernels

@@ -2,17 +2,21 @@
 #pragma once
 #include <cmath>
 
+#include "kernels/lanes.hpp"
+
 namespace rockcut::kernels {
 
 // PFC's local damping: the unbalanced force f is reduced by alpha |f| against the
 // direction of the velocity v (v at the previous half step). (FLOPS: 3)
-inline double local_damping(double f, double v, double alpha) {
-  const double s = v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0);
-  return f - alpha * std::fabs(f) * s;
+template <class T>
+static inline __attribute__((always_inline)) T local_damping(T f, T v, double alpha) {
+  const T s = select(v > T{}, T{} + 1.0, select(v < T{}, T{} - 1.0, T{}));
+  return f - alpha * abs_of(f) * s;
 }
 
 // Velocity at t + dt/2 from the velocity at t - dt/2 (Newton, centred differences).
-inline double advance_velocity(double v, double f, double inv_m, double dt) {
+template <class T>
+static inline __attribute__((always_inline)) T advance_velocity(T v, T f, T inv_m, double dt) {
   return v + f * inv_m * dt;
 }
 

@@ -14,7 +14,7 @@ struct Closest {
 };
 
 // Closest point on the segment a-b to p.
-inline Closest closest_on_segment(double px, double py, double ax, double ay, double bx,
+static inline Closest closest_on_segment(double px, double py, double ax, double ay, double bx,
                                   double by) {
   const double ex = bx - ax, ey = by - ay;
   const double len2 = ex * ex + ey * ey;
@@ -33,7 +33,7 @@ inline Closest closest_on_segment(double px, double py, double ax, double ay, do
 }
 
 // Angle a mapped into [a0, a0 + 2 pi).
-inline double wrap_from(double a, double a0) {
+static inline double wrap_from(double a, double a0) {
   const double two_pi = 6.283185307179586;
   double d = std::fmod(a - a0, two_pi);
   if (d < 0.0) d += two_pi;
@@ -41,7 +41,7 @@ inline double wrap_from(double a, double a0) {
 }
 
 // Closest point on the arc centred at c, radius rho, counter-clockwise from a0 to a1.
-inline Closest closest_on_arc(double px, double py, double cx, double cy, double rho, double a0,
+static inline Closest closest_on_arc(double px, double py, double cx, double cy, double rho, double a0,
                               double a1) {
   const double dx = px - cx, dy = py - cy;
   const double ang = wrap_from(std::atan2(dy, dx), a0);
