@@ -15,6 +15,7 @@
 #include "analysis/fragments.hpp"
 #include "drivers/cut_scene.hpp"
 #include "drivers/cut_summary.hpp"
+#include "drivers/energy_report.hpp"
 #include "engine/engine.hpp"
 #include "io/checkpoint.hpp"
 #include "io/progress.hpp"
@@ -51,6 +52,7 @@ struct CutState {
   // (stage_row without its penetration).
   std::vector<std::vector<double>> chip_hist;
   std::vector<uint8_t> zone_so_far;  // per disc: in the crushing zone at some check
+  EnergyReport energy;               // the budget's reference (output.energy)
 
   nlohmann::json to_json() const {
     return {{"work", work},
@@ -74,7 +76,8 @@ struct CutState {
             {"next_frag", next_frag},
             {"left_body_at", left_body_at},
             {"chip_hist", chip_hist},
-            {"zone_so_far", zone_so_far}};
+            {"zone_so_far", zone_so_far},
+            {"energy", energy.to_json()}};
   }
   void from_json(const nlohmann::json& j) {
     work = j.at("work");
@@ -100,6 +103,7 @@ struct CutState {
     left_body_at = j.at("left_body_at").get<std::vector<double>>();
     chip_hist = j.at("chip_hist").get<std::vector<std::vector<double>>>();
     zone_so_far = j.value("zone_so_far", std::vector<uint8_t>{});
+    if (j.contains("energy")) energy.from_json(j.at("energy"));
     // A checkpoint from before the stage samples: those checks have none (NaN).
     const size_t width = kChipColumns + stage_row_names().size() - 1;
     for (auto& row : chip_hist) row.resize(width, std::numeric_limits<double>::quiet_NaN());
@@ -126,14 +130,7 @@ struct CutRunner {
 
   void start() {
     if (opt.resume) {
-      nlohmann::json js;
-      std::string toml, note;
-      if (!load_checkpoint(opt.out_dir, m, js, toml, &note))
-        throw ConfigError(opt.out_dir + ": --resume: no checkpoint in this folder");
-      if (!note.empty()) std::fprintf(stderr, "rockcut: %s\n", note.c_str());
-      if (toml != cfg.to_toml())
-        throw ConfigError(opt.out_dir + ": --resume: the scene differs from the checkpoint's");
-      st.from_json(js);
+      st.from_json(resume_checkpoint(cfg, opt, m));
       s.x_entry = st.x_entry;
       s.pick.tip_x = st.tip_x;
     } else {
@@ -148,20 +145,7 @@ struct CutRunner {
     pick = m.walls.group("pick");
     fixed = m.walls.group("fixed");
     initial_bonds = bonds_per_disc(m.bonds, m.p.size(), false);
-    if (cfg.flag("output.results_h5")) {
-      const std::string path = opt.out_dir + "/results.h5";
-      if (opt.resume) {
-        // Keeps the frames and cracks written before the checkpoint.
-        std::string note;
-        h5 =
-            ResultsWriter::resume(path, provenance(), cfg.to_toml(), cfg.integer("seed"), m, &note);
-        if (!note.empty()) std::fprintf(stderr, "rockcut: %s\n", note.c_str());
-      } else {
-        h5 =
-            std::make_unique<ResultsWriter>(path, provenance(), cfg.to_toml(), cfg.integer("seed"));
-        h5->write_static(m);
-      }
-    }
+    if (cfg.flag("output.results_h5")) h5 = open_results(cfg, opt, m);
   }
 
   // The same boundary and labels as the summary's (drivers/cut_summary.cpp).
@@ -231,6 +215,10 @@ struct CutRunner {
     const double n = st.acc_n > 0 ? double(st.acc_n) : 1.0;
     st.hist.push_back({pen * 1e3, travel() * 1e3, m.time, st.acc_fc / n, st.acc_fn / n,
                        double(tens), double(m.cracks.size() - tens), kinetic_energy(m.p), st.work});
+    if (m.params.sim.energy) {
+      const std::vector<double> er = st.energy.row(m);
+      st.hist.back().insert(st.hist.back().end(), er.begin(), er.end());
+    }
     st.acc_fc = st.acc_fn = 0;
     st.acc_n = 0;
   }
@@ -283,6 +271,7 @@ struct CutRunner {
       const double pen_before = penetration(), t_before = m.time;
       const size_t cracks_before = m.cracks.size();
       e.step();
+      st.energy.after_step(m);
       for (size_t k = cracks_before; k < m.cracks.size(); ++k) m.cracks[k].penetration = pen_before;
       ++st.steps;
       const double fc = -m.walls.group_fx[pick], fn = m.walls.group_fy[pick];
@@ -350,7 +339,10 @@ struct CutRunner {
     j["particle_steps_per_s"] = total > 0 ? double(m.p.size()) * double(st.steps) / total : 0.0;
     j["interrupted"] = interrupted;
     j["resumed"] = opt.resume;
-    const std::vector<std::string> names = cut_history_names();
+    if (m.params.sim.energy) j["energy"] = st.energy.summary(m);
+    std::vector<std::string> names = cut_history_names();
+    if (m.params.sim.energy)
+      for (const std::string& c : EnergyReport::columns()) names.push_back(c);
     write_csv(opt.out_dir, "history.csv", names, st.hist);
     if (s.fragments_every > 0) {
       std::vector<std::string> cn = {"penetration_mm",

@@ -370,23 +370,25 @@ void Builder::file_bonds() {
   Scratch scratch;
   rebuild_neighbours(m, scratch);
   ContactList& c = m.contacts;
-  std::vector<uint64_t> keys(c.size());
-  for (size_t k = 0; k < c.size(); ++k) keys[k] = pair_key(c.i[k], c.j[k]);
+  // Each pair of the list by its discs (the list orders a pair by id, not by index).
+  std::unordered_map<uint64_t, size_t> pair_of;
+  for (size_t k = 0; k < c.size(); ++k) pair_of.emplace(pair_key(c.i[k], c.j[k]), k);
   std::mt19937_64 rng(uint64_t(cfg.integer("seed")));
   BondState& b = m.bonds;
   for (const BondRecord& r : recs) {
     auto ia = by_id.find(r.a), ib = by_id.find(r.b);
     if (ia == by_id.end() || ib == by_id.end()) bad(r, "no disc of that id in the scene");
-    const uint32_t i = uint32_t(std::min(ia->second, ib->second));
-    const uint32_t j = uint32_t(std::max(ia->second, ib->second));
+    auto it = pair_of.find(pair_key(uint32_t(ia->second), uint32_t(ib->second)));
+    if (it == pair_of.end())
+      it = pair_of.find(pair_key(uint32_t(ib->second), uint32_t(ia->second)));
+    if (it == pair_of.end())
+      bad(r, "the discs are not within the neighbour cutoff (r_a + r_b + skin) of each other");
+    const size_t k = it->second;
+    const uint32_t i = c.i[k], j = c.j[k];
     const Material& mat = m.params.materials[m.p.mat[i]];
     if (mat.bond == BondModel::kNone) bad(r, "material '" + mat.name + "' has no bond model");
     if (b.size() > 0 && b.model != mat.bond) bad(r, "one bond model per scene");
     b.model = mat.bond;
-    const auto it = std::lower_bound(keys.begin(), keys.end(), pair_key(i, j));
-    if (it == keys.end() || *it != pair_key(i, j))
-      bad(r, "the discs are not within the neighbour cutoff (r_a + r_b + skin) of each other");
-    const size_t k = size_t(it - keys.begin());
     if (c.bond[k] >= 0) bad(r, "listed twice");
     const bool pb = mat.bond == BondModel::kParallel;
     if (!(r.tn > 0) &&
@@ -394,19 +396,13 @@ void Builder::file_bonds() {
       bad(r, "no strengths in the file and none in material '" + mat.name +
                  "' (tn_strength, ts_strength)");
     c.bond[k] = int32_t(b.size());
-    b.i.push_back(i);
-    b.j.push_back(j);
-    b.tn.push_back(r.tn > 0 ? r.tn
-                            : truncated_normal(pb ? mat.pb_tn_mean : mat.tn_mean,
-                                               pb ? mat.pb_tn_std : mat.tn_std, next_mt, &rng));
-    b.ts.push_back(r.ts > 0 ? r.ts
-                            : truncated_normal(pb ? mat.pb_ts_mean : mat.ts_mean,
-                                               pb ? mat.pb_ts_std : mat.ts_std, next_mt, &rng));
-    b.intact.push_back(1);
-    b.break_step.push_back(-1);
-    b.pb_fn.push_back(0.0);
-    b.pb_fs.push_back(0.0);
-    b.pb_m.push_back(0.0);
+    const double tn = r.tn > 0 ? r.tn
+                               : truncated_normal(pb ? mat.pb_tn_mean : mat.tn_mean,
+                                                  pb ? mat.pb_tn_std : mat.tn_std, next_mt, &rng);
+    b.add(i, j, tn,
+          r.ts > 0 ? r.ts
+                   : truncated_normal(pb ? mat.pb_ts_mean : mat.ts_mean,
+                                      pb ? mat.pb_ts_std : mat.ts_std, next_mt, &rng));
   }
   m.need_rebuild = true;
 }

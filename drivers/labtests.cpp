@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "analysis/fragments.hpp"
+#include "drivers/energy_report.hpp"
 #include "engine/engine.hpp"
 #include "setup/bonds.hpp"
 
@@ -165,6 +166,19 @@ void finish_run(LabRun& run, const Model& m, int64_t step0, double t0) {
   run.seconds = omp_get_wtime() - t0;
 }
 
+// Side discs: those within half a mean radius of the sides of the generation box, away
+// from the platens (the middle 80 % of the height, as PFC's gauge discs).
+void side_discs(const ParticleState& p, const Specimen& s, double ybot, double ytop,
+                std::vector<uint32_t>& left, std::vector<uint32_t>& right) {
+  const double band = 0.5 * s.report.rmean, H = ytop - ybot;
+  const double x0 = s.spec.x0, W = s.spec.width;
+  for (uint32_t k = 0; k < p.size(); ++k) {
+    if (std::fabs(p.y[k] - 0.5 * (ybot + ytop)) > 0.4 * H) continue;
+    if (p.x[k] - p.r[k] < x0 + band) left.push_back(k);
+    if (p.x[k] + p.r[k] > x0 + W - band) right.push_back(k);
+  }
+}
+
 }  // namespace
 
 UcsResult run_ucs(const Specimen& s, const Material& mat, const LabOptions& o, uint64_t bond_seed) {
@@ -183,23 +197,18 @@ UcsResult run_ucs(const Specimen& s, const Material& mat, const LabOptions& o, u
   r.run.start_gap = H;
   const int top = add_platen(m, "top", sp.x0 - W, sp.x0 + 2 * W, ytop, -o.platen_speed, mat, o);
   const int bot = add_platen(m, "bottom", sp.x0 - W, sp.x0 + 2 * W, ybot, o.platen_speed, mat, o);
-  // Side discs: those within half a mean radius of the sides of the generation box, away
-  // from the platens (the middle 80 % of the height, as PFC's gauge discs).
   std::vector<uint32_t> left, right;
-  const double band = 0.5 * s.report.rmean;
-  for (uint32_t k = 0; k < m.p.size(); ++k) {
-    if (std::fabs(m.p.y[k] - 0.5 * (ybot + ytop)) > 0.4 * H) continue;
-    if (m.p.x[k] - m.p.r[k] < sp.x0 + band) left.push_back(k);
-    if (m.p.x[k] + m.p.r[k] > sp.x0 + W - band) right.push_back(k);
-  }
+  side_discs(m.p, s, ybot, ytop, left, right);
   Engine e(m);
   const int64_t step0 = m.step;
   const std::vector<double> xl0 = x_of(m.p, left), xr0 = x_of(m.p, right);
   const Wall& wt = m.walls.walls[0];
   const Wall& wb = m.walls.walls[1];
   double peak = 0.0, first = -1.0;
+  EnergyReport energy;
   while (m.step - step0 < o.max_steps) {
     e.step();
+    energy.after_step(m);
     const double ft = m.walls.group_fy[top], fb = m.walls.group_fy[bot];
     const double stress = 0.5 * (ft - fb) / (W * thick);
     if (first < 0.0) first = r.run.initial_load = stress;
@@ -216,6 +225,7 @@ UcsResult run_ucs(const Specimen& s, const Material& mat, const LabOptions& o, u
     row.stress = stress;
     row.force_top = ft;
     row.force_bottom = fb;
+    if (m.params.sim.energy) row.energy = energy.row(m);
     count_cracks(m, row.tensile, row.shear);
     r.curve.push_back(row);
     if (o.stop_stress > 0.0 && stress >= o.stop_stress) break;
@@ -229,6 +239,7 @@ UcsResult run_ucs(const Specimen& s, const Material& mat, const LabOptions& o, u
   ucs_moduli(r, o);
   count_cracks(m, r.tensile, r.shear);
   finish_run(r.run, m, step0, t0);
+  if (m.params.sim.energy) r.run.energy = energy.summary(m);
   return r;
 }
 
@@ -253,8 +264,10 @@ BrazilianResult run_brazilian(const Specimen& s, const Material& mat, const LabO
   const Wall& wt = m.walls.walls[0];
   const Wall& wb = m.walls.walls[1];
   double disp_at_peak = 0.0, first = -1.0;
+  EnergyReport energy;
   while (m.step - step0 < o.max_steps) {
     e.step();
+    energy.after_step(m);
     const double force = 0.5 * (m.walls.group_fy[top] - m.walls.group_fy[bot]);
     if (first < 0.0) first = r.run.initial_load = force;
     const double disp = r.run.start_gap - (wt.ay - wb.ay);
@@ -263,7 +276,8 @@ BrazilianResult run_brazilian(const Specimen& s, const Material& mat, const LabO
       disp_at_peak = disp;
     }
     if ((m.step - step0) % o.record_every != 0) continue;
-    BrazilianRow row{m.step, disp, force, 0, 0};
+    BrazilianRow row{m.step, disp, force, 0, 0, {}};
+    if (m.params.sim.energy) row.energy = energy.row(m);
     count_cracks(m, row.tensile, row.shear);
     r.curve.push_back(row);
     if (disp > o.max_strain * D) break;
@@ -275,20 +289,43 @@ BrazilianResult run_brazilian(const Specimen& s, const Material& mat, const LabO
   r.sigma_t = 2.0 * r.f_max / (M_PI * D * thick);
   count_cracks(m, r.tensile, r.shear);
   finish_run(r.run, m, step0, t0);
+  if (m.params.sim.energy) r.run.energy = energy.summary(m);
   return r;
 }
+
+namespace {
+
+std::string energy_header() {
+  std::string h;
+  for (const std::string& c : EnergyReport::columns()) h += "," + c;
+  return h;
+}
+
+std::string energy_values(const std::vector<double>& v) {
+  std::string s;
+  char buf[32];
+  for (double x : v) {
+    std::snprintf(buf, sizeof buf, ",%.9g", x);
+    s += buf;
+  }
+  return s;
+}
+
+}  // namespace
 
 void write_ucs_csv(const UcsResult& r, const std::string& path) {
   std::ofstream f(path);
   if (!f) throw std::runtime_error("labtests: cannot write " + path);
+  const bool energy = !r.curve.empty() && !r.curve[0].energy.empty();
   f << "step,axial_strain,lateral_strain,axial_stress_Pa,tensile_cracks,shear_cracks,"
-       "top_platen_force_N,bottom_platen_force_N\n";
+       "top_platen_force_N,bottom_platen_force_N"
+    << (energy ? energy_header() : "") << "\n";
   char buf[256];
   for (const UcsRow& row : r.curve) {
-    std::snprintf(buf, sizeof buf, "%lld,%.9g,%.9g,%.9g,%d,%d,%.9g,%.9g\n", (long long)row.step,
+    std::snprintf(buf, sizeof buf, "%lld,%.9g,%.9g,%.9g,%d,%d,%.9g,%.9g", (long long)row.step,
                   row.strain_axial, row.strain_lateral, row.stress, row.tensile, row.shear,
                   row.force_top, row.force_bottom);
-    f << buf;
+    f << buf << energy_values(row.energy) << "\n";
   }
   if (!f) throw std::runtime_error("labtests: write failed for " + path);
 }
@@ -296,12 +333,14 @@ void write_ucs_csv(const UcsResult& r, const std::string& path) {
 void write_brazilian_csv(const BrazilianResult& r, const std::string& path) {
   std::ofstream f(path);
   if (!f) throw std::runtime_error("labtests: cannot write " + path);
-  f << "step,displacement_m,force_N,tensile_cracks,shear_cracks\n";
+  const bool energy = !r.curve.empty() && !r.curve[0].energy.empty();
+  f << "step,displacement_m,force_N,tensile_cracks,shear_cracks" << (energy ? energy_header() : "")
+    << "\n";
   char buf[200];
   for (const BrazilianRow& row : r.curve) {
-    std::snprintf(buf, sizeof buf, "%lld,%.9g,%.9g,%d,%d\n", (long long)row.step, row.displacement,
+    std::snprintf(buf, sizeof buf, "%lld,%.9g,%.9g,%d,%d", (long long)row.step, row.displacement,
                   row.force, row.tensile, row.shear);
-    f << buf;
+    f << buf << energy_values(row.energy) << "\n";
   }
   if (!f) throw std::runtime_error("labtests: write failed for " + path);
 }

@@ -2,6 +2,7 @@
 // uniaxial compression (UCS, E, nu) and the Brazilian disc (tensile strength).
 #pragma once
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,7 @@ struct LabRun {
   double time = 0, dt = 0;    // simulated time of the loading [s], last timestep [s]
   size_t walls = 0;
   double seconds = 0.0;
+  nlohmann::json energy;  // the loading's energy budget (sim.energy on; EnergyReport)
 };
 
 // A least-squares fit over the rows of the curve whose stress is in [lo, hi] x peak.
@@ -62,6 +64,7 @@ struct UcsRow {
   double stress;                        // axial stress [Pa]
   int tensile, shear;                   // cumulative crack counts
   double force_top, force_bottom;       // force on each platen, along y, per thickness t [N]
+  std::vector<double> energy;           // EnergyReport::columns() (sim.energy on)
 };
 
 struct UcsResult {
@@ -82,6 +85,7 @@ struct BrazilianRow {
   double displacement;  // platen approach [m]
   double force;         // platen force per thickness t [N]
   int tensile, shear;
+  std::vector<double> energy;  // EnergyReport::columns() (sim.energy on)
 };
 
 struct BrazilianResult {

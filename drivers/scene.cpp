@@ -3,6 +3,7 @@
 
 #include <omp.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <sstream>
@@ -12,6 +13,7 @@
 #include "drivers/scene_discs.hpp"
 #include "drivers/scene_lab.hpp"
 #include "io/atomic_file.hpp"
+#include "io/checkpoint.hpp"
 #include "io/provenance.hpp"
 
 namespace rockcut {
@@ -52,6 +54,10 @@ Schema scene_common_schema() {
       {"sim.guard_every", KeyType::kInt, "100", "steps", "steps between stability checks", 1, 1e9},
       {"sim.guard_overlap", KeyType::kFloat, "0.5", "",
        "largest overlap allowed, fraction of the smaller radius", 0.01, 2},
+      {"output.energy", KeyType::kBool, "false", "",
+       "keep the energy budget (boundary and body work, kinetic and strain energy, slip, "
+       "damping, bond breaks, the balance error): history.csv columns and summary.json's energy "
+       "(docs/energy.md)"},
       {"output.history_every", KeyType::kInt, "100", "steps",
        "steps between history rows (lab scenes: between curve rows)", 1, 1e9},
       {"output.checkpoint_every", KeyType::kInt, "0", "steps",
@@ -81,6 +87,34 @@ void apply_sim_keys(const Config& cfg, SimParams& sim) {
   sim.skin_fraction = cfg.num("sim.skin_fraction");
   sim.guard_every = static_cast<int>(cfg.integer("sim.guard_every"));
   sim.guard_overlap = cfg.num("sim.guard_overlap");
+  sim.energy = cfg.values.count("output.energy") && cfg.flag("output.energy");
+}
+
+nlohmann::json resume_checkpoint(const Config& cfg, const RunOptions& opt, Model& m) {
+  nlohmann::json js;
+  std::string toml, note;
+  if (!load_checkpoint(opt.out_dir, m, js, toml, &note))
+    throw ConfigError(opt.out_dir + ": --resume: no checkpoint in this folder");
+  if (!note.empty()) std::fprintf(stderr, "rockcut: %s\n", note.c_str());
+  if (toml != cfg.to_toml())
+    throw ConfigError(opt.out_dir + ": --resume: the scene differs from the checkpoint's");
+  return js;
+}
+
+std::unique_ptr<ResultsWriter> open_results(const Config& cfg, const RunOptions& opt,
+                                            const Model& m) {
+  const std::string path = opt.out_dir + "/results.h5";
+  if (opt.resume) {
+    // Keeps the frames and cracks written before the checkpoint.
+    std::string note;
+    auto h5 =
+        ResultsWriter::resume(path, provenance(), cfg.to_toml(), cfg.integer("seed"), m, &note);
+    if (!note.empty()) std::fprintf(stderr, "rockcut: %s\n", note.c_str());
+    return h5;
+  }
+  auto h5 = std::make_unique<ResultsWriter>(path, provenance(), cfg.to_toml(), cfg.integer("seed"));
+  h5->write_static(m);
+  return h5;
 }
 
 void register_scene_type(SceneType t) {

@@ -2,12 +2,14 @@
 // function that builds the model from a Config, drives it and writes its outputs.
 #pragma once
 #include <functional>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "engine/model.hpp"
 #include "io/config.hpp"
 #include "io/frame_sink.hpp"
+#include "io/results_h5.hpp"
 
 namespace rockcut {
 
@@ -36,6 +38,14 @@ void register_builtin_scenes();
 void register_scene_type(SceneType t);
 const SceneType& scene_type(const std::string& name);
 int run_scene(const Config& cfg, const RunOptions& opt);
+
+// --resume: loads out_dir's checkpoint into m and returns the driver's state; throws a
+// ConfigError when there is none or it holds another scene.
+nlohmann::json resume_checkpoint(const Config& cfg, const RunOptions& opt, Model& m);
+// The run's results.h5: a new one with m's static data, or on --resume the file the
+// interrupted run left (io/results_h5.hpp, ResultsWriter::resume).
+std::unique_ptr<ResultsWriter> open_results(const Config& cfg, const RunOptions& opt,
+                                            const Model& m);
 
 // Fills SimParams from the common "sim.*" keys.
 void apply_sim_keys(const Config& cfg, SimParams& sim);

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "drivers/energy_report.hpp"
 #include "drivers/scene.hpp"
 #include "engine/engine.hpp"
 #include "kernels/contact_laws.hpp"
@@ -172,9 +173,11 @@ int run_box(const Config& cfg, const RunOptions& opt) {
   Engine e(m);
   const int64_t steps = cfg.integer("box.steps"), every = cfg.integer("output.history_every");
   std::vector<std::vector<double>> hist;
+  EnergyReport energy;
   const auto t0 = std::chrono::steady_clock::now();
   for (int64_t s = 0; s < steps; ++s) {
     e.step();
+    energy.after_step(m);
     if (m.step % every == 0 || s + 1 == steps) {
       size_t tens = 0;
       for (auto& c : m.cracks) tens += c.type == CrackType::kTensile;
@@ -182,6 +185,10 @@ int run_box(const Config& cfg, const RunOptions& opt) {
       hist.push_back({double(m.step), m.time, kinetic_energy(m.p), strain_energy(m),
                       top >= 0 ? m.walls.group_fy[top] : 0.0, double(tens),
                       double(m.cracks.size() - tens)});
+      if (m.params.sim.energy) {
+        const std::vector<double> er = energy.row(m);
+        hist.back().insert(hist.back().end(), er.begin(), er.end());
+      }
     }
   }
   const double wall_s =
@@ -194,8 +201,13 @@ int run_box(const Config& cfg, const RunOptions& opt) {
   j["kinetic_energy_J"] = kinetic_energy(m.p);
   j["strain_energy_J"] = strain_energy(m);
   j["state_hash"] = state_hash(m);
-  write_csv(opt.out_dir, "history.csv",
-            {"step", "time_s", "kinetic_J", "strain_J", "top_wall_fy_N", "tensile", "shear"}, hist);
+  std::vector<std::string> names = {"step",          "time_s",  "kinetic_J", "strain_J",
+                                    "top_wall_fy_N", "tensile", "shear"};
+  if (m.params.sim.energy) {
+    j["energy"] = energy.summary(m);
+    for (const std::string& c : EnergyReport::columns()) names.push_back(c);
+  }
+  write_csv(opt.out_dir, "history.csv", names, hist);
   write_json(opt.out_dir, "summary.json", j);
   if (!opt.quiet)
     std::printf("box: %zu discs, %lld steps in %.2f s (%.3g particle-steps/s), %zu cracks\n",

@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "drivers/discs_model.hpp"
+#include "drivers/energy_report.hpp"
 #include "drivers/scene.hpp"
 #include "engine/engine.hpp"
 #include "io/checkpoint.hpp"
@@ -20,20 +21,13 @@
 namespace rockcut {
 namespace {
 
-std::vector<std::string> history_names() {
-  return {
+std::vector<std::string> history_names(bool energy) {
+  std::vector<std::string> n = {
       "step",     "time_s",   "dt_s",    "kinetic_J", "kinetic_translation_J", "kinetic_rotation_J",
       "strain_J", "contacts", "tensile", "shear"};
-}
-
-// Kinetic energy of translation and of rotation [J], from the half-step velocities.
-std::pair<double, double> kinetic_parts(const ParticleState& p) {
-  double tr = 0, rot = 0;
-  for (size_t q = 0; q < p.size(); ++q) {
-    tr += 0.5 * p.m[q] * (p.vx[q] * p.vx[q] + p.vy[q] * p.vy[q]);
-    rot += 0.5 * p.inertia[q] * p.w[q] * p.w[q];
-  }
-  return {tr, rot};
+  if (energy)
+    for (const std::string& c : EnergyReport::columns()) n.push_back(c);
+  return n;
 }
 
 std::vector<std::string> trajectory_names() {
@@ -46,13 +40,15 @@ struct DiscsState {
   double wall_s = 0;  // run time before a resume [s]
   std::vector<std::vector<double>> hist, traj, walls;
   std::vector<int64_t> state_steps;  // steps of the states in results.h5
+  EnergyReport energy;
 
   nlohmann::json to_json() const {
     return {{"wall_s", wall_s},
             {"hist", hist},
             {"traj", traj},
             {"walls", walls},
-            {"state_steps", state_steps}};
+            {"state_steps", state_steps},
+            {"energy", energy.to_json()}};
   }
   void from_json(const nlohmann::json& j) {
     wall_s = j.at("wall_s");
@@ -60,6 +56,7 @@ struct DiscsState {
     traj = j.at("traj").get<std::vector<std::vector<double>>>();
     walls = j.at("walls").get<std::vector<std::vector<double>>>();
     state_steps = j.at("state_steps").get<std::vector<int64_t>>();
+    energy.from_json(j.at("energy"));
   }
 };
 
@@ -102,31 +99,11 @@ struct DiscsRunner {
   bool done() const { return len.steps > 0 ? m.step >= len.steps : m.time >= len.time; }
 
   void start() {
-    if (opt.resume) {
-      nlohmann::json js;
-      std::string toml, note;
-      if (!load_checkpoint(opt.out_dir, m, js, toml, &note))
-        throw ConfigError(opt.out_dir + ": --resume: no checkpoint in this folder");
-      if (!note.empty()) std::fprintf(stderr, "rockcut: %s\n", note.c_str());
-      if (toml != cfg.to_toml())
-        throw ConfigError(opt.out_dir + ": --resume: the scene differs from the checkpoint's");
-      st.from_json(js);
-    } else {
+    if (opt.resume)
+      st.from_json(resume_checkpoint(cfg, opt, m));
+    else
       m = build_discs_model(cfg);
-    }
-    if (cfg.flag("output.results_h5")) {
-      const std::string path = opt.out_dir + "/results.h5";
-      if (opt.resume) {
-        std::string note;
-        h5 =
-            ResultsWriter::resume(path, provenance(), cfg.to_toml(), cfg.integer("seed"), m, &note);
-        if (!note.empty()) std::fprintf(stderr, "rockcut: %s\n", note.c_str());
-      } else {
-        h5 =
-            std::make_unique<ResultsWriter>(path, provenance(), cfg.to_toml(), cfg.integer("seed"));
-        h5->write_static(m);
-      }
-    }
+    if (cfg.flag("output.results_h5")) h5 = open_results(cfg, opt, m);
   }
 
   // Indices of the traced discs (by id; indices may change when the engine is made).
@@ -146,10 +123,23 @@ struct DiscsRunner {
   std::vector<double> history_row() const {
     size_t tens = 0, active = 0;
     for (const CrackEvent& c : m.cracks) tens += c.type == CrackType::kTensile;
-    for (double k : m.contacts.kn) active += k > 0;
-    const auto [tr, rot] = kinetic_parts(m.p);
-    return {double(m.step),   m.time,         m.dt,         kinetic_energy(m.p),           tr, rot,
-            strain_energy(m), double(active), double(tens), double(m.cracks.size() - tens)};
+    for (size_t k = 0; k < m.contacts.size(); ++k) active += m.contacts.active(k);
+    const StoredEnergy e = stored_energy(m);
+    std::vector<double> row = {double(m.step),
+                               m.time,
+                               m.dt,
+                               e.kinetic_translation + e.kinetic_rotation,
+                               e.kinetic_translation,
+                               e.kinetic_rotation,
+                               e.strain_contacts + e.strain_bonds + e.strain_walls,
+                               double(active),
+                               double(tens),
+                               double(m.cracks.size() - tens)};
+    if (m.params.sim.energy) {
+      const std::vector<double> er = st.energy.row(m);
+      row.insert(row.end(), er.begin(), er.end());
+    }
+    return row;
   }
 
   void trajectory_rows() {
@@ -218,6 +208,7 @@ int DiscsRunner::loop() {
   if (m.step == 0) observe(false);
   while (!done() && !stop_requested()) {
     e.step();
+    st.energy.after_step(m);
     stop_walls();
     observe(false);
     if ((ck_steps > 0 && m.step % ck_steps == 0) ||
@@ -240,8 +231,10 @@ int DiscsRunner::finish(double wall, bool interrupted) {
   nlohmann::json j = base_summary(cfg, m, wall, m.step);
   j["interrupted"] = interrupted;
   j["resumed"] = opt.resume;
-  j["kinetic_energy_J"] = kinetic_energy(m.p);
-  j["strain_energy_J"] = strain_energy(m);
+  const StoredEnergy se = stored_energy(m);
+  j["kinetic_energy_J"] = se.kinetic_translation + se.kinetic_rotation;
+  j["strain_energy_J"] = se.strain_contacts + se.strain_bonds + se.strain_walls;
+  if (m.params.sim.energy) j["energy"] = st.energy.summary(m);
   j["state_hash"] = model_hash(m);
   j["run"] = {{"steps", len.steps}, {"time_s", len.time}};
   nlohmann::json groups = nlohmann::json::object();
@@ -253,7 +246,7 @@ int DiscsRunner::finish(double wall, bool interrupted) {
   j["trajectory_ids"] = traj_ids;
   j["states_in_results_h5"] = st.state_steps;
   j["velocities"] = "at the half step before the positions (centred differences)";
-  const std::vector<std::string> hn = history_names();
+  const std::vector<std::string> hn = history_names(m.params.sim.energy);
   write_csv(opt.out_dir, "history.csv", hn, st.hist);
   if (!traj_index.empty()) write_csv(opt.out_dir, "trajectory.csv", trajectory_names(), st.traj);
   if (!m.walls.empty()) {

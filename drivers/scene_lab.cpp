@@ -125,6 +125,7 @@ nlohmann::json lab_base(const Config& cfg, const LabSetup& ls, const Specimen& s
                   "free cycles of the bonded specimen before the platens were placed touching "
                   "its top and bottom; velocities zeroed, its cracks dropped from the counts"}};
   j["platen_gap_at_start_mm"] = run.start_gap * 1e3;
+  if (!run.energy.is_null()) j["energy"] = run.energy;
   return j;
 }
 

@@ -45,6 +45,7 @@ constexpr uint32_t kByteOrder = 0x01020304;
 // Appends plain values and arrays to a byte string.
 struct Out {
   std::string b;
+  bool bookkeeping = true;  // false: the energy switch and ledger are written as zeros
   template <class T>
   void pod(const T& v) {
     static_assert(std::is_trivially_copyable_v<T>);
@@ -97,6 +98,15 @@ struct In {
   }
 };
 
+// The energy switch and ledger are bookkeeping, not dynamics (output.energy changes no bit
+// of the motion): the state hash sees them as off and zero, a checkpoint keeps them.
+template <class IO, class T>
+void io_bookkeeping(IO& io, T& v) {
+  if constexpr (std::is_same_v<IO, Out>)
+    if (!io.bookkeeping) return io.pod(T{});
+  io.pod(v);
+}
+
 // The same field list serves writing and reading, so the two cannot drift apart.
 template <class IO, class M>
 void io_params(IO& io, M& prm) {
@@ -114,7 +124,7 @@ void io_params(IO& io, M& prm) {
   io.pod(s.guard_every);
   io.pod(s.guard_overlap);
   io.pod(s.threads);
-  io.pod(s.energy);
+  io_bookkeeping(io, s.energy);
   uint64_t n = prm.materials.size();
   io.pod(n);
   if constexpr (std::is_same_v<IO, In>) {
@@ -229,7 +239,7 @@ void io_run(IO& io, M& m) {
   io.pod(m.wall_travel);
   io.pod(m.skin);
   io.pod(m.need_rebuild);
-  io.pod(m.energy);
+  io_bookkeeping(io, m.energy);
 }
 
 // Sections in file order; the tag is the index, the name appears in error messages.
@@ -300,6 +310,7 @@ uint64_t checksum64(const void* data, size_t n) {
 
 uint64_t model_hash(const Model& m) {
   Out o;
+  o.bookkeeping = false;
   o.b.reserve(size_hint(m));
   model_sections(o, m);
   return checksum64(o.b.data(), o.b.size());

@@ -33,8 +33,10 @@ std::string checkpoint_bytes(const Model& m, const nlohmann::json& driver_state,
 void parse_checkpoint(const std::string& bytes, const std::string& what, Model& m,
                       nlohmann::json& driver_state, std::string& scene_toml);
 
-// Hash of the entire persistent Model state (same bytes as a checkpoint's model sections):
-// equal hashes mean bit-identical runs. Cheap enough to compare after a resume.
+// Hash of the entire persistent Model state (same bytes as a checkpoint's model sections,
+// but for the energy switch and ledger, taken as off and zero: keeping the energy budget
+// changes no bit of a run, nor its hash): equal hashes mean bit-identical runs. Cheap
+// enough to compare after a resume.
 uint64_t model_hash(const Model& m);
 
 // The checksum used by the format: FNV-1a style over 64-bit words, then the tail bytes.

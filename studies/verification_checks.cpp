@@ -147,26 +147,9 @@ std::vector<VerificationRow> check_sliding(const CaseParams& p, const CaseRun& r
 
 // Least-squares s = c0 + c1 t + c2 t^2 / 2; returns c2.
 double quadratic_acceleration(const std::vector<double>& t, const std::vector<double>& s) {
-  double A[3][4] = {};
-  for (size_t k = 0; k < t.size(); ++k) {
-    const double b[3] = {1, t[k], 0.5 * t[k] * t[k]};
-    for (int i = 0; i < 3; ++i) {
-      for (int j = 0; j < 3; ++j) A[i][j] += b[i] * b[j];
-      A[i][3] += b[i] * s[k];
-    }
-  }
-  for (int c = 0; c < 3; ++c)
-    for (int r = c + 1; r < 3; ++r) {
-      const double f = A[r][c] / A[c][c];
-      for (int j = c; j < 4; ++j) A[r][j] -= f * A[c][j];
-    }
-  double x[3];
-  for (int r = 2; r >= 0; --r) {
-    x[r] = A[r][3];
-    for (int j = r + 1; j < 3; ++j) x[r] -= A[r][j] * x[j];
-    x[r] /= A[r][r];
-  }
-  return x[2];
+  std::vector<std::array<double, 3>> basis;
+  for (double v : t) basis.push_back({1, v, 0.5 * v * v});
+  return least_squares3(basis, s)[2];
 }
 
 // A disc on the first wall (an incline) under gravity: it rolls if tan theta <= mu (1 +
@@ -218,6 +201,7 @@ std::vector<VerificationRow> check_static(const CaseParams& p, const CaseRun& ru
 std::vector<VerificationRow> check_lattice_elastic(const CaseParams& p, const CaseRun& run);
 std::vector<VerificationRow> check_wave_speed(const CaseParams& p, const CaseRun& run);
 std::vector<VerificationRow> check_energy_drift(const CaseParams& p, const CaseRun& run);
+std::vector<VerificationRow> check_energy_balance(const CaseParams& p, const CaseRun& run);
 
 std::vector<size_t> CaseParams::discs(const Model& m, size_t n, bool at_least) const {
   if (at_least ? ids.size() < n : ids.size() != n)
@@ -231,6 +215,28 @@ std::vector<size_t> CaseParams::discs(const Model& m, size_t n, bool at_least) c
     out.push_back(size_t(it - m.p.id.begin()));
   }
   return out;
+}
+
+std::array<double, 3> least_squares3(const std::vector<std::array<double, 3>>& basis,
+                                     const std::vector<double>& y) {
+  double A[3][4] = {};
+  for (size_t k = 0; k < basis.size(); ++k)
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) A[i][j] += basis[k][i] * basis[k][j];
+      A[i][3] += basis[k][i] * y[k];
+    }
+  for (int c = 0; c < 3; ++c)
+    for (int r = c + 1; r < 3; ++r) {
+      const double f = A[r][c] / A[c][c];
+      for (int j = c; j < 4; ++j) A[r][j] -= f * A[c][j];
+    }
+  std::array<double, 3> x{};
+  for (int r = 2; r >= 0; --r) {
+    x[r] = A[r][3];
+    for (int j = r + 1; j < 3; ++j) x[r] -= A[r][j] * x[j];
+    x[r] /= A[r][r];
+  }
+  return x;
 }
 
 VerificationRow compare(const CaseRun& run, const CaseParams& p, const std::string& quantity,
@@ -252,11 +258,15 @@ VerificationRow compare(const CaseRun& run, const CaseParams& p, const std::stri
 }
 
 const std::map<std::string, CheckFn>& verification_checks() {
-  static const std::map<std::string, CheckFn> checks = {
-      {"collision", check_collision},   {"oblique", check_oblique},
-      {"sliding", check_sliding},       {"incline", check_incline},
-      {"static", check_static},         {"lattice_elastic", check_lattice_elastic},
-      {"wave_speed", check_wave_speed}, {"energy_drift", check_energy_drift}};
+  static const std::map<std::string, CheckFn> checks = {{"collision", check_collision},
+                                                        {"oblique", check_oblique},
+                                                        {"sliding", check_sliding},
+                                                        {"incline", check_incline},
+                                                        {"static", check_static},
+                                                        {"lattice_elastic", check_lattice_elastic},
+                                                        {"wave_speed", check_wave_speed},
+                                                        {"energy_drift", check_energy_drift},
+                                                        {"energy_balance", check_energy_balance}};
   return checks;
 }
 

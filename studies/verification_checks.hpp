@@ -1,6 +1,7 @@
 // rockcut: the measurements of the verification suite, one per kind of case, each with
 // its analytical value (verification/README.md names the formulas).
 #pragma once
+#include <array>
 #include <map>
 #include <string>
 #include <vector>
@@ -33,6 +34,10 @@ struct CaseRun {
 using CheckFn = std::vector<VerificationRow> (*)(const CaseParams&, const CaseRun&);
 // Every check by the name case.toml gives it.
 const std::map<std::string, CheckFn>& verification_checks();
+
+// Least squares y = c0 b0 + c1 b1 + c2 b2 over the rows of basis (normal equations).
+std::array<double, 3> least_squares3(const std::vector<std::array<double, 3>>& basis,
+                                     const std::vector<double>& y);
 
 // A row with its error relative to scale (|expected| when scale is 0) and its verdict.
 VerificationRow compare(const CaseRun& run, const CaseParams& p, const std::string& quantity,

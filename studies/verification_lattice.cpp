@@ -2,6 +2,8 @@
 // of energy conservation.
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "io/csv_table.hpp"
 #include "io/results_h5.hpp"
@@ -37,26 +39,11 @@ HexLattice hex_lattice(const CaseParams& p, const CaseRun& run) {
 }
 
 // Least-squares u = c0 + c1 x + c2 y.
-void affine_fit(const std::vector<double>& x, const std::vector<double>& y,
-                const std::vector<double>& u, double c[3]) {
-  double A[3][4] = {};
-  for (size_t k = 0; k < x.size(); ++k) {
-    const double b[3] = {1, x[k], y[k]};
-    for (int i = 0; i < 3; ++i) {
-      for (int j = 0; j < 3; ++j) A[i][j] += b[i] * b[j];
-      A[i][3] += b[i] * u[k];
-    }
-  }
-  for (int col = 0; col < 3; ++col)
-    for (int r = col + 1; r < 3; ++r) {
-      const double f = A[r][col] / A[col][col];
-      for (int j = col; j < 4; ++j) A[r][j] -= f * A[col][j];
-    }
-  for (int r = 2; r >= 0; --r) {
-    c[r] = A[r][3];
-    for (int j = r + 1; j < 3; ++j) c[r] -= A[r][j] * c[j];
-    c[r] /= A[r][r];
-  }
+std::array<double, 3> affine_fit(const std::vector<double>& x, const std::vector<double>& y,
+                                 const std::vector<double>& u) {
+  std::vector<std::array<double, 3>> basis;
+  for (size_t k = 0; k < x.size(); ++k) basis.push_back({1, x[k], y[k]});
+  return least_squares3(basis, u);
 }
 
 }  // namespace
@@ -80,9 +67,7 @@ std::vector<VerificationRow> check_lattice_elastic(const CaseParams& p, const Ca
     ux.push_back(b.x[k] - a.x[k]);
     uy.push_back(b.y[k] - a.y[k]);
   }
-  double cx[3], cy[3];
-  affine_fit(x, y, ux, cx);
-  affine_fit(x, y, uy, cy);
+  const std::array<double, 3> cx = affine_fit(x, y, ux), cy = affine_fit(x, y, uy);
   const double exx = cx[1], eyy = cy[2];
   const CsvTable walls(run.out + "/walls.csv");
   const double fy = walls.number(walls.rows() - 1, p.group + "_fy_N");
@@ -138,6 +123,21 @@ std::vector<VerificationRow> check_energy_drift(const CaseParams& p, const CaseR
   auto energy = [&](size_t r) { return h.number(r, "kinetic_J") + h.number(r, "strain_J"); };
   const double e0 = energy(first), e1 = energy(h.rows() - 1);
   return {compare(run, p, "energy_change", "0 (kinetic + strain conserved)", 0.0, (e1 - e0) / e0)};
+}
+
+// A scene with output.energy: its balance error over the boundary work (summary.json),
+// expected 0; the run must break bonds and do work, or the check says nothing.
+std::vector<VerificationRow> check_energy_balance(const CaseParams& p, const CaseRun& run) {
+  if (!run.cfg->flag("output.energy")) p.fail("the energy check needs output.energy = true");
+  std::ifstream in(run.out + "/summary.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  const nlohmann::json& e = j.at("energy");
+  const double w = e.at("boundary_work_J"), b = e.at("balance_error_J");
+  if (!(w > 0)) p.fail("the walls did no work");
+  if (j.at("cracks").at("total").get<int>() == 0)
+    p.fail("no bond broke: the check would miss bond_break");
+  return {compare(run, p, "balance_over_boundary_work",
+                  "0 (input = stored + dissipated + released)", 0.0, b / w)};
 }
 
 }  // namespace rockcut

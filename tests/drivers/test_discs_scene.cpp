@@ -3,8 +3,10 @@
 // outputs; and the errors that name the file, the key (or row and field) and the value.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "drivers/discs_model.hpp"
@@ -244,4 +246,45 @@ TEST(DiscsScene, TrajectoryAndWallOutputs) {
   const double t1 = tr.number(1, "time_s");
   ASSERT_GT(t1, 1e-5);
   EXPECT_NEAR(last.walls[0].ay + 3e-3, t1, 1e-12);
+}
+
+// output.energy: the budget's columns in history.csv and its terms in summary.json; a
+// frictional, damped impact on a wall closes it (input = stored + dissipated) to the
+// scheme's error; without the key neither appears.
+TEST(DiscsScene, EnergyBudgetIsReportedAndCloses) {
+  const std::string d = tmp("energy");
+  const std::string body =
+      "disc = [{ x_mm = 0, y_mm = 1.05, r_mm = 1, vx_m_s = 0.5, vy_m_s = -1, spin_rad_s = 200 }]\n"
+      "sim.gravity_m_s2 = [0, -9.81]\nsim.dt_safety = 0.1\n" +
+      kMaterial +
+      "[[wall]]\npoints_mm = [-10, 0, 10, 0]\nvelocity_m_s = [0, 0.2]\nfriction = 0.3\n";
+  RunOptions o;
+  o.out_dir = d + "/on";
+  o.quiet = true;
+  ASSERT_EQ(
+      run_scene(scene(body, {"run.steps=4000", "output.energy=true", "material[1].friction=0.3"}),
+                o),
+      0);
+  std::ifstream in(d + "/on/summary.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  ASSERT_TRUE(j.contains("energy"));
+  const nlohmann::json& e = j["energy"];
+  for (const char* k : {"boundary_work_J", "body_work_J", "kinetic_translation_J",
+                        "kinetic_rotation_J", "strain_contacts_J", "strain_walls_J", "slip_J",
+                        "local_damping_J", "dashpot_J", "bond_break_J", "balance_error_J"})
+    EXPECT_TRUE(e.contains(k)) << k;
+  EXPECT_GT(e["slip_J"].get<double>(), 0.0);           // it slid while spinning
+  EXPECT_GT(e["local_damping_J"].get<double>(), 0.0);  // the default damping
+  EXPECT_NE(e["body_work_J"].get<double>(), 0.0);      // gravity worked on it
+  EXPECT_NE(e["boundary_work_J"].get<double>(), 0.0);  // the floor moves
+  const double scale = e["body_work_J"].get<double>() +
+                       std::fabs(e["boundary_work_J"].get<double>()) +
+                       e["stored_at_reference_J"].get<double>();
+  EXPECT_LT(std::fabs(e["balance_error_J"].get<double>()), 1e-3 * scale);
+  const CsvTable h(d + "/on/history.csv");
+  EXPECT_TRUE(h.has("balance_error_J"));
+  EXPECT_TRUE(h.has("slip_J"));
+  o.out_dir = d + "/off";
+  ASSERT_EQ(run_scene(scene(body, {"run.steps=100"}), o), 0);
+  EXPECT_FALSE(CsvTable(d + "/off/history.csv").has("balance_error_J"));
 }

@@ -32,6 +32,20 @@ Specimen hex_lattice(int nx, int ny, double R) {
   return s;
 }
 
+// A contact-bonded rock of the generation stiffness, its strengths scattered by 25 %.
+Material bonded_rock() {
+  Material mat;
+  mat.kn = 4e10;
+  mat.ks = mat.kn / 1.7;
+  mat.mu = 0.5;
+  mat.bond = BondModel::kContact;
+  mat.tn_mean = 3e4;
+  mat.tn_std = 7.5e3;
+  mat.ts_mean = 6e4;
+  mat.ts_std = 1.5e4;
+  return mat;
+}
+
 }  // namespace
 
 // Affine deformation is exact in the hexagonal lattice (every disc is a centre of
@@ -87,15 +101,7 @@ TEST(LabTests, UcsAndBrazilianOnRandomSpecimen) {
   sp.width = 0.012;
   sp.height = 0.024;
   const Specimen s = make_specimen(sp, 5);
-  Material mat;
-  mat.kn = 4e10;
-  mat.ks = mat.kn / 1.7;
-  mat.mu = 0.5;
-  mat.bond = BondModel::kContact;
-  mat.tn_mean = 3e4;
-  mat.tn_std = 7.5e3;
-  mat.ts_mean = 6e4;
-  mat.ts_std = 1.5e4;
+  const Material mat = bonded_rock();
   LabOptions o;
   o.platen_speed = 0.2;  // fast, to keep the test short; the rates are compared in docs/
   const UcsResult u = run_ucs(s, mat, o, 1);
@@ -139,18 +145,17 @@ TEST(LabTests, UcsStartsWithoutPreloadAndRecordsItsFits) {
   sp.width = 0.012;
   sp.height = 0.024;
   const Specimen s = make_specimen(sp, 5);
-  Material mat;
-  mat.kn = 4e10;
-  mat.ks = mat.kn / 1.7;
-  mat.bond = BondModel::kContact;
-  mat.tn_mean = 3e4;
-  mat.tn_std = 7.5e3;
-  mat.ts_mean = 6e4;
-  mat.ts_std = 1.5e4;
+  const Material mat = bonded_rock();
   LabOptions o;
   o.platen_speed = 0.2;
+  o.sim.energy = true;
   const UcsResult u = run_ucs(s, mat, o, 1);
   EXPECT_LT(std::fabs(u.run.initial_load), 1e-6 * u.ucs) << "preload " << u.run.initial_load;
+  // The loading's energy budget closes to under 1 % of the platens' work.
+  ASSERT_TRUE(u.run.energy.contains("balance_error_over_boundary_work"));
+  EXPECT_LT(std::fabs(u.run.energy["balance_error_over_boundary_work"].get<double>()), 0.01);
+  EXPECT_GT(u.run.energy["bond_break_J"].get<double>(), 0.0);
+  EXPECT_EQ(u.curve.back().energy.size(), 11u);
   EXPECT_GT(u.run.start_gap, 0.98 * sp.height);
   EXPECT_LT(u.run.start_gap, 1.02 * sp.height);
   EXPECT_GT(u.run.time, 0.0);
@@ -175,11 +180,8 @@ TEST(LabTests, SimKeysAct) {
   sp.width = 0.01;
   sp.height = 0.02;
   const Specimen s = make_specimen(sp, 3);
-  Material mat;
-  mat.kn = 4e10;
-  mat.ks = mat.kn / 1.7;
-  mat.bond = BondModel::kContact;
-  mat.tn_mean = mat.ts_mean = 1e12;
+  Material mat = bonded_rock();
+  mat.tn_mean = mat.ts_mean = 1e12;  // no bond breaks
   LabOptions o;
   o.platen_speed = 0.2;
   o.settle_steps = 200;

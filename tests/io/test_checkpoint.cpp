@@ -155,6 +155,32 @@ TEST(Checkpoint, SaveLoadRestoresEveryField) {
   EXPECT_NE(model_hash(a), model_hash(b));
 }
 
+// The energy switch and ledger are bookkeeping: the hash leaves them out (a run with
+// output.energy has the hash of the same run without), the checkpoint keeps them.
+TEST(Checkpoint, HashLeavesOutTheEnergyBookkeeping) {
+  std::string dir = fresh_dir();
+  Model a = fixture::random_model(12);
+  a.params.sim.energy = false;
+  a.energy = EnergyLedger{};
+  const uint64_t plain = model_hash(a);
+  a.params.sim.energy = true;
+  a.energy.boundary_work = 3.5;
+  a.energy.bond_break = 0.25;
+  EXPECT_EQ(model_hash(a), plain);
+  save_checkpoint(dir, a, kDriver, kScene);
+  Model b;
+  nlohmann::json drv;
+  std::string scene;
+  ASSERT_TRUE(load_checkpoint(dir, b, drv, scene));
+  EXPECT_TRUE(b.params.sim.energy);
+  EXPECT_EQ(b.energy.boundary_work, 3.5);
+  EXPECT_EQ(b.energy.bond_break, 0.25);
+  // Anything else still moves it.
+  a.energy = EnergyLedger{};
+  a.params.sim.dt_safety = std::nextafter(a.params.sim.dt_safety, 1.0);
+  EXPECT_NE(model_hash(a), plain);
+}
+
 TEST(Checkpoint, EmptyModelRoundTrips) {
   std::string dir = fresh_dir();
   Model a, b;

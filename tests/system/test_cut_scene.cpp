@@ -2,6 +2,8 @@
 // present, and the counts agree with the crack log and the history.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -84,11 +86,25 @@ TEST(CutScene, PeaksAreNamedAndTheWorkIsTheHistorys) {
   std::ifstream h(out + "/history.csv");
   std::string line, last;
   std::getline(h, line);
-  ASSERT_EQ(line.substr(line.rfind(',') + 1), "work_J");
+  // The column of work_J (the energy budget's columns follow it).
+  const size_t col = size_t(std::count(line.begin(), line.begin() + line.find("work_J"), ','));
+  ASSERT_NE(line.find(",work_J,"), std::string::npos) << line;
   while (std::getline(h, line)) last = line;
-  const double work = std::stod(last.substr(last.rfind(',') + 1));
+  std::stringstream row(last);
+  std::string field;
+  for (size_t c = 0; c <= col; ++c) std::getline(row, field, ',');
+  const double work = std::stod(field);
   EXPECT_NEAR(s["work_J"].get<double>(), work, 1e-9 * work);  // history.csv has 10 digits
   EXPECT_NEAR(std::stod(last), s["penetration_mm"].get<double>(), 1e-9);  // a row at the end
+  // scenes/cut.toml keeps the energy budget: the walls' work is the pick's (the supports do
+  // not move), and the budget closes to under 1 % of it.
+  ASSERT_TRUE(s.contains("energy"));
+  const nlohmann::json& e = s["energy"];
+  EXPECT_NEAR(e["boundary_work_J"].get<double>(), s["work_J"].get<double>(), 1e-9 * work);
+  EXPECT_LT(std::fabs(e["balance_error_over_boundary_work"].get<double>()), 0.01);
+  EXPECT_GT(e["bond_break_J"].get<double>(), 0.0);
+  EXPECT_GT(e["slip_J"].get<double>(), 0.0);
+  EXPECT_GT(e["local_damping_J"].get<double>(), 0.0);
 }
 
 TEST(CutScene, SameSeedSameResultOnOneAndTwoThreads) {
