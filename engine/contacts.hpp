@@ -34,7 +34,6 @@ struct ContactList {
   std::vector<double> pb_fn, pb_fs;  // parallel bond normal and shear force [N]
   std::vector<double> pb_m;          // parallel bond moment [N m]
   std::vector<double> fx, fy;        // force on j (on i it is minus this) [N]
-  std::vector<double> ti, tj;        // torques on i and j [N m]
   std::vector<uint8_t> state;        // PairState bits
   size_t bonded = 0;                 // the bond list is [0, bonded)
 
@@ -65,8 +64,6 @@ struct ContactList {
     f("pb_m", s.pb_m);
     f("fx", s.fx);
     f("fy", s.fy);
-    f("ti", s.ti);
-    f("tj", s.tj);
     f("state", s.state);
   }
 };

@@ -115,7 +115,7 @@ double Engine::estimate_critical_dt() {
   for (long q = 0; q < n; ++q) {
     double kn_sum = wall_k[q], ks_sum = wall_k[q];
     for (uint32_t a = g.start[q]; a < g.start[q + 1]; ++a) {
-      const uint32_t k = g.adj[a];
+      const uint32_t k = g.adj[a] >> 1;  // the end's pair
       const double kk = pair_stiffness(k);
       if (kk <= 0.0) continue;
       kn_sum += kk;
@@ -138,9 +138,14 @@ double Engine::estimate_critical_dt() {
 
 // The pair kernels over the bond list and the unbonded list; returns the bonds broken.
 size_t Engine::pair_forces() {
+  // The packed records are the disc pass's; they are packed afresh from the arrays when
+  // the engine starts, rebuilds (after invalidate(), the way to say the discs were moved
+  // by hand) or finds the step count changed under it.
   const size_t n_discs = m_.p.size();
-  s_.hot.resize(n_discs);
-  kernels_.pack(disc_source(m_), s_.hot.data(), 0, n_discs);
+  if (packed_at_ != m_.step || s_.hot.size() != n_discs) {
+    s_.hot.resize(n_discs);
+    kernels_.pack(disc_source(m_), s_.hot.data(), 0, n_discs);
+  }
   const simd::DiscArrays d{s_.hot.data()};
   const simd::PairArrays pa = pair_arrays(m_, s_);
   const simd::PairLaw law = pair_law(m_, mt_, s_);
@@ -165,15 +170,10 @@ size_t Engine::pair_forces() {
 
 double Engine::gather_and_integrate() {
   ParticleState& p = m_.p;
-  const ContactList& c = m_.contacts;
   simd::DiscUpdate u{};
   u.start = s_.plan.start.data();
-  u.mid = s_.plan.mid.data();
   u.adj = s_.plan.adj.data();
-  u.cfx = c.fx.data();
-  u.cfy = c.fy.data();
-  u.cti = c.ti.data();
-  u.ctj = c.tj.data();
+  u.ends = s_.ends.data();
   u.wfx = s_.wfx.data();
   u.wfy = s_.wfy.data();
   u.wt = s_.wt.data();
@@ -198,10 +198,15 @@ double Engine::gather_and_integrate() {
   u.alpha = plan_.damping == DampingKind::kLocal ? m_.params.sim.local_damping : 0.0;
   u.damping_work = s_.e_damping.data();
   u.body_work = s_.e_body.data();
+  u.hot = s_.hot.data();
+  s_.force.resize(p.size());
+  u.force = s_.force.data();
   const simd::DiscVariant v{plan_.walls, u.alpha > 0.0, plan_.gravity, plan_.energy};
   const size_t n = p.size();
-  kernels_.gather(u, 0, n, v);
-  const double maxd2 = kernels_.integrate(u, 0, n, v);
+  const double maxd2 = kernels_.discs(u, 0, n, v);
+  const simd::DiscSink sink{p.x.data(),  p.y.data(),  p.theta.data(), p.vx.data(), p.vy.data(),
+                            p.w.data(), p.fx.data(), p.fy.data(),    p.t.data()};
+  kernels_.unpack(s_.hot.data(), s_.force.data(), sink, 0, n);
   if (plan_.energy) {
     double dmp = 0.0, body = 0.0;
     for (size_t q = 0; q < s_.e_damping.size(); ++q) dmp += s_.e_damping[q];
@@ -218,6 +223,7 @@ void Engine::step() {
   if (m_.need_rebuild) {
     rebuild_neighbours(m_, s_);
     plan_pairs(m_, plan_, mt_, s_);
+    packed_at_ = -1;
     ++times_.rebuilds;
     update_timestep();
   } else if (sp.dt_every > 0 && m_.step % sp.dt_every == 0) {
@@ -245,6 +251,7 @@ void Engine::step() {
   times_.integrate += t5 - t4;
   m_.time += m_.dt;
   ++m_.step;
+  packed_at_ = m_.step;
   if (sp.guard_every > 0 && m_.step % sp.guard_every == 0) check_stability();
   if (needs_rebuild(m_, maxd2)) m_.need_rebuild = true;
   times_.guard += omp_get_wtime() - t5;
@@ -257,7 +264,7 @@ size_t Engine::memory_bytes() const {
   b += cap(m_.x_ref) + cap(m_.y_ref);
   const Scratch& s = s_;
   for (const auto* v :
-       {&s.cell_start, &s.cell_items, &s.cell_of, &s.plan.start, &s.plan.mid, &s.plan.adj})
+       {&s.cell_start, &s.cell_items, &s.cell_of, &s.plan.start, &s.plan.adj})
     b += cap(*v);
   for (const auto* v :
        {&s.law.kn,      &s.law.ks,      &s.law.mu,         &s.law.cn,    &s.law.cs,
@@ -266,7 +273,8 @@ size_t Engine::memory_bytes() const {
         &s.wfy,         &s.wt,          &s.e_friction,     &s.e_viscous, &s.e_damping,
         &s.e_body})
     b += cap(*v);
-  b += cap(s.candidates) + cap(s.broke) + cap(s.own_a) + cap(s.own_b) + cap(s.breaks);
+  b += cap(s.candidates) + cap(s.broke) + cap(s.own_a) + cap(s.own_b) + cap(s.breaks) + cap(s.hot) +
+       cap(s.ends);
   for (const auto& v : s.pairs) b += cap(v);
   return b;
 }

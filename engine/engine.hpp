@@ -61,6 +61,7 @@ class Engine {
 
   Model& m_;
   const simd::KernelSet& kernels_;
+  int64_t packed_at_ = -1;  // the step whose disc state the packed records hold
   Scratch s_;
   StepPlan plan_;
   MaterialTable mt_;

@@ -67,17 +67,19 @@ void law_constants(const Model& m, const StepPlan& plan, const MaterialTable& mt
   }
 }
 
-// Sorts adj[a, b) by the partner's id (runs are a few pairs long: insertion sort).
-void sort_run(std::vector<uint32_t>& adj, uint32_t a, uint32_t b,
-              const std::vector<uint32_t>& partner_of, const std::vector<uint32_t>& id) {
+// Sorts adj[a, b) (ends) by the partner's id (runs are a few pairs long: insertion sort).
+void sort_run(std::vector<uint32_t>& adj, uint32_t a, uint32_t b, const ContactList& c,
+              const std::vector<uint32_t>& id) {
+  // End 2k is on i (partner j), end 2k + 1 on j (partner i).
+  auto partner = [&](uint32_t e) { return id[(e & 1) ? c.i[e >> 1] : c.j[e >> 1]]; };
   for (uint32_t u = a + 1; u < b; ++u)
-    for (uint32_t v = u; v > a && id[partner_of[adj[v - 1]]] > id[partner_of[adj[v]]]; --v)
+    for (uint32_t v = u; v > a && partner(adj[v - 1]) > partner(adj[v]); --v)
       std::swap(adj[v - 1], adj[v]);
 }
 
-// The gather plan: each disc's pairs in which it is j, then those in which it is i,
-// each run in ascending partner id. Every pair of the list takes part (as in 12f891a's
-// CSR), touching or not, so that the sums repeat its order exactly.
+// The gather plan: each disc's ends where it is j, then those where it is i, each run
+// in ascending partner id. Every pair of the list takes part (as in 12f891a's CSR),
+// touching or not, so that the sums repeat its order exactly.
 void gather_plan(const Model& m, Scratch& s) {
   const ContactList& c = m.contacts;
   const size_t n = m.p.size(), np = c.size();
@@ -88,20 +90,20 @@ void gather_plan(const Model& m, Scratch& s) {
     ++as_i[c.i[k] + 1];
   }
   g.start.assign(n + 1, 0);
-  g.mid.resize(n);
+  std::vector<uint32_t> mid(n);
   for (size_t q = 0; q < n; ++q) {
-    g.mid[q] = g.start[q] + as_j[q + 1];
-    g.start[q + 1] = g.mid[q] + as_i[q + 1];
+    mid[q] = g.start[q] + as_j[q + 1];
+    g.start[q + 1] = mid[q] + as_i[q + 1];
   }
   g.adj.resize(2 * np);
-  std::vector<uint32_t> fill_j(g.start.begin(), g.start.end() - 1), fill_i(g.mid);
+  std::vector<uint32_t> fill_j(g.start.begin(), g.start.end() - 1), fill_i(mid);
   for (size_t k = 0; k < np; ++k) {
-    g.adj[fill_j[c.j[k]]++] = uint32_t(k);
-    g.adj[fill_i[c.i[k]]++] = uint32_t(k);
+    g.adj[fill_j[c.j[k]]++] = uint32_t(2 * k + 1);
+    g.adj[fill_i[c.i[k]]++] = uint32_t(2 * k);
   }
   for (size_t q = 0; q < n; ++q) {
-    sort_run(g.adj, g.start[q], g.mid[q], c.i, m.p.id);
-    sort_run(g.adj, g.mid[q], g.start[q + 1], c.j, m.p.id);
+    sort_run(g.adj, g.start[q], mid[q], c, m.p.id);
+    sort_run(g.adj, mid[q], g.start[q + 1], c, m.p.id);
   }
 }
 
@@ -125,14 +127,15 @@ void plan_pairs(const Model& m, const StepPlan& plan, const MaterialTable& mt, S
 
 simd::DiscSource disc_source(const Model& m) {
   const ParticleState& p = m.p;
-  return {p.x.data(), p.y.data(), p.vx.data(), p.vy.data(), p.w.data(), p.r.data()};
+  return {p.x.data(), p.y.data(), p.theta.data(), p.r.data(), p.vx.data(), p.vy.data(), p.w.data()};
 }
 
 simd::PairArrays pair_arrays(Model& m, Scratch& s) {
   ContactList& c = m.contacts;
-  return {c.i.data(),     c.j.data(),     c.fn.data(),   c.fs.data(), c.pb_fn.data(),
-          c.pb_fs.data(), c.pb_m.data(),  c.fx.data(),   c.fy.data(), c.ti.data(),
-          c.tj.data(),    c.state.data(), s.broke.data()};
+  s.ends.resize(2 * c.size());
+  return {c.i.data(),  c.j.data(),  c.fn.data(), c.fs.data(),    c.pb_fn.data(),
+          c.pb_fs.data(), c.pb_m.data(), c.fx.data(), c.fy.data(), s.ends.data(),
+          c.state.data(), s.broke.data()};
 }
 
 simd::PairLaw pair_law(const Model& m, const MaterialTable& mt, const Scratch& s) {

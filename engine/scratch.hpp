@@ -25,10 +25,10 @@ struct PairConstants {
   std::vector<double> rbar, area, inertia, kn_area, ks_area, kn_inertia;
 };
 
-// The gather's plan: the pairs of each disc in ascending partner id (see
-// simd::DiscUpdate), built at each plan.
+// The gather's plan: the pair ends of each disc in ascending partner id (see
+// simd::DiscUpdate), built at each plan; adj holds end indices (pair k's are 2k, 2k + 1).
 struct GatherPlan {
-  std::vector<uint32_t> start, mid, adj;
+  std::vector<uint32_t> start, adj;
 };
 
 struct Scratch {
@@ -50,8 +50,9 @@ struct Scratch {
   std::vector<double> ksum;
   // Per disc: force and torque from walls this step, read (and cleared) by the gather.
   std::vector<double> wfx, wfy, wt;
-  // The pair kernels' packed disc records, refreshed every step.
+  // The pair kernels' packed disc records, refreshed every step, and their output per end.
   std::vector<simd::DiscHot> hot;
+  std::vector<simd::EndForce> ends, force;
   // Energy accounting (sized only when it is on): per pair and per disc terms of a step.
   std::vector<double> e_friction, e_viscous, e_damping, e_body;
 };

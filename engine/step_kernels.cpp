@@ -66,6 +66,39 @@ ROCKCUT_LANE void store_byte(uint8_t* p, Mask4 m, uint8_t yes, uint8_t no) {
   for (int l = 0; l < 4; ++l) b[l] = (bits >> l) & 1 ? yes : no;
   std::memcpy(p, b, 4);
 }
+// A pair's outputs: the force on j (ContactList::fx, fy) and both ends' records for the
+// gather: {-f, ti} on i, {+f, tj} on j (adding -f is subtracting f, bit for bit).
+ROCKCUT_LANE void store_ends(const PairArrays& p, size_t k, double fx, double fy, double ti,
+                             double tj) {
+  p.fx[k] = fx;
+  p.fy[k] = fy;
+  p.ends[2 * k] = EndForce{-fx, -fy, ti, 0.0};
+  p.ends[2 * k + 1] = EndForce{fx, fy, tj, 0.0};
+}
+ROCKCUT_LANE void store_ends(const PairArrays& p, size_t k, Vec4 fx, Vec4 fy, Vec4 ti, Vec4 tj) {
+  store(p.fx + k, fx);
+  store(p.fy + k, fy);
+  // Two 4 x 4 transposes: lanes (fx, fy, t, 0) become one record a pair end.
+  const Vec4 z{}, nx = -fx, ny = -fy;
+  Vec4* e = reinterpret_cast<Vec4*>(p.ends + 2 * k);
+  const Vec4 a0 = __builtin_shuffle(nx, ny, Mask4{0, 4, 2, 6});  // -fx0 -fy0 -fx2 -fy2
+  const Vec4 a1 = __builtin_shuffle(nx, ny, Mask4{1, 5, 3, 7});
+  const Vec4 a2 = __builtin_shuffle(ti, z, Mask4{0, 4, 2, 6});  // ti0 0 ti2 0
+  const Vec4 a3 = __builtin_shuffle(ti, z, Mask4{1, 5, 3, 7});
+  const Vec4 b0 = __builtin_shuffle(fx, fy, Mask4{0, 4, 2, 6});
+  const Vec4 b1 = __builtin_shuffle(fx, fy, Mask4{1, 5, 3, 7});
+  const Vec4 b2 = __builtin_shuffle(tj, z, Mask4{0, 4, 2, 6});
+  const Vec4 b3 = __builtin_shuffle(tj, z, Mask4{1, 5, 3, 7});
+  e[0] = __builtin_shuffle(a0, a2, Mask4{0, 1, 4, 5});
+  e[1] = __builtin_shuffle(b0, b2, Mask4{0, 1, 4, 5});
+  e[2] = __builtin_shuffle(a1, a3, Mask4{0, 1, 4, 5});
+  e[3] = __builtin_shuffle(b1, b3, Mask4{0, 1, 4, 5});
+  e[4] = __builtin_shuffle(a0, a2, Mask4{2, 3, 6, 7});
+  e[5] = __builtin_shuffle(b0, b2, Mask4{2, 3, 6, 7});
+  e[6] = __builtin_shuffle(a1, a3, Mask4{2, 3, 6, 7});
+  e[7] = __builtin_shuffle(b1, b3, Mask4{2, 3, 6, 7});
+}
+
 // The break kind of each lane (kernels::BreakKind; tensile and shear never both).
 ROCKCUT_LANE void store_kind(uint8_t* p, bool tensile, bool shear) {
   *p = uint8_t(tensile ? kernels::kTensileBreak : (shear ? kernels::kShearBreak : 0));
@@ -82,37 +115,38 @@ ROCKCUT_LANE void store_same(uint8_t* p, uint8_t v) {
 ROCKCUT_LANE bool select_mask(bool m, bool a, bool b) { return m ? a : b; }
 ROCKCUT_LANE Mask4 select_mask(Mask4 m, Mask4 a, Mask4 b) { return (m & a) | (~m & b); }
 ROCKCUT_LANE int64_t count(bool m) { return m ? 1 : 0; }
+ROCKCUT_LANE bool any(bool m) { return m; }
 ROCKCUT_LANE int64_t count(Mask4 m) { return __builtin_popcount(unsigned(mask_bits(m))); }
+ROCKCUT_LANE bool any(Mask4 m) { return mask_bits(m) != 0; }
 
 // The discs of the lanes, idx[0 .. width), from their packed records.
-ROCKCUT_LANE void discs(const DiscHot* h, const uint32_t* idx, double& x, double& y, double& vx, double& vy,
-           double& w, double& r) {
+ROCKCUT_LANE void discs(const DiscHot* h, const uint32_t* idx, double& x, double& y, double& vx,
+                        double& vy, double& w, double& r) {
   const DiscHot& d = h[*idx];
-  x = d.x, y = d.y, vx = d.vx, vy = d.vy, w = d.w, r = d.r;
+  x = d.x, y = d.y, r = d.r, vx = d.vx, vy = d.vy, w = d.w;
 }
 ROCKCUT_LANE void discs(const DiscHot* h, const uint32_t* idx, Vec4& x, Vec4& y, Vec4& vx,
                         Vec4& vy, Vec4& w, Vec4& r) {
-  // Two aligned loads a disc (the records are 64-byte aligned): (x, y, vx, vy), (w, r, -, -).
+  // Two aligned loads a disc (the records are 64-byte aligned): (x, y, theta, r) and
+  // (vx, vy, w, 0), then a transpose of each four.
   const Vec4* a0 = reinterpret_cast<const Vec4*>(&h[idx[0]]);
   const Vec4* a1 = reinterpret_cast<const Vec4*>(&h[idx[1]]);
   const Vec4* a2 = reinterpret_cast<const Vec4*>(&h[idx[2]]);
   const Vec4* a3 = reinterpret_cast<const Vec4*>(&h[idx[3]]);
-  // 4 x 4 transpose of the first halves.
-  const Vec4 t0 = __builtin_shuffle(a0[0], a1[0], Mask4{0, 4, 2, 6});  // x0 x1 vx0 vx1
-  const Vec4 t1 = __builtin_shuffle(a0[0], a1[0], Mask4{1, 5, 3, 7});  // y0 y1 vy0 vy1
+  const Vec4 t0 = __builtin_shuffle(a0[0], a1[0], Mask4{0, 4, 2, 6});  // x0 x1 th0 th1
+  const Vec4 t1 = __builtin_shuffle(a0[0], a1[0], Mask4{1, 5, 3, 7});  // y0 y1 r0 r1
   const Vec4 t2 = __builtin_shuffle(a2[0], a3[0], Mask4{0, 4, 2, 6});
   const Vec4 t3 = __builtin_shuffle(a2[0], a3[0], Mask4{1, 5, 3, 7});
   x = __builtin_shuffle(t0, t2, Mask4{0, 1, 4, 5});
-  vx = __builtin_shuffle(t0, t2, Mask4{2, 3, 6, 7});
   y = __builtin_shuffle(t1, t3, Mask4{0, 1, 4, 5});
-  vy = __builtin_shuffle(t1, t3, Mask4{2, 3, 6, 7});
-  // w and r from the second halves.
-  const Vec4 u0 = __builtin_shuffle(a0[1], a1[1], Mask4{0, 4, 2, 6});  // w0 w1 - -
-  const Vec4 u1 = __builtin_shuffle(a0[1], a1[1], Mask4{1, 5, 3, 7});  // r0 r1 - -
+  r = __builtin_shuffle(t1, t3, Mask4{2, 3, 6, 7});
+  const Vec4 u0 = __builtin_shuffle(a0[1], a1[1], Mask4{0, 4, 2, 6});  // vx0 vx1 w0 w1
+  const Vec4 u1 = __builtin_shuffle(a0[1], a1[1], Mask4{1, 5, 3, 7});  // vy0 vy1 0 0
   const Vec4 u2 = __builtin_shuffle(a2[1], a3[1], Mask4{0, 4, 2, 6});
   const Vec4 u3 = __builtin_shuffle(a2[1], a3[1], Mask4{1, 5, 3, 7});
-  w = __builtin_shuffle(u0, u2, Mask4{0, 1, 4, 5});
-  r = __builtin_shuffle(u1, u3, Mask4{0, 1, 4, 5});
+  vx = __builtin_shuffle(u0, u2, Mask4{0, 1, 4, 5});
+  w = __builtin_shuffle(u0, u2, Mask4{2, 3, 6, 7});
+  vy = __builtin_shuffle(u1, u3, Mask4{0, 1, 4, 5});
 }
 
 // The geometry of the lanes' pairs shared by every law: normal, overlap, contact arms,
@@ -244,10 +278,10 @@ size_t contact_loop(const DiscArrays& d_in, const PairArrays& p_in, const PairLa
         unbonded<T, kViscous, kEnergy>(g, kn, ks, mu, load<T>(p.fs + k), cn, cs, law.dt);
     store(p.fn + k, u.fn);
     store(p.fs + k, u.fs);
-    store(p.fx + k, u.fx);
-    store(p.fy + k, u.fy);
-    store(p.ti + k, u.ti);
-    store(p.tj + k, u.tj);
+    store_ends(p, k, u.fx,
+               u.fy,
+               u.ti,
+               u.tj);
     store_byte(p.state + k, u.touch, kPairTouching, kPairIdle);
     if (kEnergy) {
       store(en.friction + k, u.friction);
@@ -289,14 +323,16 @@ size_t contact_bond_loop(const DiscArrays& d_in, const PairArrays& p_in, const P
       ftn -= cn * vn;
       fts -= cs * g.vs;
     }
-    const Unbonded<T> u = unbonded<T, kViscous, kEnergy>(g, kn, ks, mu, fs_old, cn, cs, dt);
+    // A bond broken since the last rebuild is rare: its law only where a lane has one.
+    Unbonded<T> u{};
+    if (any(dead)) u = unbonded<T, kViscous, kEnergy>(g, kn, ks, mu, fs_old, cn, cs, dt);
     const Mask<T> broke = kernels::either(tensile, shear);
     store(p.fn + k, select(dead, u.fn, select(broke, fnb, fn)));
     store(p.fs + k, select(dead, u.fs, select(broke, fsb, fs)));
-    store(p.fx + k, select(dead, u.fx, ftn * g.nx + fts * -g.ny));
-    store(p.fy + k, select(dead, u.fy, ftn * g.ny + fts * g.nx));
-    store(p.ti + k, select(dead, u.ti, -g.ai * fts));
-    store(p.tj + k, select(dead, u.tj, -g.aj * fts + 0.0));
+    store_ends(p, k, select(dead, u.fx, ftn * g.nx + fts * -g.ny),
+               select(dead, u.fy, ftn * g.ny + fts * g.nx),
+               select(dead, u.ti, -g.ai * fts),
+               select(dead, u.tj, -g.aj * fts + 0.0));
     store_byte(p.state + k, kernels::either(u.touch, kernels::negate(dead)), kPairTouching,
                kPairIdle);
     // Rare: the kinds are written only where a lane broke (record_breaks clears them).
@@ -357,13 +393,14 @@ size_t parallel_bond_loop(const DiscArrays& d_in, const PairArrays& p_in, const 
       ftn -= cn * vn;
       fts -= cs * g.vs;
     }
-    const Unbonded<T> u = unbonded<T, kViscous, kEnergy>(g, kn, ks, mu, fs_old, cn, cs, dt);
+    Unbonded<T> u{};
+    if (any(dead)) u = unbonded<T, kViscous, kEnergy>(g, kn, ks, mu, fs_old, cn, cs, dt);
     store(p.fn + k, select(dead, u.fn, fn));
     store(p.fs + k, select(dead, u.fs, fs));
-    store(p.fx + k, select(dead, u.fx, ftn * g.nx + fts * -g.ny));
-    store(p.fy + k, select(dead, u.fy, ftn * g.ny + fts * g.nx));
-    store(p.ti + k, select(dead, u.ti, -g.ai * fts - bm));
-    store(p.tj + k, select(dead, u.tj, -g.aj * fts + bm));
+    store_ends(p, k, select(dead, u.fx, ftn * g.nx + fts * -g.ny),
+               select(dead, u.fy, ftn * g.ny + fts * g.nx),
+               select(dead, u.ti, -g.ai * fts - bm),
+               select(dead, u.tj, -g.aj * fts + bm));
     const Mask<T> touching = select_mask(dead, u.touch, touch);
     uint8_t st[4];
     store_byte(st, touching, kPairTouching, kPairIdle);
@@ -381,65 +418,23 @@ size_t parallel_bond_loop(const DiscArrays& d_in, const PairArrays& p_in, const 
   return size_t(broken);
 }
 
-// Sum of the forces on discs [begin, end): gravity, walls, then the pairs in ascending
-// partner id (the order of 12f891a's CSR, whatever the disc order). Scalar: the rows
-// are short and of unequal length. (MEM: 1 index + 3 gathered doubles per contact)
-template <bool kWalls, bool kGravity>
-void gather_loop(const DiscUpdate& u, size_t begin, size_t end) {
+// The disc pass over discs [begin, end): the sum of each disc's forces (gravity,
+// walls, then its pair ends in ascending partner id: 12f891a's order, whatever the disc
+// order), local damping and the centred-difference update, with x, y and the rotation
+// as the lanes of one vector (each lane computes exactly the scalar expression of its
+// degree of freedom). Returns the largest squared displacement since the last rebuild.
+// The rows are short and of unequal length, so the loop runs over discs.
+// (MEM: 1 index + 32 bytes a contact; 64 bytes of record and ~12 doubles a disc)
+template <bool kWalls, bool kDamp, bool kGravity, bool kEnergy>
+double disc_loop(const DiscUpdate& u, size_t begin, size_t end) {
   const uint32_t* __restrict start = u.start;
-  const uint32_t* __restrict mid = u.mid;
   const uint32_t* __restrict adj = u.adj;
-  const double* __restrict cfx = u.cfx;
-  const double* __restrict cfy = u.cfy;
-  const double* __restrict cti = u.cti;
-  const double* __restrict ctj = u.ctj;
+  const Vec4* __restrict ends = reinterpret_cast<const Vec4*>(u.ends);
+  Vec4* __restrict hot = reinterpret_cast<Vec4*>(u.hot);
   double* __restrict wfx = u.wfx;
   double* __restrict wfy = u.wfy;
   double* __restrict wt = u.wt;
-  double* __restrict pfx = u.fx;
-  double* __restrict pfy = u.fy;
-  double* __restrict pt = u.t;
-  const double* __restrict mass = u.m;
-  for (size_t q = begin; q < end; ++q) {
-    double fx = 0.0, fy = 0.0, t = 0.0;
-    if (kGravity) fx = mass[q] * u.gx, fy = mass[q] * u.gy;
-    if (kWalls) {
-      fx += wfx[q];
-      fy += wfy[q];
-      t += wt[q];
-      wfx[q] = wfy[q] = wt[q] = 0.0;
-    }
-    for (uint32_t a = start[q]; a < mid[q]; ++a) {
-      const uint32_t k = adj[a];
-      fx += cfx[k];
-      fy += cfy[k];
-      t += ctj[k];
-    }
-    for (uint32_t a = mid[q]; a < start[q + 1]; ++a) {
-      const uint32_t k = adj[a];
-      fx -= cfx[k];
-      fy -= cfy[k];
-      t += cti[k];
-    }
-    pfx[q] = fx;
-    pfy[q] = fy;
-    pt[q] = t;
-  }
-}
-
-// Local damping and the centred-difference update of discs [begin, end); returns the
-// largest squared displacement since the last rebuild. (MEM: ~17 doubles a disc)
-template <bool kDamp, bool kGravity, bool kEnergy>
-double integrate_loop(const DiscUpdate& u, size_t begin, size_t end) {
-  double* __restrict x = u.x;
-  double* __restrict y = u.y;
-  double* __restrict th = u.theta;
-  double* __restrict vx = u.vx;
-  double* __restrict vy = u.vy;
-  double* __restrict w = u.w;
-  const double* __restrict pfx = u.fx;
-  const double* __restrict pfy = u.fy;
-  const double* __restrict pt = u.t;
+  Vec4* __restrict force = reinterpret_cast<Vec4*>(u.force);
   const double* __restrict mass = u.m;
   const double* __restrict inv_m = u.inv_m;
   const double* __restrict inv_i = u.inv_i;
@@ -448,41 +443,40 @@ double integrate_loop(const DiscUpdate& u, size_t begin, size_t end) {
   const double* __restrict yr = u.y_ref;
   double* __restrict dw = u.damping_work;
   double* __restrict bw = u.body_work;
-  const double dt = u.dt, alpha = u.alpha;
+  const double dt = u.dt, alpha = u.alpha, gx = u.gx, gy = u.gy;
+  // Lanes free to move, by Fixity flags (the fourth lane never moves).
+  Mask4 free_of[8];
+  for (int f = 0; f < 8; ++f) free_of[f] = Mask4{f & kFixX ? 0 : -1, f & kFixY ? 0 : -1, f & kFixRot ? 0 : -1, 0};
   double maxd2 = 0.0;
-#pragma omp simd reduction(max : maxd2)
   for (size_t q = begin; q < end; ++q) {
-    const double f0x = pfx[q], f0y = pfy[q], t0 = pt[q];
-    const double ux0 = vx[q], uy0 = vy[q], uw0 = w[q];
-    double fx = f0x, fy = f0y, t = t0;
-    if (kDamp) {
-      fx = kernels::local_damping(fx, ux0, alpha);
-      fy = kernels::local_damping(fy, uy0, alpha);
-      t = kernels::local_damping(t, uw0, alpha);
+    Vec4 f{};
+    if (kGravity) f = Vec4{mass[q] * gx, mass[q] * gy, 0.0, 0.0};
+    if (kWalls) {
+      f += Vec4{wfx[q], wfy[q], wt[q], 0.0};
+      wfx[q] = wfy[q] = wt[q] = 0.0;
     }
-    const uint8_t fix = fixity[q];
-    const bool free_x = !(fix & kFixX), free_y = !(fix & kFixY), free_r = !(fix & kFixRot);
-    const double ux = free_x ? kernels::advance_velocity(ux0, fx, inv_m[q], dt) : ux0;
-    const double uy = free_y ? kernels::advance_velocity(uy0, fy, inv_m[q], dt) : uy0;
-    const double uw = free_r ? kernels::advance_velocity(uw0, t, inv_i[q], dt) : uw0;
-    vx[q] = ux;
-    vy[q] = uy;
-    w[q] = uw;
-    const double nx = x[q] + ux * dt, ny = y[q] + uy * dt;
-    x[q] = nx;
-    y[q] = ny;
-    th[q] += uw * dt;
-    const double ddx = nx - xr[q], ddy = ny - yr[q];
+    for (uint32_t a = start[q]; a < start[q + 1]; ++a) f += ends[adj[a]];
+    force[q] = f;
+    const Vec4 pos = hot[2 * q], v0 = hot[2 * q + 1];  // (x, y, theta, r), (vx, vy, w, 0)
+    const Vec4 fd = kDamp ? kernels::local_damping(f, v0, alpha) : f;
+    const Mask4 free = free_of[fixity[q]];
+    const Vec4 inv{inv_m[q], inv_m[q], inv_i[q], 0.0};
+    const Vec4 v1 = select(free, kernels::advance_velocity(v0, fd, inv, dt), v0);
+    const Vec4 p1 = pos + v1 * dt;  // r + 0 dt = r in the fourth lane
+    hot[2 * q] = p1;
+    hot[2 * q + 1] = v1;
+    const double ddx = p1[0] - xr[q], ddy = p1[1] - yr[q];
     const double d2 = ddx * ddx + ddy * ddy;
     maxd2 = d2 > maxd2 ? d2 : maxd2;
     if (kEnergy) {
       // Work of the damping force and of gravity at the step's mean velocity.
-      const double mx = 0.5 * (ux0 + ux), my = 0.5 * (uy0 + uy), mw = 0.5 * (uw0 + uw);
-      const double ex = free_x ? (f0x - fx) * mx : 0.0, ey = free_y ? (f0y - fy) * my : 0.0;
-      const double er = free_r ? (t0 - t) * mw : 0.0;
-      dw[q] = (ex + ey + er) * dt;
-      if (kGravity)
-        bw[q] = ((free_x ? mass[q] * u.gx * mx : 0.0) + (free_y ? mass[q] * u.gy * my : 0.0)) * dt;
+      const Vec4 mean = 0.5 * (v0 + v1);
+      const Vec4 e = select(free, (f - fd) * mean, Vec4{});
+      dw[q] = (e[0] + e[1] + e[2]) * dt;
+      if (kGravity) {
+        const Vec4 g = select(free, Vec4{mass[q] * gx, mass[q] * gy, 0.0, 0.0} * mean, Vec4{});
+        bw[q] = (g[0] + g[1]) * dt;
+      }
     }
   }
   return maxd2;
@@ -515,38 +509,69 @@ size_t contact_bonds(const DiscArrays& d, const PairArrays& p, const PairLaw& l,
 #undef ROCKCUT_PAIR
 }
 
-void gather(const DiscUpdate& u, size_t b, size_t n, DiscVariant v) {
-  if (v.walls)
-    v.gravity ? gather_loop<true, true>(u, b, n) : gather_loop<true, false>(u, b, n);
-  else
-    v.gravity ? gather_loop<false, true>(u, b, n) : gather_loop<false, false>(u, b, n);
+double discs_pass(const DiscUpdate& u, size_t b, size_t n, DiscVariant v) {
+#define ROCKCUT_DISC(W, D)                                                            \
+  if (v.energy)                                                                       \
+    return v.gravity ? disc_loop<W, D, true, true>(u, b, n) : disc_loop<W, D, false, true>(u, b, n); \
+  return v.gravity ? disc_loop<W, D, true, false>(u, b, n) : disc_loop<W, D, false, false>(u, b, n);
+  if (v.walls) {
+    if (v.damping) ROCKCUT_DISC(true, true)
+    ROCKCUT_DISC(true, false)
+  }
+  if (v.damping) ROCKCUT_DISC(false, true)
+  ROCKCUT_DISC(false, false)
+#undef ROCKCUT_DISC
 }
 
-double integrate(const DiscUpdate& u, size_t b, size_t n, DiscVariant v) {
-  if (v.energy) {
-    if (v.damping)
-      return v.gravity ? integrate_loop<true, true, true>(u, b, n)
-                       : integrate_loop<true, false, true>(u, b, n);
-    return v.gravity ? integrate_loop<false, true, true>(u, b, n)
-                     : integrate_loop<false, false, true>(u, b, n);
+// The ParticleState arrays from the records and forces, four discs at a time.
+// (MEM: 3 lines read, 9 doubles written a disc)
+void unpack(const DiscHot* hot_in, const EndForce* force_in, const DiscSink& o, size_t begin,
+            size_t end) {
+  const Vec4* __restrict hot = reinterpret_cast<const Vec4*>(hot_in);
+  const Vec4* __restrict force = reinterpret_cast<const Vec4*>(force_in);
+  double* __restrict x = o.x;
+  double* __restrict y = o.y;
+  double* __restrict th = o.theta;
+  double* __restrict vx = o.vx;
+  double* __restrict vy = o.vy;
+  double* __restrict w = o.w;
+  double* __restrict fx = o.fx;
+  double* __restrict fy = o.fy;
+  double* __restrict t = o.t;
+  size_t q = begin;
+  // Transposes rows (a, b, c, -) of four discs into columns a, b, c.
+  auto columns = [](Vec4 r0, Vec4 r1, Vec4 r2, Vec4 r3, double* a, double* b, double* c) {
+    const Vec4 t0 = __builtin_shuffle(r0, r1, Mask4{0, 4, 2, 6});
+    const Vec4 t1 = __builtin_shuffle(r0, r1, Mask4{1, 5, 3, 7});
+    const Vec4 t2 = __builtin_shuffle(r2, r3, Mask4{0, 4, 2, 6});
+    const Vec4 t3 = __builtin_shuffle(r2, r3, Mask4{1, 5, 3, 7});
+    store(a, __builtin_shuffle(t0, t2, Mask4{0, 1, 4, 5}));
+    store(b, __builtin_shuffle(t1, t3, Mask4{0, 1, 4, 5}));
+    store(c, __builtin_shuffle(t0, t2, Mask4{2, 3, 6, 7}));
+  };
+  for (; q + 4 <= end; q += 4) {
+    columns(hot[2 * q], hot[2 * q + 2], hot[2 * q + 4], hot[2 * q + 6], x + q, y + q, th + q);
+    columns(hot[2 * q + 1], hot[2 * q + 3], hot[2 * q + 5], hot[2 * q + 7], vx + q, vy + q, w + q);
+    columns(force[q], force[q + 1], force[q + 2], force[q + 3], fx + q, fy + q, t + q);
   }
-  if (v.damping)
-    return v.gravity ? integrate_loop<true, true, false>(u, b, n)
-                     : integrate_loop<true, false, false>(u, b, n);
-  return v.gravity ? integrate_loop<false, true, false>(u, b, n)
-                   : integrate_loop<false, false, false>(u, b, n);
+  for (; q < end; ++q) {
+    const DiscHot& h = hot_in[q];
+    x[q] = h.x, y[q] = h.y, th[q] = h.theta, vx[q] = h.vx, vy[q] = h.vy, w[q] = h.w;
+    fx[q] = force_in[q].fx, fy[q] = force_in[q].fy, t[q] = force_in[q].t;
+  }
 }
 
 // The pair kernels' view of the discs. (MEM: 6 loads, 1 line stored a disc)
 void pack(const DiscSource& s, DiscHot* out, size_t begin, size_t end) {
   const double* __restrict x = s.x;
   const double* __restrict y = s.y;
+  const double* __restrict th = s.theta;
   const double* __restrict vx = s.vx;
   const double* __restrict vy = s.vy;
   const double* __restrict w = s.w;
   const double* __restrict r = s.r;
   DiscHot* __restrict h = out;
-  for (size_t q = begin; q < end; ++q) h[q] = DiscHot{x[q], y[q], vx[q], vy[q], w[q], r[q], 0.0, 0.0};
+  for (size_t q = begin; q < end; ++q) h[q] = DiscHot{x[q], y[q], th[q], r[q], vx[q], vy[q], w[q], 0.0};
 }
 
 }  // namespace
@@ -554,6 +579,6 @@ void pack(const DiscSource& s, DiscHot* out, size_t begin, size_t end) {
 #define ROCKCUT_STR2(x) #x
 #define ROCKCUT_STR(x) ROCKCUT_STR2(x)
 extern const KernelSet kSet = {
-    ROCKCUT_STR(ROCKCUT_SIMD_NS), pack, contacts, contact_bonds, parallel_bonds, gather, integrate};
+    ROCKCUT_STR(ROCKCUT_SIMD_NS), pack, contacts, contact_bonds, parallel_bonds, discs_pass, unpack};
 
 }  // namespace rockcut::simd::ROCKCUT_SIMD_NS

@@ -13,10 +13,19 @@
 
 namespace rockcut::simd {
 
-// What the pair kernels read of a disc, packed into one cache line (refreshed from the
-// ParticleState arrays at the start of each step's force stage).
+// A disc's position and velocity, packed into one cache line as two lane vectors: the
+// pair kernels read them, and the disc pass updates all three degrees of freedom as the
+// lanes of one vector. Written from the ParticleState arrays when the engine starts,
+// rebuilds or finds the step count changed under it, and by every disc pass after.
 struct alignas(64) DiscHot {
-  double x, y, vx, vy, w, r, pad0, pad1;
+  double x, y, theta, r;   // [m], [m], [rad], [m]
+  double vx, vy, w, zero;  // [m/s], [m/s], [rad/s], 0
+};
+
+// The force and torque a pair puts on one of its discs (an "end": pair k's are 2k, on i,
+// and 2k + 1, on j), laid out so that the gather adds one record a contact.
+struct alignas(32) EndForce {
+  double fx, fy, t, pad;
 };
 
 // Disc state read by the pair kernels.
@@ -26,7 +35,12 @@ struct DiscArrays {
 
 // Packs discs [begin, end) of the ParticleState arrays into their DiscHot records.
 struct DiscSource {
-  const double *x, *y, *vx, *vy, *w, *r;
+  const double *x, *y, *theta, *r, *vx, *vy, *w;
+};
+// ... and back, with the disc pass's forces: the ParticleState arrays the rest of the
+// program reads (written once a step by a vector pass, not disc by disc).
+struct DiscSink {
+  double *x, *y, *theta, *vx, *vy, *w, *fx, *fy, *t;
 };
 
 // One range of the pair list: persistent forces, outputs, and per-pair constants.
@@ -34,7 +48,8 @@ struct PairArrays {
   const uint32_t *i, *j;
   double *fn, *fs;               // linear springs (contact or contact bond) [N]
   double *pb_fn, *pb_fs, *pb_m;  // parallel bond [N], [N m]
-  double *fx, *fy, *ti, *tj;     // force on j, torques on i and j [N], [N m]
+  double *fx, *fy;               // force on j [N]
+  EndForce* ends;                // both ends' force and torque, for the gather
   uint8_t* state;                // PairState bits of this evaluation
   uint8_t* broke;                // bond lists: kernels::BreakKind of this step
 };
@@ -63,11 +78,11 @@ struct PairVariant {
 
 // The gather and the centred-difference update of discs [begin, end).
 struct DiscUpdate {
-  // Contacts of disc q: adj[start[q] .. mid[q]) are pairs in which q is j (force +f,
-  // torque tj), adj[mid[q] .. start[q + 1]) pairs in which q is i (-f, ti); each run in
-  // ascending partner id, so every sum has one order whatever the disc order.
-  const uint32_t *start, *mid, *adj;
-  const double *cfx, *cfy, *cti, *ctj;  // pair outputs
+  // The ends of disc q's pairs, adj[start[q] .. start[q + 1]), in ascending partner id
+  // (those where q is j first, then those where q is i): every sum has one order
+  // whatever the disc order, 12f891a's.
+  const uint32_t *start, *adj;
+  const EndForce* ends;                 // pair outputs
   double *wfx, *wfy, *wt;               // wall forces of the step, cleared here
   double *x, *y, *theta, *vx, *vy, *w, *fx, *fy, *t;
   const double *m, *inv_m, *inv_i;
@@ -76,6 +91,8 @@ struct DiscUpdate {
   double dt, gx, gy, alpha;
   double* damping_work = nullptr;  // per disc, when accounting is on [J]
   double* body_work = nullptr;     // per disc, when accounting is on [J]
+  DiscHot* hot = nullptr;          // the packed records: read and updated
+  EndForce* force = nullptr;       // per disc: the unbalanced force and torque [N], [N m]
 };
 
 struct DiscVariant {
@@ -92,11 +109,12 @@ struct KernelSet {
                           size_t begin, size_t end, PairVariant);
   size_t (*parallel_bonds)(const DiscArrays&, const PairArrays&, const PairLaw&, const PairEnergy&,
                            size_t begin, size_t end, PairVariant);
-  // Sums the forces of discs [begin, end) (into fx, fy, t) ...
-  void (*gather)(const DiscUpdate&, size_t begin, size_t end, DiscVariant);
-  // ... then damps and integrates them; returns the largest squared displacement since
-  // the rebuild.
-  double (*integrate)(const DiscUpdate&, size_t begin, size_t end, DiscVariant);
+  // Sums the forces of discs [begin, end), damps and integrates them in their packed
+  // records; returns the largest squared displacement since the rebuild.
+  double (*discs)(const DiscUpdate&, size_t begin, size_t end, DiscVariant);
+  // Writes the records and forces of discs [begin, end) back to the arrays.
+  void (*unpack)(const DiscHot* hot, const EndForce* force, const DiscSink&, size_t begin,
+                 size_t end);
 };
 
 // The kernels for this CPU (or ROCKCUT_ISA), chosen once.
