@@ -9,6 +9,7 @@
 #include "drivers/scene_specimen.hpp"
 #include "engine/engine.hpp"
 #include "engine/fields.hpp"
+#include "engine/order.hpp"
 #include "setup/bonds.hpp"
 
 namespace rockcut {
@@ -287,6 +288,7 @@ Model build_cut_model(const Config& cfg, CutSetup& s, const std::string& out_dir
   install_bonds(m, s.mat, s.spec.gap_tol * 0.5 * (s.spec.rmin + s.spec.rmax),
                 seed ^ 0x9e3779b97f4a7c15ull);
   if (s.spec.width > W || s.spec.height > H) carve(m, W, -H);
+  reorder_spatially(m);  // speed only: the discs of a pair close in memory
   settle_block(m, s);
   // The entry face is where the discs start; settled supports touch the block.
   double xmin = 1e300, xmax = -1e300, ymin = 1e300;

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "engine/engine.hpp"
+#include "engine/order.hpp"
 #include "setup/bonds.hpp"
 
 namespace rockcut {
@@ -44,6 +45,7 @@ void setup_model(Model& m, const Specimen& s, const Material& mat, const LabOpti
   install_bonds(m, bm, tol, bond_seed);
   if (o.unbreakable)
     for (size_t k = 0; k < m.bonds.size(); ++k) m.bonds.tn[k] = m.bonds.ts[k] = 1e300;
+  reorder_spatially(m);  // speed only: the discs of a pair close in memory
 }
 
 // A horizontal platen at height y from xa to xb moving with vertical speed vy.

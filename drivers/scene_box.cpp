@@ -11,6 +11,7 @@
 
 #include "drivers/scene.hpp"
 #include "engine/engine.hpp"
+#include "engine/order.hpp"
 #include "kernels/contact_laws.hpp"
 
 namespace rockcut {
@@ -162,6 +163,7 @@ Model build_box_model(const Config& cfg) {
   m.time = 0.0;
   m.dt = 0.0;
   m.cracks.clear();
+  reorder_spatially(m);  // speed only: the discs of a pair close in memory
   return m;
 }
 

@@ -107,6 +107,17 @@ double Engine::estimate_critical_dt() {
   double dt = vwall > 0.0 ? 0.5 * m_.skin / vwall / m_.params.sim.dt_safety : 1e300;
   // Translation: sqrt(m / sum k_n); rotation: sqrt(I / (r^2 sum k_s)) (PFC's estimate).
   // A disc with no contact is rated by its own stiffness, so its first contact is safe.
+  // The stiffness each pair counts (and its shear stiffness), once a pair; then each
+  // disc's sums over its pair ends in the gather's order.
+  const size_t np = c.size();
+  std::vector<double>& kn_of = s_.pair_kn;
+  std::vector<double>& ks_of = s_.pair_ks;
+  kn_of.resize(np);
+  ks_of.resize(np);
+  for (size_t k = 0; k < np; ++k) {
+    kn_of[k] = pair_stiffness(k);
+    ks_of[k] = mt_.count == 1 ? mt_.ks_pair[0] : mt_.ks_pair[mt_.pair(p.mat[c.i[k]], p.mat[c.j[k]])];
+  }
   double v2max = 0.0;
 #pragma omp parallel for schedule(static) reduction(min   \
                                                     : dt) \
@@ -116,10 +127,10 @@ double Engine::estimate_critical_dt() {
     double kn_sum = wall_k[q], ks_sum = wall_k[q];
     for (uint32_t a = g.start[q]; a < g.start[q + 1]; ++a) {
       const uint32_t k = g.adj[a] >> 1;  // the end's pair
-      const double kk = pair_stiffness(k);
+      const double kk = kn_of[k];
       if (kk <= 0.0) continue;
       kn_sum += kk;
-      ks_sum += mt_.ks_pair[mt_.pair(p.mat[c.i[k]], p.mat[c.j[k]])];
+      ks_sum += ks_of[k];
     }
     if (kn_sum <= 0.0) {
       kn_sum = mt_.kn[p.mat[q]];

@@ -46,7 +46,9 @@ const KernelSet& choose() {
                  "using the best one\n",
                  want);
   }
-  for (const char* isa : {"avx512", "avx2"})
+  // AVX2 first: its 4-wide lanes were faster than AVX-512's registers on this code
+  // (docs/dev/performance.md); AVX-512 runs when asked for.
+  for (const char* isa : {"avx2", "avx512"})
     if (const KernelSet* k = kernels_for(isa)) return *k;
   return baseline::kSet;
 }

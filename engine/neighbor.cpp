@@ -160,14 +160,31 @@ void merge_contacts(const std::vector<uint64_t>& cand, const BondState& b, Conta
   c = std::move(out);
 }
 
+// The box around wall w within which a disc centre can be closer than r_max + skin.
+void wall_box(const Wall& w, double reach, double b[4]) {
+  if (w.shape == WallShape::kSegment) {
+    b[0] = std::min(w.ax, w.bx), b[1] = std::max(w.ax, w.bx);
+    b[2] = std::min(w.ay, w.by), b[3] = std::max(w.ay, w.by);
+  } else {
+    b[0] = w.cx - w.rho, b[1] = w.cx + w.rho, b[2] = w.cy - w.rho, b[3] = w.cy + w.rho;
+  }
+  b[0] -= reach, b[1] += reach, b[2] -= reach, b[3] += reach;
+}
+
 // Disc-wall candidates within r + skin, sorted by (disc id, wall), old forces carried.
-void rebuild_wall_contacts(Model& m) {
+void rebuild_wall_contacts(Model& m, Scratch& s) {
   const ParticleState& p = m.p;
   const WallContactList& old = m.wall_contacts;
-  std::vector<uint64_t> keys;
-  for (size_t k = 0; k < p.size(); ++k)
-    for (size_t w = 0; w < m.walls.walls.size(); ++w) {
-      const Wall& wl = m.walls.walls[w];
+  double rmax = 0.0;
+  for (double r : p.r) rmax = std::max(rmax, r);
+  std::vector<uint64_t>& keys = s.wall_keys;
+  keys.clear();
+  for (size_t w = 0; w < m.walls.walls.size(); ++w) {
+    const Wall& wl = m.walls.walls[w];
+    double b[4];
+    wall_box(wl, rmax + m.skin, b);
+    for (size_t k = 0; k < p.size(); ++k) {
+      if (p.x[k] < b[0] || p.x[k] > b[1] || p.y[k] < b[2] || p.y[k] > b[3]) continue;
       const kernels::Closest q =
           wl.shape == WallShape::kSegment
               ? kernels::closest_on_segment(p.x[k], p.y[k], wl.ax, wl.ay, wl.bx, wl.by)
@@ -175,19 +192,19 @@ void rebuild_wall_contacts(Model& m) {
       const double cut = p.r[k] + m.skin;
       if (q.d2 < cut * cut) keys.push_back(pair_key(p.id[k], uint32_t(w)));
     }
+  }
   std::sort(keys.begin(), keys.end());
-  // Disc index by id, for the keys' discs.
-  std::vector<std::pair<uint32_t, uint32_t>> index;
-  index.reserve(p.size());
-  for (size_t k = 0; k < p.size(); ++k) index.push_back({p.id[k], uint32_t(k)});
-  std::sort(index.begin(), index.end());
+  // Disc index by id.
+  uint32_t max_id = 0;
+  for (uint32_t id : p.id) max_id = std::max(max_id, id);
+  std::vector<uint32_t>& index = s.index_of_id;
+  index.assign(size_t(max_id) + 1, 0);
+  for (size_t k = 0; k < p.size(); ++k) index[p.id[k]] = uint32_t(k);
   WallContactList out;
   fields::resize(out, keys.size());
-  size_t o = 0, at = 0;
+  size_t o = 0;
   for (size_t k = 0; k < keys.size(); ++k) {
-    const uint32_t id = uint32_t(keys[k] >> 32);
-    while (index[at].first < id) ++at;
-    out.p[k] = index[at].second;
+    out.p[k] = index[keys[k] >> 32];
     out.w[k] = uint32_t(keys[k] & 0xffffffffu);
     while (o < old.size() && pair_key(p.id[old.p[o]], old.w[o]) < keys[k]) ++o;
     if (o < old.size() && pair_key(p.id[old.p[o]], old.w[o]) == keys[k]) {
@@ -266,7 +283,7 @@ void rebuild_neighbours(Model& m, Scratch& s) {
   merge_contacts(cand, m.bonds, m.contacts);
   if (!m.walls.empty()) {
     link_wall_ends(m.walls, s);
-    rebuild_wall_contacts(m);
+    rebuild_wall_contacts(m, s);
   }
   m.x_ref = m.p.x;
   m.y_ref = m.p.y;

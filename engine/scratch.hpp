@@ -39,15 +39,16 @@ struct Scratch {
   // Per-thread buffers (static schedule: thread t owns a contiguous chunk, so
   // concatenating in thread order keeps the global order fixed).
   std::vector<std::vector<uint64_t>> pairs;
-  std::vector<uint64_t> candidates;
+  std::vector<uint64_t> candidates, wall_keys;
+  std::vector<uint32_t> index_of_id;
   PairConstants law;
   GatherPlan plan;
   std::vector<uint8_t> broke;  // per bond-list entry: kernels::BreakKind of this step
   std::vector<BreakEvent> breaks;
   // Per wall: whether it owns its end A / end B (a shared vertex belongs to one wall).
   std::vector<uint8_t> own_a, own_b;
-  // Per disc: sum of active contact stiffness, for the timestep estimate.
-  std::vector<double> ksum;
+  // Per disc: the walls' stiffness; per pair: what it counts; for the timestep estimate.
+  std::vector<double> ksum, pair_kn, pair_ks;
   // Per disc: force and torque from walls this step, read (and cleared) by the gather.
   std::vector<double> wfx, wfy, wt;
   // The pair kernels' packed disc records, refreshed every step, and their output per end.

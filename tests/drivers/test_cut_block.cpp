@@ -48,14 +48,18 @@ TEST(Carve, KeepsTheDiscsAndBondStrengthsOfThePacking) {
   const double W = 16e-3, H = 10e-3;
   ASSERT_GT(cut.p.size(), 50u);
   ASSERT_LT(cut.p.size(), full.p.size());
-  // The carved discs are the full block's discs that lie wholly inside the block.
+  // The carved discs are the full block's discs that lie wholly inside the block (found
+  // by id: each model stores its discs in its own order).
   size_t inside = 0;
-  for (size_t k = 0; k < full.p.size(); ++k)
+  std::map<uint32_t, size_t> at;
+  for (size_t k = 0; k < full.p.size(); ++k) {
     inside += full.p.x[k] + full.p.r[k] <= W && full.p.y[k] - full.p.r[k] >= -H;
+    at[full.p.id[k]] = k;
+  }
   EXPECT_EQ(cut.p.size(), inside);
   for (size_t k = 0; k < cut.p.size(); ++k) {
-    const uint32_t f = cut.p.id[k];
-    ASSERT_LT(f, full.p.size());
+    ASSERT_TRUE(at.count(cut.p.id[k]));
+    const size_t f = at[cut.p.id[k]];
     EXPECT_EQ(cut.p.x[k], full.p.x[f]);
     EXPECT_EQ(cut.p.y[k], full.p.y[f]);
     EXPECT_EQ(cut.p.r[k], full.p.r[f]);
@@ -65,7 +69,7 @@ TEST(Carve, KeepsTheDiscsAndBondStrengthsOfThePacking) {
   size_t full_inside = 0;
   for (size_t b = 0; b < full.bonds.size(); ++b) {
     const uint32_t i = full.bonds.i[b], j = full.bonds.j[b];
-    strength[{i, j}] = {full.bonds.tn[b], full.bonds.ts[b]};
+    strength[{full.p.id[i], full.p.id[j]}] = {full.bonds.tn[b], full.bonds.ts[b]};
     auto in = [&](uint32_t q) {
       return full.p.x[q] + full.p.r[q] <= W && full.p.y[q] - full.p.r[q] >= -H;
     };
@@ -91,9 +95,12 @@ TEST(Carve, KeepsTheDiscsAndBondStrengthsOfThePacking) {
     ++carried[b];
   }
   for (int c : carried) EXPECT_EQ(c, 1);
-  for (size_t k = 1; k < cut.contacts.size(); ++k)  // the pair list's merge needs key order
+  // The pair list's merge needs each of its two lists in key order.
+  for (size_t k = 1; k < cut.contacts.size(); ++k) {
+    if (k == cut.contacts.bonded) continue;
     EXPECT_LT(std::make_pair(cut.contacts.i[k - 1], cut.contacts.j[k - 1]),
               std::make_pair(cut.contacts.i[k], cut.contacts.j[k]));
+  }
   // The walls stand at the carved block's faces.
   EXPECT_EQ(sc.block_width, W);
   EXPECT_EQ(sc.spec.width, 24e-3);

@@ -18,7 +18,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <algorithm>
 #include <map>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -27,6 +29,7 @@
 #include "drivers/scene.hpp"
 #include "drivers/scene_box.hpp"
 #include "engine/engine.hpp"
+#include "engine/order.hpp"
 
 using namespace rockcut;
 
@@ -94,7 +97,8 @@ Model build(const Variant& v) {
     b.ks *= 2.0;
     b.mu = 0.8;
     m.params.materials.push_back(b);
-    for (size_t q = 0; q < m.p.size(); q += 3) m.p.mat[q] = 1;
+    for (size_t q = 0; q < m.p.size(); ++q)
+      if (m.p.id[q] % 3 == 0) m.p.mat[q] = 1;  // by id: the storage order is the engine's
   }
   return m;
 }
@@ -205,6 +209,31 @@ TEST(EngineGoldenVariants, BondsBreakAndDiscsMove) {
       EXPECT_GT(g.cracks, 0u) << v.name;
     }
     EXPECT_FALSE(g.pairs.empty()) << v.name;
+  }
+}
+
+// The storage order of the discs changes no bit: half the run, then the discs stored in
+// a random order (bonds, pairs and cracks renamed with them), then the rest, gives the
+// state of the same run stored in its own order.
+TEST(EngineOrder, AnyStorageOrderGivesTheSameBits) {
+  omp_set_num_threads(1);
+  for (const Variant& v : variants()) {
+    uint64_t hash[2];
+    for (int shuffled = 0; shuffled < 2; ++shuffled) {
+      Model m = build(v);
+      {
+        Engine e(m);
+        e.run(v.steps / 2);
+      }
+      std::vector<uint32_t> from(m.p.size());
+      for (size_t k = 0; k < from.size(); ++k) from[k] = uint32_t(k);
+      if (shuffled) std::shuffle(from.begin(), from.end(), std::mt19937(7));
+      reorder(m, from);
+      Engine e(m);
+      e.run(v.steps - v.steps / 2);
+      hash[shuffled] = state_hash(m);
+    }
+    EXPECT_EQ(hash[0], hash[1]) << v.name;
   }
 }
 
