@@ -147,126 +147,8 @@ double Engine::estimate_critical_dt() {
   return dt < 1e300 ? dt : 1.0;
 }
 
-// The pair kernels over the bond list and the unbonded list; returns the bonds broken.
-size_t Engine::pair_forces() {
-  // The packed records are the disc pass's; they are packed afresh from the arrays when
-  // the engine starts, rebuilds (after invalidate(), the way to say the discs were moved
-  // by hand) or finds the step count changed under it.
-  const size_t n_discs = m_.p.size();
-  if (packed_at_ != m_.step || s_.hot.size() != n_discs) {
-    s_.hot.resize(n_discs);
-    kernels_.pack(disc_source(m_), s_.hot.data(), 0, n_discs);
-  }
-  const simd::DiscArrays d{s_.hot.data()};
-  const simd::PairArrays pa = pair_arrays(m_, s_);
-  const simd::PairLaw law = pair_law(m_, mt_, s_);
-  const simd::PairEnergy en{plan_.energy ? s_.e_friction.data() : nullptr,
-                            plan_.energy && plan_.viscous ? s_.e_viscous.data() : nullptr};
-  const simd::PairVariant v{mt_.count == 1, plan_.viscous, plan_.energy};
-  const size_t nb = m_.contacts.bonded, n = m_.contacts.size();
-  size_t broken = 0;
-  if (plan_.bonds == BondModel::kContact) broken = kernels_.contact_bonds(d, pa, law, en, 0, nb, v);
-  if (plan_.bonds == BondModel::kParallel)
-    broken = kernels_.parallel_bonds(d, pa, law, en, 0, nb, v);
-  kernels_.contacts(d, pa, law, en, nb, n, v);
-  if (plan_.energy) {
-    double f = 0.0, vis = 0.0;
-    for (size_t k = 0; k < s_.e_friction.size(); ++k) f += s_.e_friction[k];
-    for (size_t k = 0; k < s_.e_viscous.size(); ++k) vis += s_.e_viscous[k];
-    m_.energy.friction += f;
-    m_.energy.viscous += vis;
-  }
-  return broken;
-}
 
-double Engine::gather_and_integrate() {
-  ParticleState& p = m_.p;
-  simd::DiscUpdate u{};
-  u.start = s_.plan.start.data();
-  u.adj = s_.plan.adj.data();
-  u.ends = s_.ends.data();
-  u.wfx = s_.wfx.data();
-  u.wfy = s_.wfy.data();
-  u.wt = s_.wt.data();
-  u.x = p.x.data();
-  u.y = p.y.data();
-  u.theta = p.theta.data();
-  u.vx = p.vx.data();
-  u.vy = p.vy.data();
-  u.w = p.w.data();
-  u.fx = p.fx.data();
-  u.fy = p.fy.data();
-  u.t = p.t.data();
-  u.m = p.m.data();
-  u.inv_m = p.inv_m.data();
-  u.inv_i = p.inv_i.data();
-  u.fix = p.fix.data();
-  u.x_ref = m_.x_ref.data();
-  u.y_ref = m_.y_ref.data();
-  u.dt = m_.dt;
-  u.gx = m_.params.sim.gx;
-  u.gy = m_.params.sim.gy;
-  u.alpha = plan_.damping == DampingKind::kLocal ? m_.params.sim.local_damping : 0.0;
-  u.damping_work = s_.e_damping.data();
-  u.body_work = s_.e_body.data();
-  u.hot = s_.hot.data();
-  s_.force.resize(p.size());
-  u.force = s_.force.data();
-  const simd::DiscVariant v{plan_.walls, u.alpha > 0.0, plan_.gravity, plan_.energy};
-  const size_t n = p.size();
-  const double maxd2 = kernels_.discs(u, 0, n, v);
-  const simd::DiscSink sink{p.x.data(),  p.y.data(),  p.theta.data(), p.vx.data(), p.vy.data(),
-                            p.w.data(), p.fx.data(), p.fy.data(),    p.t.data()};
-  kernels_.unpack(s_.hot.data(), s_.force.data(), sink, 0, n);
-  if (plan_.energy) {
-    double dmp = 0.0, body = 0.0;
-    for (size_t q = 0; q < s_.e_damping.size(); ++q) dmp += s_.e_damping[q];
-    for (size_t q = 0; q < s_.e_body.size(); ++q) body += s_.e_body[q];
-    m_.energy.local_damping += dmp;
-    m_.energy.body_work += body;
-  }
-  return maxd2;
-}
 
-void Engine::step() {
-  const SimParams& sp = m_.params.sim;
-  double t0 = omp_get_wtime();
-  if (m_.need_rebuild) {
-    rebuild_neighbours(m_, s_);
-    plan_pairs(m_, plan_, mt_, s_);
-    packed_at_ = -1;
-    ++times_.rebuilds;
-    update_timestep();
-  } else if (sp.dt_every > 0 && m_.step % sp.dt_every == 0) {
-    update_timestep();
-  }
-  double t1 = omp_get_wtime();
-  times_.neighbour += t1 - t0;
-  const size_t broken = pair_forces();
-  double t2 = omp_get_wtime();
-  times_.contacts += t2 - t1;
-  if (broken > 0) record_breaks(m_, s_, plan_, mt_);
-  double t3 = omp_get_wtime();
-  times_.breaks += t3 - t2;
-  if (plan_.walls) wall_forces(m_, s_, plan_, mt_);
-  double t4 = omp_get_wtime();
-  times_.walls += t4 - t3;
-  const double maxd2 = gather_and_integrate();
-  if (plan_.walls) {
-    m_.walls.advance(m_.dt);
-    double vmax = 0.0;
-    for (const Wall& w : m_.walls.walls) vmax = std::max(vmax, std::hypot(w.vx, w.vy));
-    m_.wall_travel += vmax * m_.dt;
-  }
-  double t5 = omp_get_wtime();
-  times_.integrate += t5 - t4;
-  m_.time += m_.dt;
-  ++m_.step;
-  packed_at_ = m_.step;
-  if (sp.guard_every > 0 && m_.step % sp.guard_every == 0) check_stability();
-  if (needs_rebuild(m_, maxd2)) m_.need_rebuild = true;
-  times_.guard += omp_get_wtime() - t5;
-}
 
 size_t Engine::memory_bytes() const {
   size_t b = fields::bytes(m_.p) + fields::bytes(m_.bonds) + fields::bytes(m_.contacts) +
@@ -290,8 +172,5 @@ size_t Engine::memory_bytes() const {
   return b;
 }
 
-void Engine::run(int64_t steps) {
-  for (int64_t k = 0; k < steps; ++k) step();
-}
 
 }  // namespace rockcut

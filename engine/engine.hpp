@@ -35,6 +35,7 @@ class Engine {
   explicit Engine(Model& m);
 
   void step();
+  // The steps run in one parallel region (a step is one region of its own).
   void run(int64_t steps);
 
   // Critical timestep estimate of the current contacts (before the safety factor).
@@ -56,12 +57,35 @@ class Engine {
  private:
   void update_timestep();
   double pair_stiffness(size_t k) const;
-  size_t pair_forces();
-  double gather_and_integrate();
+  // The stages of a step (engine_step.cpp): serial ones run on one thread, the *_share
+  // ones on thread t of nt, each on its share of the pairs or the discs.
+  void rebuild();
+  int64_t batch(int64_t steps);
+  void begin_step();
+  void views();
+  size_t pair_share(int t, int nt);
+  void serial_forces(size_t broken);
+  double disc_share(int t, int nt);
+  void end_step(double maxd2);
+  int threads() const;
+
+  // The kernels' views of the model, refreshed at each step's start.
+  struct View {
+    simd::DiscArrays discs;
+    simd::PairArrays pairs;
+    simd::PairLaw law;
+    simd::PairEnergy energy;
+    simd::PairVariant pair_variant;
+    simd::DiscUpdate update;
+    simd::DiscVariant disc_variant;
+    simd::DiscSink sink;
+  };
 
   Model& m_;
   const simd::KernelSet& kernels_;
   int64_t packed_at_ = -1;  // the step whose disc state the packed records hold
+  bool rebuilt_ = false;    // this step's rebuild estimated dt already
+  View view_{};
   Scratch s_;
   StepPlan plan_;
   MaterialTable mt_;

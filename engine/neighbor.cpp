@@ -60,6 +60,7 @@ void build_cells(const ParticleState& p, double skin, Scratch& s) {
 void candidate_pairs(const ParticleState& p, double skin, Scratch& s, std::vector<uint64_t>& out) {
   const int nthreads = omp_get_max_threads();
   s.pairs.resize(nthreads);
+  for (auto& v : s.pairs) v.clear();  // a region of fewer threads leaves some unused
   const long n = static_cast<long>(p.size());
   const double* __restrict x = p.x.data();
   const double* __restrict y = p.y.data();

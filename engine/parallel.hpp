@@ -10,7 +10,7 @@ namespace rockcut {
 #ifdef ROCKCUT_PARALLEL_MIN_DISCS
 constexpr long kParallelMinDiscs = ROCKCUT_PARALLEL_MIN_DISCS;
 #else
-constexpr long kParallelMinDiscs = 8192;
+constexpr long kParallelMinDiscs = 2048;
 #endif
 // A bonded packing has about two contacts a disc.
 constexpr long kParallelMinContacts = 2 * kParallelMinDiscs;

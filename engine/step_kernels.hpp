@@ -84,7 +84,6 @@ struct DiscUpdate {
   const uint32_t *start, *adj;
   const EndForce* ends;                 // pair outputs
   double *wfx, *wfy, *wt;               // wall forces of the step, cleared here
-  double *x, *y, *theta, *vx, *vy, *w, *fx, *fy, *t;
   const double *m, *inv_m, *inv_i;
   const uint8_t* fix;
   const double *x_ref, *y_ref;  // positions at the last rebuild

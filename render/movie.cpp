@@ -107,6 +107,7 @@ MovieWriter::MovieWriter(const std::string& path, int w, int h, const MovieOptio
                                    "-i",        "-",
                                    "-vf",       "pad=ceil(iw/2)*2:ceil(ih/2)*2",
                                    "-c:v",      "libx264",
+                                   "-preset",   "veryfast",
                                    "-pix_fmt",  "yuv420p",
                                    "-crf",      std::to_string(o.crf),
                                    "-f",        "mp4",

@@ -1,6 +1,5 @@
 // rockcut: command-line entry point. Each subcommand is a thin wrapper over core/
 // and render/, in its own tools/cmd_*.cpp.
-#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -22,14 +21,6 @@ std::vector<CommandEntry>& command_registry() {
 }  // namespace rockcut::tools
 
 int main(int argc, char** argv) {
-  // Idle OpenMP threads sleep rather than spin: on a shared 2-core machine spinning
-  // made 2 threads ~10x slower than 1 (bench/peers, docs/performance.md). libgomp
-  // reads the variable when it loads, so set it and start again; OMP_WAIT_POLICY=active
-  // in the environment keeps spinning.
-  if (!std::getenv("OMP_WAIT_POLICY")) {
-    setenv("OMP_WAIT_POLICY", "passive", 1);
-    execv("/proc/self/exe", argv);
-  }
   rockcut::register_builtin_scenes();
   CLI::App app{"rockcut: 2D bonded-particle DEM of rock cutting by a roadheader pick"};
   app.require_subcommand(1);

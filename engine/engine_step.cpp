@@ -1,0 +1,232 @@
+// rockcut: the stages of a step and the parallel region that runs them (engine.hpp).
+//
+// A batch of steps runs in one OpenMP parallel region: the pair kernels and the disc pass
+// split their lists between the threads, everything else runs on one thread between
+// barriers. No sum crosses a thread's share (the pairs and the discs are independent;
+// the serial stages sum in a fixed order), so 1 and 2 threads give the same bits.
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+
+#include "engine/engine.hpp"
+#include "engine/neighbor.hpp"
+#include "engine/parallel.hpp"
+
+namespace rockcut {
+namespace {
+
+// Thread t's share [begin, end) of n items, in blocks of four (the kernels' lanes).
+void share(size_t n, int t, int nt, size_t& begin, size_t& end) {
+  const size_t blocks = (n + 3) / 4;
+  begin = std::min(n, 4 * (blocks * size_t(t) / size_t(nt)));
+  end = std::min(n, 4 * (blocks * size_t(t + 1) / size_t(nt)));
+}
+
+constexpr int kMaxThreads = 64;
+
+}  // namespace
+
+// A rebuild runs outside the batch's region: the neighbour search opens its own.
+void Engine::rebuild() {
+  const double t0 = omp_get_wtime();
+  rebuild_neighbours(m_, s_);
+  plan_pairs(m_, plan_, mt_, s_);
+  packed_at_ = -1;
+  rebuilt_ = true;
+  ++times_.rebuilds;
+  update_timestep();
+  times_.neighbour += omp_get_wtime() - t0;
+}
+
+void Engine::begin_step() {
+  const SimParams& sp = m_.params.sim;
+  const double t0 = omp_get_wtime();
+  if (!rebuilt_ && sp.dt_every > 0 && m_.step % sp.dt_every == 0) update_timestep();
+  rebuilt_ = false;
+  // The packed records are the disc pass's; they are packed afresh from the arrays when
+  // the engine starts, rebuilds (after invalidate(), the way to say the discs were moved
+  // by hand) or finds the step count changed under it.
+  const size_t n = m_.p.size();
+  if (packed_at_ != m_.step || s_.hot.size() != n) {
+    s_.hot.resize(n);
+    kernels_.pack(disc_source(m_), s_.hot.data(), 0, n);
+  }
+  s_.force.resize(n);
+  views();
+  times_.neighbour += omp_get_wtime() - t0;
+}
+
+// The kernels' views of this step (pointers and constants; a rebuild moves the arrays).
+void Engine::views() {
+  ParticleState& p = m_.p;
+  view_.discs = simd::DiscArrays{s_.hot.data()};
+  view_.pairs = pair_arrays(m_, s_);
+  view_.law = pair_law(m_, mt_, s_);
+  view_.energy = simd::PairEnergy{plan_.energy ? s_.e_friction.data() : nullptr,
+                                  plan_.energy && plan_.viscous ? s_.e_viscous.data() : nullptr};
+  view_.pair_variant = simd::PairVariant{mt_.count == 1, plan_.viscous, plan_.energy};
+  simd::DiscUpdate& u = view_.update;
+  u = simd::DiscUpdate{};
+  u.start = s_.plan.start.data();
+  u.adj = s_.plan.adj.data();
+  u.ends = s_.ends.data();
+  u.wfx = s_.wfx.data();
+  u.wfy = s_.wfy.data();
+  u.wt = s_.wt.data();
+  u.m = p.m.data();
+  u.inv_m = p.inv_m.data();
+  u.inv_i = p.inv_i.data();
+  u.fix = p.fix.data();
+  u.x_ref = m_.x_ref.data();
+  u.y_ref = m_.y_ref.data();
+  u.dt = m_.dt;
+  u.gx = m_.params.sim.gx;
+  u.gy = m_.params.sim.gy;
+  u.alpha = plan_.damping == DampingKind::kLocal ? m_.params.sim.local_damping : 0.0;
+  u.damping_work = s_.e_damping.data();
+  u.body_work = s_.e_body.data();
+  u.hot = s_.hot.data();
+  u.force = s_.force.data();
+  view_.disc_variant = simd::DiscVariant{plan_.walls, u.alpha > 0.0, plan_.gravity, plan_.energy};
+  view_.sink = simd::DiscSink{p.x.data(),  p.y.data(),  p.theta.data(), p.vx.data(), p.vy.data(),
+                              p.w.data(), p.fx.data(), p.fy.data(),    p.t.data()};
+}
+
+size_t Engine::pair_share(int t, int nt) {
+  const View& v = view_;
+  const size_t nb = m_.contacts.bonded, np = m_.contacts.size();
+  size_t b0, b1, c0, c1, broken = 0;
+  share(nb, t, nt, b0, b1);
+  share(np - nb, t, nt, c0, c1);
+  if (plan_.bonds == BondModel::kContact)
+    broken = kernels_.contact_bonds(v.discs, v.pairs, v.law, v.energy, b0, b1, v.pair_variant);
+  if (plan_.bonds == BondModel::kParallel)
+    broken = kernels_.parallel_bonds(v.discs, v.pairs, v.law, v.energy, b0, b1, v.pair_variant);
+  kernels_.contacts(v.discs, v.pairs, v.law, v.energy, nb + c0, nb + c1, v.pair_variant);
+  return broken;
+}
+
+void Engine::serial_forces(size_t broken) {
+  const double t0 = omp_get_wtime();
+  if (plan_.energy) {
+    double f = 0.0, vis = 0.0;
+    for (size_t k = 0; k < s_.e_friction.size(); ++k) f += s_.e_friction[k];
+    for (size_t k = 0; k < s_.e_viscous.size(); ++k) vis += s_.e_viscous[k];
+    m_.energy.friction += f;
+    m_.energy.viscous += vis;
+  }
+  if (broken > 0) record_breaks(m_, s_, plan_, mt_);
+  const double t1 = omp_get_wtime();
+  if (plan_.walls) wall_forces(m_, s_, plan_, mt_);
+  times_.breaks += t1 - t0;
+  times_.walls += omp_get_wtime() - t1;
+}
+
+double Engine::disc_share(int t, int nt) {
+  size_t q0, q1;
+  share(m_.p.size(), t, nt, q0, q1);
+  const double maxd2 = kernels_.discs(view_.update, q0, q1, view_.disc_variant);
+  kernels_.unpack(s_.hot.data(), s_.force.data(), view_.sink, q0, q1);
+  return maxd2;
+}
+
+void Engine::end_step(double maxd2) {
+  const SimParams& sp = m_.params.sim;
+  const double t0 = omp_get_wtime();
+  if (plan_.energy) {
+    double dmp = 0.0, body = 0.0;
+    for (size_t q = 0; q < s_.e_damping.size(); ++q) dmp += s_.e_damping[q];
+    for (size_t q = 0; q < s_.e_body.size(); ++q) body += s_.e_body[q];
+    m_.energy.local_damping += dmp;
+    m_.energy.body_work += body;
+  }
+  if (plan_.walls) {
+    m_.walls.advance(m_.dt);
+    double vmax = 0.0;
+    for (const Wall& w : m_.walls.walls) vmax = std::max(vmax, std::hypot(w.vx, w.vy));
+    m_.wall_travel += vmax * m_.dt;
+  }
+  m_.time += m_.dt;
+  ++m_.step;
+  packed_at_ = m_.step;
+  if (sp.guard_every > 0 && m_.step % sp.guard_every == 0) check_stability();
+  if (needs_rebuild(m_, maxd2)) m_.need_rebuild = true;
+  times_.guard += omp_get_wtime() - t0;
+}
+
+int Engine::threads() const {
+  // A region per batch costs a few barriers a step: worth it from a few thousand discs
+  // (docs/dev/performance.md, "Threads").
+  return m_.p.size() >= size_t(kParallelMinDiscs) ? omp_get_max_threads() : 1;
+}
+
+// One region per batch: the steps up to the next rebuild (or the end).
+void Engine::run(int64_t steps) {
+  int64_t done = 0;
+  while (done < steps) {
+    if (m_.need_rebuild) rebuild();
+    done += batch(steps - done);
+  }
+}
+
+int64_t Engine::batch(int64_t steps) {
+  const int nt = std::min(threads(), kMaxThreads);
+  int64_t done = 0;
+  bool stop = false;
+  std::exception_ptr error;
+  size_t broken_of[kMaxThreads] = {};
+  double maxd2_of[kMaxThreads] = {};
+  double t_pairs = 0, t_discs = 0;
+#pragma omp parallel num_threads(nt)
+  {
+    const int t = omp_get_thread_num();
+    while (true) {
+#pragma omp single
+      try {
+        begin_step();
+        t_pairs = omp_get_wtime();
+      } catch (...) {
+        error = std::current_exception();
+        stop = true;
+      }
+      if (stop) break;
+      broken_of[t] = pair_share(t, nt);
+#pragma omp barrier
+#pragma omp single
+      try {
+        size_t broken = 0;
+        for (int u = 0; u < nt; ++u) broken += broken_of[u];
+        times_.contacts += omp_get_wtime() - t_pairs;
+        serial_forces(broken);
+        t_discs = omp_get_wtime();
+      } catch (...) {
+        error = std::current_exception();
+        stop = true;
+      }
+      if (stop) break;
+      maxd2_of[t] = disc_share(t, nt);
+#pragma omp barrier
+#pragma omp single
+      try {
+        double maxd2 = 0.0;
+        for (int u = 0; u < nt; ++u) maxd2 = std::max(maxd2, maxd2_of[u]);
+        times_.integrate += omp_get_wtime() - t_discs;
+        end_step(maxd2);
+        ++done;
+        stop = done >= steps || m_.need_rebuild;
+      } catch (...) {
+        error = std::current_exception();
+        stop = true;
+      }
+      if (stop) break;
+    }
+  }
+  if (error) std::rethrow_exception(error);
+  return done;
+}
+
+void Engine::step() { run(1); }
+
+}  // namespace rockcut
