@@ -1,4 +1,4 @@
-// rockcut: analysis of a finished cut. Definitions (and why) in docs/cut-results.md.
+// rockcut: analysis of a finished cut. Definitions (and why) in docs/dev/model.md.
 #include "analysis/cut_analysis.hpp"
 
 #include <algorithm>

@@ -1,6 +1,6 @@
 // rockcut: the results of a finished cut (MODEL.md "Results of a cut"): crack
 // counts, crushing zone, radial cracks, cut area, chip length, specific energy.
-// Pure functions of the final state; definitions in docs/cut-results.md.
+// Pure functions of the final state; definitions in docs/dev/model.md.
 #pragma once
 #include <cstdint>
 #include <limits>
@@ -86,7 +86,7 @@ double mean_diameter(const ParticleState& p);
 // 0 <= penetration <= max_penetration [J]; also returns the range covered.
 double cutting_work(const ForceHistory& force, double max_penetration, double* travel = nullptr);
 
-// Report keys as documented in docs/cut-results.md; NaN (no force data, zero
+// Report keys as documented in docs/dev/model.md; NaN (no force data, zero
 // area) is written as null.
 nlohmann::json to_json(const CutAnalysis& a);
 

@@ -1,4 +1,4 @@
-// rockcut: the stages of a cut (see cut_stages.hpp; definitions in docs/cut-results.md).
+// rockcut: the stages of a cut (see cut_stages.hpp; definitions in docs/dev/model.md).
 #include "analysis/cut_stages.hpp"
 
 #include <algorithm>

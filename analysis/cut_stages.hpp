@@ -3,7 +3,7 @@
 // with radial cracks, (3) a main crack from the crushing zone to the free surface that
 // outlines a chip, with the force falling as it runs. The run samples the state at each
 // fragment check; the summary's `stages` block says at what penetration each stage first
-// held, or that it did not. Definitions in docs/cut-results.md.
+// held, or that it did not. Definitions in docs/dev/model.md.
 #pragma once
 #include <cstdint>
 #include <nlohmann/json.hpp>

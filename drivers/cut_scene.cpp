@@ -134,10 +134,11 @@ CutSetup cut_setup(const Config& cfg) {
   s.fragments_every = cfg.num("output.fragments_every_mm") * 1e-3;
   s.window_size = cfg.num("output.window_mm") * 1e-3;
   if (s.speed > kQuasiStaticSpeed)
-    std::fprintf(stderr,
-                 "rockcut: warning: %s: pick.speed_m_s = %g is above %g m/s, where the cut's "
-                 "peak force and crack count were checked to be quasi-static (docs/cutting.md)\n",
-                 cfg.file.c_str(), s.speed, kQuasiStaticSpeed);
+    std::fprintf(
+        stderr,
+        "rockcut: warning: %s: pick.speed_m_s = %g is above %g m/s, where the cut's "
+        "peak force and crack count were checked to be quasi-static (docs/findings/cutting.md)\n",
+        cfg.file.c_str(), s.speed, kQuasiStaticSpeed);
   return s;
 }
 

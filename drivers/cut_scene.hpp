@@ -47,7 +47,7 @@ double cut_penetration(const CutSetup& s, double travel);
 Schema cut_schema();
 
 // Up to this pick speed the default cut's peak force is quasi-static: halving it to
-// 0.25 m/s changes the peak by 0.6%; at 2 m/s it is 44% higher (docs/cutting.md).
+// 0.25 m/s changes the peak by 0.6%; at 2 m/s it is 44% higher (docs/findings/cutting.md).
 constexpr double kQuasiStaticSpeed = 0.5;  // [m/s]
 
 }  // namespace rockcut

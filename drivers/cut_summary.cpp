@@ -1,5 +1,5 @@
 // rockcut: the summary of a finished cut: the paper's results and their definitions
-// (docs/cut-results.md), beside the paper's own numbers.
+// (docs/dev/model.md), beside the paper's own numbers.
 #include "drivers/cut_summary.hpp"
 
 #include <algorithm>
@@ -129,7 +129,7 @@ nlohmann::json cut_summary(const Config& cfg, const CutSetup& s, Model& m, const
       {"main_chip_length_mm", "detached: clusters of intact bonds (MODEL.md)"},
       {"outlined_chip_length_mm",
        "outlined by the crack network, gaps under the link distance closed "
-       "(docs/cut-results.md); the paper read its chip off the crack map"}};
+       "(docs/dev/model.md); the paper read its chip off the crack map"}};
   j["quasi_static_speed_limit_m_s"] = kQuasiStaticSpeed;
   j["state_hash"] = model_hash(m);  // bit identity of a resumed run (io engineer)
   j["settle"] = {{"steps", s.settle_steps},

@@ -1,5 +1,5 @@
 // rockcut: the summary of a finished cut: the paper's results and their definitions
-// (docs/cut-results.md), beside the paper's own numbers.
+// (docs/dev/model.md), beside the paper's own numbers.
 #pragma once
 #include <nlohmann/json.hpp>
 #include <string>

@@ -11,14 +11,15 @@
 namespace rockcut {
 
 struct LabOptions {
-  double platen_speed = 0.1;      // speed of each platen toward the other [m/s]; = the lab scenes'
-                                  // default (docs/calibration.md: halving it changes UCS by 1.4 %)
-  double stop_fraction = 0.7;     // stop when the post-peak stress falls below this x peak
-  double max_strain = 0.03;       // hard stop on axial strain (UCS) or D-relative travel
-  double stop_stress = 0.0;       // stop when the axial stress reaches this [Pa]; 0: off
-  bool unbreakable = false;       // bonds never break (elastic runs)
-  double platen_kn_factor = 1.0;  // platen stiffness = factor x particle kn [-]
-  double platen_mu = 0.0;         // platen friction (frictionless platens by default)
+  double platen_speed =
+      0.1;  // speed of each platen toward the other [m/s]; = the lab scenes'
+            // default (docs/findings/calibration.md: halving it changes UCS by 1.4 %)
+  double stop_fraction = 0.7;         // stop when the post-peak stress falls below this x peak
+  double max_strain = 0.03;           // hard stop on axial strain (UCS) or D-relative travel
+  double stop_stress = 0.0;           // stop when the axial stress reaches this [Pa]; 0: off
+  bool unbreakable = false;           // bonds never break (elastic runs)
+  double platen_kn_factor = 1.0;      // platen stiffness = factor x particle kn [-]
+  double platen_mu = 0.0;             // platen friction (frictionless platens by default)
   double fit_lo = 0.4, fit_hi = 0.6;  // stress window (x peak) of the tangent E fit
   // Window of the nu fit: below the onset of dilatancy (cracking widens the specimen
   // well before the peak, and a tangent at 50 % caught it: nu 0.22-0.40 over seeds).

@@ -30,7 +30,7 @@ Schema lab_schema(bool ucs) {
        "specimen cache: loaded if it exists, else generated and saved there"},
       {"lab.platen_speed_m_s", KeyType::kFloat, "0.1", "m/s",
        "speed of each platen toward the other (halving it changes UCS by 1.4%, "
-       "docs/calibration.md)",
+       "docs/findings/calibration.md)",
        1e-6, 100},
       {"lab.platen_friction", KeyType::kFloat, "0", "", "platen-rock friction coefficient", 0, 10},
       {"lab.stop_fraction", KeyType::kFloat, "0.7", "",

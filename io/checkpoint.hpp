@@ -1,5 +1,5 @@
 // rockcut: checkpoints that restore the whole Model bit for bit, plus the driver's own state.
-// Format (docs/results-format.md): magic, version, byte-order mark, tagged sections with
+// Format (docs/user/results-format.md): magic, version, byte-order mark, tagged sections with
 // sizes, and a 64-bit checksum of everything before it.
 #pragma once
 #include <cstdint>

@@ -1,5 +1,5 @@
 // rockcut: the results file, HDF5 laid out after H5MD 1.1, plus an XDMF sidecar for ParaView.
-// The layout is documented in docs/results-format.md.
+// The layout is documented in docs/user/results-format.md.
 #pragma once
 #include <cstdint>
 #include <memory>

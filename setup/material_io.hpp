@@ -1,4 +1,4 @@
-// rockcut: material files (TOML). Keys carry their units; see docs/calibration.md.
+// rockcut: material files (TOML). Keys carry their units; see docs/findings/calibration.md.
 //
 //   name = "rock5"
 //   density_kg_m3 = 2700.0

@@ -2,7 +2,7 @@
 // row, each row a child `rockcut run` process, several at once. Re-running skips the
 // rows already finished with the same resolved scene; a combined CSV collects every
 // row's summary; cluster scripts (Slurm job array, GNU parallel list) run the same
-// commands elsewhere. docs/sweeps.md describes the formats.
+// commands elsewhere. docs/user/sweeps.md describes the formats.
 #pragma once
 #include <cstdio>
 #include <nlohmann/json.hpp>

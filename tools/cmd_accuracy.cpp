@@ -226,7 +226,7 @@ std::vector<Case> make_cases(const AccArgs& a) {
   add_group(cs, "ucs disc size", "radius scale", "ucs", list({0.6, 0.75, 1.0, 1.33}, {0.75, 1.0}),
             ucs, radii("specimen"));
   // Cut: a 60 x 35 mm block, h = 15 mm, 2 mm penetration, seed 1: scenes/cut.toml as it
-  // was when docs/accuracy.md was measured (its block and seed have since moved); a
+  // was when docs/findings/accuracy.md was measured (its block and seed have since moved); a
   // 20 x 10 mm block, h = 4 mm, 0.75 mm in --quick.
   std::vector<std::string> cut = {"material=" + a.material, "seed=1", "output.movie_every_mm=0",
                                   "output.maps_at_mm=[]"};

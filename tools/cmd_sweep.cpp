@@ -47,7 +47,7 @@ const RegisterCommand reg("sweep", [](CLI::App& app) -> std::function<int()> {
   auto a = std::make_shared<SweepArgs>();
   a->opt.jobs = 0;
   app.description(
-      "run every row of a table (CSV or TOML) as its own `rockcut run` (docs/sweeps.md)");
+      "run every row of a table (CSV or TOML) as its own `rockcut run` (docs/user/sweeps.md)");
   app.add_option("table", a->table,
                  "sweep table: .csv (header: scene, name, seed, scene keys) or .toml ([[row]])")
       ->required();

@@ -23,7 +23,7 @@ std::vector<CommandEntry>& command_registry() {
 
 int main(int argc, char** argv) {
   // Idle OpenMP threads sleep rather than spin: on a shared 2-core machine spinning
-  // made 2 threads ~10x slower than 1 (bench/peers, docs/performance.md). libgomp
+  // made 2 threads ~10x slower than 1 (bench/peers, docs/dev/performance.md). libgomp
   // reads the variable when it loads, so set it and start again; OMP_WAIT_POLICY=active
   // in the environment keeps spinning.
   if (!std::getenv("OMP_WAIT_POLICY")) {

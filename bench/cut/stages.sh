@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # How often the default cut shows the paper's three stages (issue 4), over a seed ensemble:
 # each seed's default cut (scenes/cut.toml, any --set overrides appended) is run to its stop
-# and its summary's `stages` block read (definitions in docs/cut-results.md). Prints a row
-# per seed, how many seeds show each stage, and the default-seed rule of docs/cutting.md:
+# and its summary's `stages` block read (definitions in docs/dev/model.md). Prints a row
+# per seed, how many seeds show each stage, and the default-seed rule of docs/findings/cutting.md:
 # among the seeds that show every stage, the one nearest the ensemble's medians of six
 # results (sum of |x - median| / IQR over peak F_c, cracks, crushing zone, radial cracks,
 # outlined chip and crushed area).

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# rockcut against LAMMPS on the same bonded 2D box (docs/performance.md, "Peer benchmark").
+# rockcut against LAMMPS on the same bonded 2D box (docs/dev/performance.md, "Peer benchmark").
 #   bash bench/peers/run.sh [BUILD_DIR]      (default build/, made by bash tools/build.sh)
 # For 5k, 20k and 80k discs: rockcut on 2 and 1 OpenMP threads, LAMMPS on 2 MPI ranks,
 # median of 3 runs each; particle-steps/s, the ratio, 1->2 thread scaling and the cost

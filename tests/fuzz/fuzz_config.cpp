@@ -1,6 +1,6 @@
 // rockcut: libFuzzer target for the scene parser (load_config_text), built with clang 14
 // by tests/fuzz/run.sh. Only io/config.cpp is linked: the schemas of the scene types
-// are read at start-up from docs/scene-keys.md (which a test keeps equal to the
+// are read at start-up from docs/user/scene-keys.md (which a test keeps equal to the
 // binary's `rockcut scene-help`), so the fuzzer sees the real keys, types and ranges.
 #include <cstddef>
 #include <cstdint>
@@ -74,7 +74,7 @@ void load_schemas(const std::string& path) {
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
   const char* p = std::getenv("ROCKCUT_SCENE_KEYS");
-  load_schemas(p ? p : "docs/scene-keys.md");
+  load_schemas(p ? p : "docs/user/scene-keys.md");
   return 0;
 }
 

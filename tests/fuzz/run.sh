@@ -25,7 +25,7 @@ fi
 # The scenes, and the inputs of past findings (tests/fuzz/regressions), replayed first.
 cp "$root"/scenes/*.toml "$root"/tests/fuzz/regressions/* "$bdir/corpus/"
 cd "$bdir"
-export ROCKCUT_SCENE_KEYS=$root/docs/scene-keys.md
+export ROCKCUT_SCENE_KEYS=$root/docs/user/scene-keys.md
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1}
 # -rss_limit_mb guards the 1 MiB size cap; -max_len keeps inputs scene-sized.

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-# rockcut: loads a results file with h5py the way docs/results-format.md shows, and checks it.
+# rockcut: loads a results file with h5py the way docs/user/results-format.md shows, and checks it.
 # Usage: h5_read_test.py results.h5 N_DISCS N_FRAMES
 import sys
 

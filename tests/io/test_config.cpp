@@ -1,5 +1,5 @@
 // rockcut: scene files: the good path, and malformed scenes refused with a ConfigError
-// that names the file, the key and the value. Also: docs/scene-keys.md and the parser agree.
+// that names the file, the key and the value. Also: docs/user/scene-keys.md and the parser agree.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -157,10 +157,10 @@ TEST(Config, EverySchemaKeyOfEverySceneTypeParses) {
   }
 }
 
-// docs/scene-keys.md lists every key of every type, and only keys the parser accepts.
+// docs/user/scene-keys.md lists every key of every type, and only keys the parser accepts.
 TEST(Config, SceneKeysDocumentMatchesTheParser) {
-  const std::string doc = slurp(std::string(ROCKCUT_TEST_DATA) + "/../../docs/scene-keys.md");
-  ASSERT_FALSE(doc.empty()) << "docs/scene-keys.md missing";
+  const std::string doc = slurp(std::string(ROCKCUT_TEST_DATA) + "/../../docs/user/scene-keys.md");
+  ASSERT_FALSE(doc.empty()) << "docs/user/scene-keys.md missing";
   struct DocKey {
     std::string key, type, def;
   };
@@ -179,10 +179,11 @@ TEST(Config, SceneKeysDocumentMatchesTheParser) {
     else if (std::regex_search(line, m, row))
       keys[section].push_back({m[1], m[2], m[3]});
   }
-  ASSERT_FALSE(keys[""].empty()) << "no common keys found in docs/scene-keys.md";
+  ASSERT_FALSE(keys[""].empty()) << "no common keys found in docs/user/scene-keys.md";
   std::vector<std::string> types = scene_types();
   for (const std::string& type : types) {
-    ASSERT_TRUE(keys.count(type)) << "docs/scene-keys.md has no section for scene type " << type;
+    ASSERT_TRUE(keys.count(type)) << "docs/user/scene-keys.md has no section for scene type "
+                                  << type;
     // A scene holding every documented key, at its documented default, parses.
     std::vector<std::string> documented;
     std::string text = "scene = \"" + type + "\"\n";
@@ -200,10 +201,10 @@ TEST(Config, SceneKeysDocumentMatchesTheParser) {
     std::sort(schema.begin(), schema.end());
     EXPECT_EQ(documented, schema)
         << "scene type " << type
-        << ": regenerate with build/rockcut scene-help > docs/scene-keys.md";
+        << ": regenerate with build/rockcut scene-help > docs/user/scene-keys.md";
   }
   EXPECT_EQ(keys.size(), types.size() + 1)
-      << "docs/scene-keys.md documents a scene type the parser lacks";
+      << "docs/user/scene-keys.md documents a scene type the parser lacks";
 }
 
 // Every shipped scene file parses, and the material it names is shipped too.

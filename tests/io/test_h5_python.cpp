@@ -1,4 +1,4 @@
-// rockcut: a results file opens in Python's h5py (the snippet of docs/results-format.md).
+// rockcut: a results file opens in Python's h5py (the snippet of docs/user/results-format.md).
 #include <gtest/gtest.h>
 #include <unistd.h>
 

@@ -227,7 +227,7 @@ TEST(Pick, BadParametersNameTheKey) {
 }
 
 // Hand-computed for UCS = 100 MPa, sigma_t = 10 MPa, h = 15 mm, theta = 75 deg,
-// mu = 0.3, rake 12.5 deg, w = 20 mm (see docs/cut-results.md).
+// mu = 0.3, rake 12.5 deg, w = 20 mm (see docs/dev/model.md).
 TEST(Analytical, HandComputedValues) {
   const MohrCoulomb mc = mohr_coulomb_from_ucs_tensile(100e6, 10e6);
   EXPECT_NEAR(mc.cohesion, 15811388.300841896, 1e-3);         // sqrt(1e15)/2

@@ -43,7 +43,7 @@ TEST(Specimen, PorosityAndRadii) {
   const Specimen& s = shared_specimen();
   ASSERT_GT(s.size(), 200u);
   // The frictionless packing jams near porosity 0.17 for this radius ratio; relaxing
-  // the locked-in stress then loosens it slightly (docs/calibration.md).
+  // the locked-in stress then loosens it slightly (docs/findings/calibration.md).
   EXPECT_NEAR(s.report.porosity, s.spec.porosity, 0.03);
   double solid = 0.0;
   for (double r : s.r) solid += M_PI * r * r;

@@ -6,7 +6,7 @@
 // power of two, so the two runs must agree bit for bit (the timestep estimate, the local
 // damping and the bond tests are all scale-free). This is why rocks whose micro parameters
 // differ only by a common factor (the paper's Table 1) cannot differ in their crack
-// pattern at quasi-static speed (docs/studies.md).
+// pattern at quasi-static speed (docs/findings/studies.md).
 #include <gtest/gtest.h>
 
 #include <cstdlib>

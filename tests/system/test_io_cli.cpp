@@ -1,7 +1,7 @@
 // rockcut: the command line's I/O promises, tested on the built binary: a run killed
 // mid-way and resumed ends bit-identical to an uninterrupted one; SIGTERM leaves complete
 // outputs; damaged files are refused by info and render; render draws every mode;
-// the documented h5py snippet reads a cut's results; docs/scene-keys.md is current.
+// the documented h5py snippet reads a cut's results; docs/user/scene-keys.md is current.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -293,7 +293,7 @@ TEST_F(Cli, RenderDrawsEveryModeAtTheRequestedSize) {
 TEST_F(Cli, DocumentedH5pySnippetReadsACutsResults) {
   if (std::system("/usr/bin/python3 -c 'import h5py' >/dev/null 2>&1") != 0)
     GTEST_SKIP() << "/usr/bin/python3 lacks h5py";
-  const std::string doc = slurp(kRoot + "/docs/results-format.md");
+  const std::string doc = slurp(kRoot + "/docs/user/results-format.md");
   const size_t a = doc.find("```python\n"), b = doc.find("```", a + 10);
   ASSERT_NE(a, std::string::npos);
   std::string code = doc.substr(a + 10, b - a - 10);
@@ -314,7 +314,7 @@ TEST_F(Cli, DocumentedH5pySnippetReadsACutsResults) {
 TEST(CliDocs, SceneKeysDocumentIsTheBinarysSceneHelp) {
   const Result r = sh("'" + kBin + "' scene-help", "scene_help");
   ASSERT_EQ(r.rc, 0);
-  EXPECT_EQ(slurp(kRoot + "/docs/scene-keys.md"), r.out)
-      << "docs/scene-keys.md is stale: regenerate with  build/rockcut scene-help > "
-         "docs/scene-keys.md";
+  EXPECT_EQ(slurp(kRoot + "/docs/user/scene-keys.md"), r.out)
+      << "docs/user/scene-keys.md is stale: regenerate with  build/rockcut scene-help > "
+         "docs/user/scene-keys.md";
 }
