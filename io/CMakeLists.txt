@@ -1,7 +1,7 @@
 # Files in and out: scene files, atomic writes, checkpoints, HDF5 results, provenance,
-# progress, signals, and the interface through which a run asks for pictures.
+# progress, signals, child processes, and the interface through which a run asks for pictures.
 add_library(rockcut_io STATIC
-  atomic_file.cpp checkpoint.cpp config.cpp h5file.cpp progress.cpp provenance.cpp
+  atomic_file.cpp checkpoint.cpp child_process.cpp config.cpp h5file.cpp progress.cpp provenance.cpp
   results_h5.cpp signals.cpp)
 target_include_directories(rockcut_io PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(rockcut_io PUBLIC rockcut_engine tomlplusplus::tomlplusplus

@@ -1,8 +1,10 @@
-// rockcut: report figures (study panels, specific-energy bars).
+// rockcut: report figures (study panels, specific-energy bars, the accuracy plot).
 #include "render/report_figures.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
 
 #include "render/image.hpp"
 #include "render/panel.hpp"
@@ -82,6 +84,42 @@ void draw_energy_bars(const StudyStats& s, const std::string& png_path) {
   }
   b.groups = {sim, pap};
   write_png(plot_bars(b), png_path);
+}
+
+// Largest relative error of each run against its wall time; log10 on both axes
+// (the plot API has linear axes only). The references (error 0) are left out.
+void draw_accuracy_plot(const std::vector<AccuracyResult>& rs, const std::string& png_path) {
+  PlotSpec ps;
+  ps.title = "rockcut: error against wall time (largest relative error of the group's quantities)";
+  ps.xlabel = "log10(wall time [s])";
+  ps.ylabel = "log10(relative error)";
+  ps.y_from_zero = false;
+  std::map<std::string, Series> by_group;
+  for (const AccuracyResult& r : rs) {
+    if (!r.failure.empty() || r.err.empty()) continue;
+    double e = 0;
+    for (const auto& [k, v] : r.err) e = std::max(e, v);
+    if (e <= 0 || r.wall_s <= 0) continue;
+    Series& s = by_group[r.c.group];
+    s.name = r.c.group + " (" + r.c.knob + ")";
+    s.markers = true;
+    s.x.push_back(std::log10(r.wall_s));
+    s.y.push_back(std::log10(e));
+  }
+  for (auto& [g, s] : by_group) {
+    // Points in wall-time order, so the line runs from cheap to expensive.
+    std::vector<size_t> idx(s.x.size());
+    for (size_t k = 0; k < idx.size(); ++k) idx[k] = k;
+    std::sort(idx.begin(), idx.end(), [&s](size_t a, size_t b) { return s.x[a] < s.x[b]; });
+    Series sorted = s;
+    for (size_t k = 0; k < idx.size(); ++k) {
+      sorted.x[k] = s.x[idx[k]];
+      sorted.y[k] = s.y[idx[k]];
+    }
+    ps.series.push_back(sorted);
+  }
+  if (ps.series.empty()) return;
+  write_png(plot_lines(ps), png_path);
 }
 
 }  // namespace rockcut::render

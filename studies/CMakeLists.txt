@@ -1,6 +1,7 @@
 # Tables of runs: sweeps, the paper's studies, trend checks, the paper's numbers.
 add_library(rockcut_studies STATIC
-  named_study.cpp report_study.cpp report_trends.cpp sweep.cpp sweep_run.cpp)
+  accuracy.cpp named_study.cpp report_study.cpp report_trends.cpp reproduce.cpp sweep.cpp
+  sweep_run.cpp)
 target_link_libraries(rockcut_studies PUBLIC rockcut_drivers)
 target_compile_definitions(rockcut_studies PRIVATE ROCKCUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 rockcut_layer(rockcut_studies studies MAY_INCLUDE kernels engine io setup analysis drivers

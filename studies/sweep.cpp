@@ -15,6 +15,7 @@
 #include <stdexcept>
 
 #include "io/atomic_file.hpp"
+#include "io/child_process.hpp"
 #include "io/config.hpp"
 
 namespace fs = std::filesystem;
@@ -263,12 +264,7 @@ std::string sweep_row_dir(const SweepOptions& o, const SweepRow& row) {
 }
 
 std::string sweep_binary(const SweepOptions& o) {
-  if (!o.binary.empty()) return o.binary;
-  std::error_code ec;
-  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-  if (ec)
-    throw std::runtime_error("cannot find the rockcut binary (/proc/self/exe): " + ec.message());
-  return self.string();
+  return o.binary.empty() ? self_executable() : o.binary;
 }
 
 std::vector<std::string> sweep_row_command(const SweepRow& row, const SweepOptions& o,

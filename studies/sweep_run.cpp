@@ -3,10 +3,7 @@
 // own OpenMP pool and signal handling, exactly as a cluster job would run it.
 #include "studies/sweep_run.hpp"
 
-#include <fcntl.h>
 #include <signal.h>
-#include <sys/prctl.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -14,10 +11,12 @@
 #include <deque>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 
 #include "io/atomic_file.hpp"
+#include "io/child_process.hpp"
 #include "io/progress.hpp"
 #include "io/signals.hpp"
 
@@ -31,36 +30,6 @@ double now_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-// Starts argv with stdout/stderr in dir/stdout.log and dir/stderr.log. The child gets
-// its own process group (a terminal ^C reaches only the sweep, which forwards one
-// SIGTERM: a second signal would make a cut skip its checkpoint) and dies with us.
-pid_t spawn_child(const std::vector<std::string>& argv, const std::string& dir) {
-  fs::create_directories(dir);
-  const std::string out = dir + "/stdout.log", err = dir + "/stderr.log";
-  std::vector<char*> args;
-  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  const pid_t parent = getpid();
-  const pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error(std::string("sweep: fork failed: ") + std::strerror(errno));
-  if (pid == 0) {
-    // Only async-signal-safe calls between fork and exec.
-    setpgid(0, 0);
-    prctl(PR_SET_PDEATHSIG, SIGTERM);
-    if (getppid() != parent) _exit(126);
-    const int fo = open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int fe = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (fo < 0 || fe < 0) _exit(125);
-    dup2(fo, 1);
-    dup2(fe, 2);
-    close(fo);
-    close(fe);
-    execv(args[0], args.data());
-    _exit(127);
-  }
-  return pid;
-}
-
 std::vector<std::string> last_lines(const std::string& path, int n) {
   std::ifstream in(path);
   std::deque<std::string> keep;
@@ -72,13 +41,12 @@ std::vector<std::string> last_lines(const std::string& path, int n) {
   return {keep.begin(), keep.end()};
 }
 
+// `why` is how the child ended, or why it could not start.
 void write_error_log(const std::string& dir, const std::vector<std::string>& argv, int code,
-                     int tail) {
+                     const std::string& why, int tail) {
   std::string s = "command:";
   for (const std::string& a : argv) s += " " + shell_quote(a);
-  s += "\nexit code: " + std::to_string(code);
-  if (code > 128) s += " (signal " + std::to_string(code - 128) + ")";
-  if (code == 127) s += " (the binary could not be executed)";
+  s += "\nexit code: " + std::to_string(code) + " (" + why + ")";
   s += "\n--- last lines of stderr.log ---\n";
   for (const std::string& l : last_lines(dir + "/stderr.log", tail)) s += l + "\n";
   write_file_atomic(dir + "/error.log", s);
@@ -92,9 +60,11 @@ void clear_stale_outputs(const std::string& dir) {
   }
 }
 
+// The children run in process groups of their own (a terminal's ^C reaches only the
+// sweep, which passes one SIGTERM on) and die with the sweep.
 struct Child {
   size_t row;
-  pid_t pid;
+  ChildProcess proc;
   double t0;
   std::vector<std::string> argv;
 };
@@ -132,7 +102,7 @@ class SweepRunner {
     while (!queue_.empty() || !running_.empty()) {
       if (stop_requested() && !stopping) {
         stopping = res_.stopped = true;
-        for (const Child& c : running_) kill(c.pid, SIGTERM);
+        for (Child& c : running_) c.proc.signal(SIGTERM);
       }
       while (!stopping && static_cast<int>(running_.size()) < jobs && !queue_.empty()) launch();
       bool changed = reap(stopping);
@@ -151,32 +121,39 @@ class SweepRunner {
     const std::string dir = sweep_row_dir(o_, t_.rows[r]);
     if (!resume) clear_stale_outputs(dir);
     std::vector<std::string> argv = sweep_row_command(t_.rows[r], o_, resume);
-    running_.push_back({r, spawn_child(argv, dir), now_s(), std::move(argv)});
+    fs::create_directories(dir);
+    try {
+      ChildProcess proc(argv, {dir + "/stdout.log", dir + "/stderr.log", true});
+      running_.push_back({r, std::move(proc), now_s(), std::move(argv)});
+    } catch (const std::runtime_error& e) {
+      // The row fails as a run that could not be executed would; the others go on.
+      finish(r, argv, now_s(), 127, e.what(), false);
+    }
     first_ = true;
   }
 
   bool reap(bool stopping) {
     bool changed = false;
     for (size_t k = 0; k < running_.size();) {
-      int st = 0;
-      const pid_t w = waitpid(running_[k].pid, &st, WNOHANG);
-      if (w == 0) {
+      const std::optional<ChildExit> e = running_[k].proc.poll();
+      if (!e) {
         ++k;
         continue;
       }
-      const Child c = running_[k];
+      const Child c = std::move(running_[k]);
       running_.erase(running_.begin() + static_cast<long>(k));
-      finish(c, w < 0 ? 1 : (WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st)), stopping);
+      finish(c.row, c.argv, c.t0, e->status(), e->describe(), stopping);
       changed = true;
     }
     return changed;
   }
 
-  void finish(const Child& c, int code, bool stopping) {
-    RowOutcome& out = res_.rows[c.row];
+  void finish(size_t row, const std::vector<std::string>& argv, double t0, int code,
+              const std::string& why, bool stopping) {
+    RowOutcome& out = res_.rows[row];
     out.exit_code = code;
-    out.seconds = now_s() - c.t0;
-    const std::string dir = sweep_row_dir(o_, t_.rows[c.row]);
+    out.seconds = now_s() - t0;
+    const std::string dir = sweep_row_dir(o_, t_.rows[row]);
     if (code == 0) {
       out.status = RowStatus::kDone;
       ++res_.done;
@@ -184,7 +161,7 @@ class SweepRunner {
       ++runs_timed_;
       return;
     }
-    write_error_log(dir, c.argv, code, o_.error_tail_lines);
+    write_error_log(dir, argv, code, why, o_.error_tail_lines);
     if (stopping) {
       out.status = RowStatus::kInterrupted;
       ++res_.interrupted;
@@ -195,8 +172,8 @@ class SweepRunner {
     run_seconds_ += out.seconds;
     ++runs_timed_;
     if (o_.log)
-      std::fprintf(o_.log, "%ssweep: row %s failed (exit code %d); see %s/error.log\n",
-                   tty_ ? "\r\33[K" : "", t_.rows[c.row].name.c_str(), code, dir.c_str());
+      std::fprintf(o_.log, "%ssweep: row %s failed (%s); see %s/error.log\n", tty_ ? "\r\33[K" : "",
+                   t_.rows[row].name.c_str(), why.c_str(), dir.c_str());
   }
 
   std::string line() const {

@@ -1,6 +1,7 @@
 // `rockcut reproduce --quick` end to end: the report exists, names every part the
 // issue lists, embeds its images and marks the paper's trends.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -10,7 +11,9 @@
 namespace fs = std::filesystem;
 
 TEST(Reproduce, QuickReportHasEveryPart) {
-  const fs::path out = fs::temp_directory_path() / "rockcut_reproduce_quick";
+  // The pid in the name: another checkout's suite may run this test at the same time.
+  const fs::path out =
+      fs::temp_directory_path() / ("rockcut_reproduce_quick_" + std::to_string(getpid()));
   fs::remove_all(out);
   const std::string cmd = std::string(ROCKCUT_BINARY) + " reproduce --quick --out " + out.string() +
                           " > " + (out.string() + ".log") + " 2>&1";
@@ -27,4 +30,13 @@ TEST(Reproduce, QuickReportHasEveryPart) {
   std::stringstream hs;
   hs << hin.rdbuf();
   EXPECT_NE(hs.str().find("data:image/png;base64,"), std::string::npos);
+  // Every part ran as a child with its output kept beside its results.
+  for (const char* part : {"ucs-rock5", "cut-rock5"}) {
+    EXPECT_TRUE(fs::exists(out / part / "stdout.log")) << part;
+    EXPECT_TRUE(fs::exists(out / part / "stderr.log")) << part;
+  }
+  if (!HasFailure()) {  // kept to look at otherwise
+    fs::remove_all(out);
+    fs::remove(out.string() + ".log");
+  }
 }
