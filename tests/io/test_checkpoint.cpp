@@ -3,7 +3,6 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -297,27 +296,18 @@ TEST(Checkpoint, FallsBackToThePreviousFile) {
   }
 }
 
-TEST(Checkpoint, SaveAndLoadSpeed) {
-  // Informational: 50k discs, 100k bonds and contacts (a mid-size cutting scene).
-  using clk = std::chrono::steady_clock;
-  auto secs = [](clk::time_point a, clk::time_point b) {
-    return std::chrono::duration<double>(b - a).count();
-  };
+TEST(Checkpoint, MidSizeModelRoundTrips) {
+  // 50k discs, 100k bonds and contacts (a mid-size cutting scene); its speed is
+  // bench/bench_io's.
   std::string dir = fresh_dir();
   Model a = fixture::random_model(31, 50000, 100000, 10, 1000);
-  auto t0 = clk::now();
-  std::string bytes = checkpoint_bytes(a, kDriver, kScene);
-  auto t1 = clk::now();
   save_checkpoint(dir, a, kDriver, kScene);
-  auto t2 = clk::now();
   Model b;
   nlohmann::json drv;
   std::string scene;
   ASSERT_TRUE(load_checkpoint(dir, b, drv, scene));
-  auto t3 = clk::now();
-  std::printf(
-      "checkpoint %.1f MB: serialize %.3f s, save (serialize+write+fsync+rename) %.3f s, load %.3f "
-      "s\n",
-      bytes.size() / 1e6, secs(t0, t1), secs(t1, t2), secs(t2, t3));
+  EXPECT_EQ(slurp(dir + "/checkpoint.bin"), checkpoint_bytes(a, kDriver, kScene));
   EXPECT_EQ(model_hash(a), model_hash(b));
+  EXPECT_EQ(b.p.size(), 50000u);
+  EXPECT_EQ(b.bonds.size(), 100000u);
 }

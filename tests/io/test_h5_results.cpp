@@ -2,7 +2,6 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -269,21 +268,23 @@ TEST(ResultsH5, DescribeSummarisesTheFile) {
   EXPECT_NE(d.find("name \"unit\""), std::string::npos) << d;
 }
 
-TEST(ResultsH5, AppendSpeed) {
-  // Informational: 10 frames of 50k discs, each flushed.
-  std::string path = temp_dir() + "/speed.h5";
+TEST(ResultsH5, TenMidSizeFramesAppend) {
+  // 10 frames of 50k discs, each flushed; its speed is bench/bench_io's.
+  std::string path = temp_dir() + "/mid.h5";
   Model m = fixture::random_model(8, 50000, 100000, 10, 10);
   ResultsWriter w(path, provenance(), kScene, 1);
   w.write_static(m);
   std::vector<int32_t> frag(m.p.size(), 1);
-  auto t0 = std::chrono::steady_clock::now();
   for (int f = 0; f < 10; ++f) {
     m.step = f;
+    m.p.x[49999] = f;
     w.append_frame(m, frag);
   }
   w.close();
-  double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("results: 10 frames x 50000 discs in %.3f s (%.1f ms/frame), file %.1f MB\n", s,
-              100 * s, slurp(path).size() / 1e6);
-  EXPECT_EQ(ResultsReader(path).frames(), 10u);
+  const ResultsReader r(path);
+  ASSERT_EQ(r.frames(), 10u);
+  const ResultsFrame last = r.frame(9);
+  ASSERT_EQ(last.x.size(), 50000u);
+  EXPECT_EQ(last.x[49999], 9.0);
+  EXPECT_EQ(last.x[0], m.p.x[0]);
 }
