@@ -22,7 +22,13 @@ function(rockcut_test src label)
     add_dependencies(${name} rockcut)
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS "${label}")
+  if(label STREQUAL "unit")
+    add_dependencies(unit_tests ${name})
+  endif()
 endfunction()
+# `cmake --build DIR --target unit_tests` builds what `ctest -L unit` runs, and not the
+# rockcut program or the benchmarks (the sanitizer build of .ci/run).
+add_custom_target(unit_tests)
 
 foreach(layer kernels engine io setup analysis drivers studies)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/test_*.cpp)

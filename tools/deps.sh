@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages rockcut needs, only those missing.
 set -euo pipefail
-pkgs=(build-essential cmake pkg-config git libeigen3-dev libtomlplusplus-dev libcli11-dev
+pkgs=(build-essential cmake pkg-config git libtomlplusplus-dev libcli11-dev
       nlohmann-json3-dev libhdf5-dev libosmesa6-dev libpng-dev libfreetype-dev
       fonts-dejavu-core libgtest-dev libbenchmark-dev ffmpeg python3-h5py parallel
-      clang-14 libclang-rt-14-dev)  # the last two: tests/fuzz (libFuzzer)
+      clang-14 libclang-rt-14-dev  # tests/fuzz (libFuzzer)
+      clang-format-14)             # the format check of .ci/run
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -218,8 +218,9 @@ TEST(Config, ShippedScenesParse) {
     ASSERT_NO_THROW(c = load_config(e.path().string(), {})) << e.path();
     if (!c.values.count("material")) continue;
     const std::string mat = c.str("material");  // a name or a path, as the cut scene takes it
-    if (!std::filesystem::exists(mat))
+    if (!std::filesystem::exists(mat)) {
       EXPECT_NO_THROW(find_material(mat)) << e.path() << " names material " << mat;
+    }
   }
   EXPECT_GE(n, 5u) << "scenes/ holds cut, cut-pb, ucs, brazilian and box";
 }
