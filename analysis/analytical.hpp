@@ -1,6 +1,6 @@
 // rockcut: analytical cutting-force estimates to compare the DEM cut with
-// (MODEL.md "Analytical cutting-force models"; sources and caveats in
-// docs/dev/model.md). SI units: stresses [Pa], lengths [m], angles [rad].
+// (docs/dev/model.md, "Analytical cutting-force models", with the sources and
+// caveats). SI units: stresses [Pa], lengths [m], angles [rad].
 #pragma once
 
 namespace rockcut {

@@ -202,7 +202,7 @@ void find_radial(const ParticleState& p, const std::vector<CrackEvent>& cracks,
   a.radial_branches = count_branches(cx, cy, dist, sets, radial, link, a.radial_min_length);
 }
 
-// The outlined chip (outlined_chip.hpp). S and n/S stay MODEL.md's: the paper's S
+// The outlined chip (outlined_chip.hpp). S and n/S keep docs/dev/model.md's S: the paper's S
 // (21-58 mm^2, Table 3) is far smaller than a 33 mm chip, so it is not the chip's area.
 void outline(const ParticleState& p, const BondState& bonds, const std::vector<CrackEvent>& cracks,
              const std::vector<uint32_t>& initial_bonds, const std::vector<uint8_t>& boundary,

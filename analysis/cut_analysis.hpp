@@ -1,6 +1,6 @@
-// rockcut: the results of a finished cut (MODEL.md "Results of a cut"): crack
+// rockcut: the results of a finished cut (docs/dev/model.md, "Results of a cut"): crack
 // counts, crushing zone, radial cracks, cut area, chip length, specific energy.
-// Pure functions of the final state; definitions in docs/dev/model.md.
+// Pure functions of the final state.
 #pragma once
 #include <cstdint>
 #include <limits>

@@ -1,13 +1,13 @@
 // rockcut: the chip outlined by the crack network, detached or not.
 //
-// MODEL.md's chip is a cluster of discs joined by intact bonds with no path to the
-// fixed boundary. At 2 mm penetration the main tensile crack of a cut runs from the
-// crushing zone to the free surface, but a few bonds along it may still hold, so no
-// chip is detached yet. The paper read its chip off the crack map; this reads it off
-// the crack network: every intact bond whose contact point lies within half the chain
-// link distance of a crack counts as cut, which closes exactly the gaps a crack chain
-// may have (consecutive cracks of a chain are closer than the link distance), and the
-// fragments are found again. The largest is the outlined chip.
+// The detached chip (docs/dev/model.md, "Fragments") is a cluster of discs joined by intact bonds
+// with no path to the fixed boundary. At 2 mm penetration the main tensile crack of a cut runs from
+// the crushing zone to the free surface, but a few bonds along it may still hold, so no chip is
+// detached yet. The paper read its chip off the crack map; this reads it off the crack network:
+// every intact bond whose contact point lies within half the chain link distance of a crack counts
+// as cut, which closes exactly the gaps a crack chain may have (consecutive cracks of a chain are
+// closer than the link distance), and the fragments are found again. The largest is the outlined
+// chip.
 #pragma once
 #include <cstdint>
 #include <vector>

@@ -1,4 +1,5 @@
-// rockcut: the pick-cutting scene (MODEL.md "Pick and cutting scene", Fig. 5).
+// rockcut: the pick-cutting scene (docs/dev/model.md, "Pick and cutting scene";
+// Fig. 5).
 #pragma once
 #include <string>
 #include <vector>

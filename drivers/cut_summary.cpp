@@ -126,7 +126,7 @@ nlohmann::json cut_summary(const Config& cfg, const CutSetup& s, Model& m, const
         peak / j["analytical"]["evans_N_per_m"].get<double>();
   j["paper"] = {{"main_chip_length_mm_simulation", 33}, {"main_chip_length_mm_experiment", 38}};
   j["main_chip_definitions"] = {
-      {"main_chip_length_mm", "detached: clusters of intact bonds (MODEL.md)"},
+      {"main_chip_length_mm", "detached: clusters of intact bonds (docs/dev/model.md)"},
       {"outlined_chip_length_mm",
        "outlined by the crack network, gaps under the link distance closed "
        "(docs/dev/model.md); the paper read its chip off the crack map"}};

@@ -11,9 +11,9 @@
 namespace rockcut {
 
 struct LabOptions {
-  double platen_speed =
-      0.1;  // speed of each platen toward the other [m/s]; = the lab scenes'
-            // default (docs/findings/calibration.md: halving it changes UCS by 1.4 %)
+  // Speed of each platen toward the other [m/s]; = the lab scenes' default
+  // (docs/findings/calibration.md: halving it changes UCS by 1.4 %).
+  double platen_speed = 0.1;
   double stop_fraction = 0.7;         // stop when the post-peak stress falls below this x peak
   double max_strain = 0.03;           // hard stop on axial strain (UCS) or D-relative travel
   double stop_stress = 0.0;           // stop when the axial stress reaches this [Pa]; 0: off

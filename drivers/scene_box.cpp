@@ -54,7 +54,8 @@ Schema box_schema() {
   };
 }
 
-// Truncated normal: redraw until positive (MODEL.md), with a seeded generator.
+// Truncated normal: redraw until positive (docs/dev/model.md, "Contact bond"), with a
+// seeded generator.
 double draw_positive(std::mt19937_64& rng, double mean, double sd) {
   if (sd <= 0.0 || mean <= 0.0) return std::max(mean, 0.0);
   std::normal_distribution<double> nd(mean, sd);

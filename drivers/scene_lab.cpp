@@ -1,6 +1,6 @@
-// rockcut: the laboratory scenes "ucs" and "brazilian" (MODEL.md "Laboratory tests"):
-// a calibrated material's specimen loaded by two platens; the curve and the macro
-// properties in summary.json (ucs_MPa, E_GPa, poisson; tensile_MPa).
+// rockcut: the laboratory scenes "ucs" and "brazilian" (docs/dev/model.md, "Laboratory
+// tests"): a calibrated material's specimen loaded by two platens; the curve and the
+// macro properties in summary.json (ucs_MPa, E_GPa, poisson; tensile_MPa).
 #include "drivers/scene_lab.hpp"
 
 #include <cmath>

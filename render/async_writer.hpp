@@ -20,7 +20,7 @@ namespace rockcut::render {
 struct AsyncWriterOptions {
   size_t capacity = 4;        // queued frames at most; submit() waits when full
   int png_level = 1;          // zlib level of PNGs
-  bool png_no_filter = true;  // PNG_FILTER_NONE (see docs/user/rendering.md)
+  bool png_no_filter = true;  // PNG_FILTER_NONE (see docs/dev/rendering.md)
   std::string movie_path;     // every frame also goes to this movie; "" for none
   MovieOptions movie;
 };

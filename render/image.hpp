@@ -24,7 +24,7 @@ struct Image {
 std::vector<uint8_t> encode_png(const Image& img, int zlib_level, bool no_filter);
 
 // Writes a PNG atomically: to "<path>.tmp" then renamed. Level 1 + no filter is
-// the measured best trade for crack maps (docs/user/rendering.md). Throws with the path.
+// the measured best trade for crack maps (docs/dev/rendering.md). Throws with the path.
 void write_png(const Image& img, const std::string& path, int zlib_level = 1,
                bool no_filter = true);
 

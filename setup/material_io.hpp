@@ -1,4 +1,4 @@
-// rockcut: material files (TOML). Keys carry their units; see docs/findings/calibration.md.
+// rockcut: material files (TOML). Keys carry their units; see docs/user/calibration.md.
 //
 //   name = "rock5"
 //   density_kg_m3 = 2700.0

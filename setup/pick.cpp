@@ -1,4 +1,4 @@
-// rockcut: pick outline (MODEL.md "Pick and cutting scene", Fig. 5 of the paper).
+// rockcut: pick outline (docs/dev/model.md, "Pick outline"; the paper's Fig. 5).
 // Construction: the tip arc's lowest point is pinned at (tip_x, -h); its centre
 // is r above it; the flank lines are tangent to the arc, so the (virtual) apex
 // lies on the axis r / sin(theta/2) ahead of the centre.

@@ -1,4 +1,4 @@
-// rockcut: bonded-disc specimens made the way PFC2D makes them (MODEL.md,
+// rockcut: bonded-disc specimens made the way PFC2D makes them (docs/dev/model.md,
 // "Specimen generation"): random placement at reduced radius, radius expansion to
 // a target porosity, frictionless cycling to equilibrium, relaxation of the locked-in
 // isotropic stress, floater elimination. Deterministic in the seed and independent

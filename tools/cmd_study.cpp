@@ -68,7 +68,7 @@ const RegisterCommand reg("study", [](CLI::App& app) -> std::function<int()> {
   auto a = std::make_shared<StudyArgs>();
   app.description(
       "the paper's corner-radius (Sec. 5) or rock-strength (Sec. 6) study over seeds "
-      "(docs/findings/studies.md)");
+      "(docs/user/studies.md)");
   app.add_option("kind", a->kind, "corner-radius or rock-strength")
       ->required()
       ->check(CLI::IsMember({"corner-radius", "rock-strength"}));

@@ -4,7 +4,7 @@
 # carved from one packing (as in block_size.sh), with bonds too strong to break, pushed by
 # the pick to PEN mm (before the real rock's first peak). No fracture, so no fracture
 # scatter: the force and the displacement of the discs where the chip forms (between the tip
-# and the free top surface) are compared between the two blocks. Found (docs/findings/cutting.md): they still differ by ~16 %,
+# and the free top surface) are compared between the two blocks. Found (docs/findings/block-size.md): they still differ by ~16 %,
 # because the two settled blocks are not quite the same rock.
 # Usage: bench/cut/block_size_elastic.sh OUTDIR [seeds] [PEN_mm] [jobs]   (after tools/build.sh)
 set -euo pipefail

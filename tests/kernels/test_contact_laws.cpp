@@ -1,4 +1,5 @@
-// Analytical two-body tests of the contact laws (MODEL.md "Contacts", "Contact bond").
+// Analytical two-body tests of the contact laws (docs/dev/model.md, "Contacts",
+// "Contact bond").
 #include <gtest/gtest.h>
 
 #include "tests/support/engine_fixture.hpp"
