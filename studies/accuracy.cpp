@@ -15,6 +15,7 @@
 #include "io/atomic_file.hpp"
 #include "io/child_process.hpp"
 #include "io/signals.hpp"
+#include "studies/report_study.hpp"
 
 namespace fs = std::filesystem;
 
@@ -22,11 +23,7 @@ namespace rockcut {
 
 namespace {
 
-std::string fmt(double v, int prec = 4) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*g", prec, v);
-  return b;
-}
+std::string fmt(double v, int prec = 4) { return format_g(v, prec); }
 
 // Contact time of a head-on collision of two equal discs, no damping, against the
 // linear spring's half period pi sqrt(m_eff / K_n), K_n the particles in series.

@@ -30,11 +30,7 @@ std::vector<std::string> base_sets(bool quick) {
           "output.maps_at_mm=[2.0]", "output.movie_every_mm=0"};
 }
 
-std::string fmt(double v, int prec = 3) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*g", prec, v);
-  return b;
-}
+std::string fmt(double v, int prec = 3) { return format_g(v, prec); }
 
 }  // namespace
 
@@ -269,5 +265,11 @@ size_t metric_index(const std::string& key) {
 }
 
 const MeanSd& stat(const CaseStats& c, const std::string& key) { return c.m.at(metric_index(key)); }
+
+std::string format_g(double v, int prec) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*g", prec, v);
+  return b;
+}
 
 }  // namespace rockcut

@@ -26,6 +26,9 @@ struct StudySpec {
   std::vector<std::string> sets;  // key=value for every run (block size, ...)
 };
 
+// v with `prec` significant digits (printf %.*g): the number format of the tables.
+std::string format_g(double v, int prec);
+
 // The quick settings: small block, shallow cut, no movie (for tests and --quick).
 std::vector<std::string> study_quick_sets();
 // corner-radius: r = 0, 1, 2, 3 mm in `material` at 2 mm penetration.

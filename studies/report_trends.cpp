@@ -17,11 +17,7 @@ namespace rockcut {
 
 namespace {
 
-std::string num(double v, int prec = 3) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*g", prec, v);
-  return b;
-}
+std::string num(double v, int prec = 3) { return format_g(v, prec); }
 
 std::string pm(const MeanSd& s) {
   if (s.n == 0) return "n/a";

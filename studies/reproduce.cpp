@@ -19,11 +19,7 @@ namespace rockcut {
 
 namespace {
 
-std::string fmt(double v, int prec = 3) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*g", prec, v);
-  return b;
-}
+std::string fmt(double v, int prec = 3) { return format_g(v, prec); }
 
 // Runs one scene as a child, its output in its folder; returns its summary, empty when
 // it failed (said on stderr) or was stopped.

@@ -11,23 +11,15 @@
 #include "io/progress.hpp"
 #include "io/provenance.hpp"
 #include "io/signals.hpp"
+#include "tests/support/files.hpp"
 
 using namespace rockcut;
 
 namespace {
 
-std::string fresh(const std::string& name) {
-  std::string p = ::testing::TempDir() + "rockcut_atomic_" + std::to_string(getpid()) + "_" + name;
-  std::remove(p.c_str());
-  return p;
-}
+std::string fresh(const std::string& name) { return fixture::fresh_path("rockcut_atomic_", name); }
 
-std::string slurp(const std::string& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using rockcut::fixture::slurp;
 
 bool exists(const std::string& p) { return std::ifstream(p).good(); }
 

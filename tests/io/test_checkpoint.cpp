@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "io/checkpoint.hpp"
+#include "tests/support/files.hpp"
 #include "tests/support/h5_fixture.hpp"
 
 using namespace rockcut;
@@ -23,12 +24,7 @@ std::string fresh_dir() {
   return d;
 }
 
-std::string slurp(const std::string& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using rockcut::fixture::slurp;
 
 void spit(const std::string& p, const std::string& b) { std::ofstream(p, std::ios::binary) << b; }
 

@@ -12,23 +12,15 @@
 
 #include "io/child_process.hpp"
 #include "io/signals.hpp"
+#include "tests/support/files.hpp"
 
 using namespace rockcut;
 
 namespace {
 
-std::string fresh(const std::string& name) {
-  std::string p = ::testing::TempDir() + "rockcut_child_" + std::to_string(getpid()) + "_" + name;
-  std::remove(p.c_str());
-  return p;
-}
+std::string fresh(const std::string& name) { return fixture::fresh_path("rockcut_child_", name); }
 
-std::string slurp(const std::string& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using rockcut::fixture::slurp;
 
 const std::string kSh = "/bin/sh";
 

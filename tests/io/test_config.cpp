@@ -11,6 +11,7 @@
 #include "drivers/scene.hpp"
 #include "io/config.hpp"
 #include "setup/material_io.hpp"
+#include "tests/support/files.hpp"
 
 using namespace rockcut;
 
@@ -43,12 +44,7 @@ std::string toml_value(KeyType t, const std::string& def) {
   return t == KeyType::kString ? "\"" + def + "\"" : def;
 }
 
-std::string slurp(const std::string& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using rockcut::fixture::slurp;
 
 }  // namespace
 

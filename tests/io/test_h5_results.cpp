@@ -12,6 +12,7 @@
 #include "io/h5file.hpp"
 #include "io/provenance.hpp"
 #include "io/results_h5.hpp"
+#include "tests/support/files.hpp"
 #include "tests/support/h5_fixture.hpp"
 
 using namespace rockcut;
@@ -30,12 +31,7 @@ std::string temp_dir() {
 
 bool file_exists(const std::string& p) { return std::ifstream(p).good(); }
 
-std::string slurp(const std::string& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using rockcut::fixture::slurp;
 
 const char* kScene = "name = \"unit\"\n[rock]\nwidth = 0.1\n[pick]\nspeed = 1.0\n";
 

@@ -16,6 +16,7 @@
 
 #include "io/checkpoint.hpp"
 #include "render/image.hpp"
+#include "tests/support/files.hpp"
 
 namespace fs = std::filesystem;
 
@@ -54,12 +55,7 @@ struct Result {
   std::string out, err;
 };
 
-std::string slurp(const std::string& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using rockcut::fixture::slurp;
 
 // Runs a command line through the shell; stdout and stderr captured apart.
 Result sh(const std::string& cmd, const std::string& tag) {
