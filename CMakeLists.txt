@@ -38,6 +38,11 @@ if(ROCKCUT_NATIVE)
 endif()
 if(ROCKCUT_SANITIZE)
   target_compile_options(rockcut_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  # GCC's -Wmaybe-uninitialized misreads sanitizer-instrumented code (GCC 12: std::regex's
+  # std::function moves in libstdc++ itself); the Release build keeps the warning.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(rockcut_flags INTERFACE -Wno-maybe-uninitialized)
+  endif()
   target_link_options(rockcut_flags INTERFACE -fsanitize=address,undefined)
 endif()
 if(ROCKCUT_VALIDATE)
