@@ -1,4 +1,5 @@
-// rockcut: the pick-cutting scene (MODEL.md "Pick and cutting scene", Fig. 5).
+// rockcut: the pick-cutting scene (docs/dev/model.md, "Pick and cutting scene";
+// Fig. 5).
 #pragma once
 #include <string>
 #include <vector>
@@ -47,7 +48,7 @@ double cut_penetration(const CutSetup& s, double travel);
 Schema cut_schema();
 
 // Up to this pick speed the default cut's peak force is quasi-static: halving it to
-// 0.25 m/s changes the peak by 0.6%; at 2 m/s it is 44% higher (docs/cutting.md).
+// 0.25 m/s changes the peak by 0.6%; at 2 m/s it is 44% higher (docs/findings/cutting.md).
 constexpr double kQuasiStaticSpeed = 0.5;  // [m/s]
 
 }  // namespace rockcut

@@ -1,6 +1,6 @@
-// rockcut: the laboratory scenes "ucs" and "brazilian" (MODEL.md "Laboratory tests"):
-// a calibrated material's specimen loaded by two platens; the curve and the macro
-// properties in summary.json (ucs_MPa, E_GPa, poisson; tensile_MPa).
+// rockcut: the laboratory scenes "ucs" and "brazilian" (docs/dev/model.md, "Laboratory
+// tests"): a calibrated material's specimen loaded by two platens; the curve and the
+// macro properties in summary.json (ucs_MPa, E_GPa, poisson; tensile_MPa).
 #include "drivers/scene_lab.hpp"
 
 #include <cmath>
@@ -30,7 +30,7 @@ Schema lab_schema(bool ucs) {
        "specimen cache: loaded if it exists, else generated and saved there"},
       {"lab.platen_speed_m_s", KeyType::kFloat, "0.1", "m/s",
        "speed of each platen toward the other (halving it changes UCS by 1.4%, "
-       "docs/calibration.md)",
+       "docs/findings/calibration.md)",
        1e-6, 100},
       {"lab.platen_friction", KeyType::kFloat, "0", "", "platen-rock friction coefficient", 0, 10},
       {"lab.stop_fraction", KeyType::kFloat, "0.7", "",

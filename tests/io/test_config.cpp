@@ -1,5 +1,5 @@
 // rockcut: scene files: the good path, and malformed scenes refused with a ConfigError
-// that names the file, the key and the value. Also: docs/scene-keys.md and the parser agree.
+// that names the file, the key and the value. Also: docs/user/scene-keys.md and the parser agree.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -11,6 +11,7 @@
 #include "drivers/scene.hpp"
 #include "io/config.hpp"
 #include "setup/material_io.hpp"
+#include "tests/support/files.hpp"
 
 using namespace rockcut;
 
@@ -43,12 +44,7 @@ std::string toml_value(KeyType t, const std::string& def) {
   return t == KeyType::kString ? "\"" + def + "\"" : def;
 }
 
-std::string slurp(const std::string& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using rockcut::fixture::slurp;
 
 }  // namespace
 
@@ -157,10 +153,10 @@ TEST(Config, EverySchemaKeyOfEverySceneTypeParses) {
   }
 }
 
-// docs/scene-keys.md lists every key of every type, and only keys the parser accepts.
+// docs/user/scene-keys.md lists every key of every type, and only keys the parser accepts.
 TEST(Config, SceneKeysDocumentMatchesTheParser) {
-  const std::string doc = slurp(std::string(ROCKCUT_TEST_DATA) + "/../../docs/scene-keys.md");
-  ASSERT_FALSE(doc.empty()) << "docs/scene-keys.md missing";
+  const std::string doc = slurp(std::string(ROCKCUT_TEST_DATA) + "/../../docs/user/scene-keys.md");
+  ASSERT_FALSE(doc.empty()) << "docs/user/scene-keys.md missing";
   struct DocKey {
     std::string key, type, def;
   };
@@ -179,10 +175,11 @@ TEST(Config, SceneKeysDocumentMatchesTheParser) {
     else if (std::regex_search(line, m, row))
       keys[section].push_back({m[1], m[2], m[3]});
   }
-  ASSERT_FALSE(keys[""].empty()) << "no common keys found in docs/scene-keys.md";
+  ASSERT_FALSE(keys[""].empty()) << "no common keys found in docs/user/scene-keys.md";
   std::vector<std::string> types = scene_types();
   for (const std::string& type : types) {
-    ASSERT_TRUE(keys.count(type)) << "docs/scene-keys.md has no section for scene type " << type;
+    ASSERT_TRUE(keys.count(type)) << "docs/user/scene-keys.md has no section for scene type "
+                                  << type;
     // A scene holding every documented key, at its documented default, parses.
     std::vector<std::string> documented;
     std::string text = "scene = \"" + type + "\"\n";
@@ -200,10 +197,10 @@ TEST(Config, SceneKeysDocumentMatchesTheParser) {
     std::sort(schema.begin(), schema.end());
     EXPECT_EQ(documented, schema)
         << "scene type " << type
-        << ": regenerate with build/rockcut scene-help > docs/scene-keys.md";
+        << ": regenerate with build/rockcut scene-help > docs/user/scene-keys.md";
   }
   EXPECT_EQ(keys.size(), types.size() + 1)
-      << "docs/scene-keys.md documents a scene type the parser lacks";
+      << "docs/user/scene-keys.md documents a scene type the parser lacks";
 }
 
 // Every shipped scene file parses, and the material it names is shipped too.
@@ -217,8 +214,9 @@ TEST(Config, ShippedScenesParse) {
     ASSERT_NO_THROW(c = load_config(e.path().string(), {})) << e.path();
     if (!c.values.count("material")) continue;
     const std::string mat = c.str("material");  // a name or a path, as the cut scene takes it
-    if (!std::filesystem::exists(mat))
+    if (!std::filesystem::exists(mat)) {
       EXPECT_NO_THROW(find_material(mat)) << e.path() << " names material " << mat;
+    }
   }
   EXPECT_GE(n, 5u) << "scenes/ holds cut, cut-pb, ucs, brazilian and box";
 }

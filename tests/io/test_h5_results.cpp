@@ -2,7 +2,6 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -13,6 +12,7 @@
 #include "io/h5file.hpp"
 #include "io/provenance.hpp"
 #include "io/results_h5.hpp"
+#include "tests/support/files.hpp"
 #include "tests/support/h5_fixture.hpp"
 
 using namespace rockcut;
@@ -31,12 +31,7 @@ std::string temp_dir() {
 
 bool file_exists(const std::string& p) { return std::ifstream(p).good(); }
 
-std::string slurp(const std::string& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using rockcut::fixture::slurp;
 
 const char* kScene = "name = \"unit\"\n[rock]\nwidth = 0.1\n[pick]\nspeed = 1.0\n";
 
@@ -269,21 +264,23 @@ TEST(ResultsH5, DescribeSummarisesTheFile) {
   EXPECT_NE(d.find("name \"unit\""), std::string::npos) << d;
 }
 
-TEST(ResultsH5, AppendSpeed) {
-  // Informational: 10 frames of 50k discs, each flushed.
-  std::string path = temp_dir() + "/speed.h5";
+TEST(ResultsH5, TenMidSizeFramesAppend) {
+  // 10 frames of 50k discs, each flushed; its speed is bench/bench_io's.
+  std::string path = temp_dir() + "/mid.h5";
   Model m = fixture::random_model(8, 50000, 100000, 10, 10);
   ResultsWriter w(path, provenance(), kScene, 1);
   w.write_static(m);
   std::vector<int32_t> frag(m.p.size(), 1);
-  auto t0 = std::chrono::steady_clock::now();
   for (int f = 0; f < 10; ++f) {
     m.step = f;
+    m.p.x[49999] = f;
     w.append_frame(m, frag);
   }
   w.close();
-  double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("results: 10 frames x 50000 discs in %.3f s (%.1f ms/frame), file %.1f MB\n", s,
-              100 * s, slurp(path).size() / 1e6);
-  EXPECT_EQ(ResultsReader(path).frames(), 10u);
+  const ResultsReader r(path);
+  ASSERT_EQ(r.frames(), 10u);
+  const ResultsFrame last = r.frame(9);
+  ASSERT_EQ(last.x.size(), 50000u);
+  EXPECT_EQ(last.x[49999], 9.0);
+  EXPECT_EQ(last.x[0], m.p.x[0]);
 }
