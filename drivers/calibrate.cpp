@@ -8,7 +8,10 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
+
+#include "io/atomic_file.hpp"
 
 namespace rockcut {
 
@@ -347,8 +350,7 @@ CalibrationRecord calibration_record(const CalibrationResult& r, const Calibrati
 
 void write_calibration_report(const CalibrationResult& r, const CalibrationTarget& t,
                               const CalibrationOptions& o, const std::string& path) {
-  std::ofstream f(path);
-  if (!f) throw std::runtime_error("calibrate: cannot write " + path);
+  std::ostringstream f;
   char b[400];
   f << "# Calibration of " << o.name << "\n\n";
   f << "Produced by `calibrate()` (drivers/calibrate.cpp); seeds";
@@ -400,7 +402,7 @@ void write_calibration_report(const CalibrationResult& r, const CalibrationTarge
   f << "\n## Run log\n\n```\n";
   for (const auto& l : r.log) f << l << "\n";
   f << "```\n";
-  if (!f) throw std::runtime_error("calibrate: write failed for " + path);
+  write_file_atomic(path, f.str());
 }
 
 }  // namespace rockcut

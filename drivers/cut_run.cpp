@@ -15,6 +15,7 @@
 #include "analysis/fragments.hpp"
 #include "drivers/cut_scene.hpp"
 #include "drivers/cut_summary.hpp"
+#include "engine/diagnostics.hpp"
 #include "engine/engine.hpp"
 #include "io/checkpoint.hpp"
 #include "io/progress.hpp"
@@ -50,6 +51,7 @@ struct CutState {
   // (stage_row without its penetration).
   std::vector<std::vector<double>> chip_hist;
   std::vector<uint8_t> zone_so_far;  // per disc: in the crushing zone at some check
+  std::vector<std::string> maps;     // the crack maps asked for so far (file names)
 
   nlohmann::json to_json() const {
     return {{"work", work},
@@ -71,7 +73,8 @@ struct CutState {
             {"next_frag", next_frag},
             {"left_body_at", left_body_at},
             {"chip_hist", chip_hist},
-            {"zone_so_far", zone_so_far}};
+            {"zone_so_far", zone_so_far},
+            {"maps", maps}};
   }
   void from_json(const nlohmann::json& j) {
     work = j.at("work");
@@ -94,6 +97,7 @@ struct CutState {
     left_body_at = j.at("left_body_at").get<std::vector<double>>();
     chip_hist = j.at("chip_hist").get<std::vector<std::vector<double>>>();
     zone_so_far = j.value("zone_so_far", std::vector<uint8_t>{});
+    maps = j.value("maps", std::vector<std::string>{});
     // A checkpoint from before the stage samples: those checks have none (NaN).
     const size_t width = kChipColumns + stage_row_names().size() - 1;
     for (auto& row : chip_hist) row.resize(width, std::numeric_limits<double>::quiet_NaN());
@@ -212,8 +216,9 @@ struct CutRunner {
     }
     if (map) {
       char name[64];
-      std::snprintf(name, sizeof name, "/crackmap_%.2fmm.png", pen * 1e3);
-      req.file = opt.out_dir + name;
+      std::snprintf(name, sizeof name, "crackmap_%.2fmm.png", pen * 1e3);
+      req.file = opt.out_dir + "/" + name;
+      st.maps.push_back(name);
       if (h5) h5->append_frame(m, ids);
     }
     if (opt.sink) opt.sink->frame(m, req);
@@ -276,7 +281,14 @@ struct CutRunner {
       // penetration at the start of the step that broke them.
       const double pen_before = penetration(), t_before = m.time;
       const size_t cracks_before = m.cracks.size();
-      e.step();
+      try {
+        e.step();
+      } catch (const Unstable& u) {
+        for (size_t k = cracks_before; k < m.cracks.size(); ++k)
+          m.cracks[k].penetration = pen_before;
+        progress.finish(m.step, pen_before * 1e3, m.cracks.size());
+        return stop_unstable(u.what(), elapsed());
+      }
       for (size_t k = cracks_before; k < m.cracks.size(); ++k) m.cracks[k].penetration = pen_before;
       ++st.steps;
       const double fc = -m.walls.group_fx[pick], fn = m.walls.group_fy[pick];
@@ -300,7 +312,10 @@ struct CutRunner {
     return finish(wall, stop_requested());
   }
 
+  // Every picture asked for so far is on disk before the checkpoint that counts it done
+  // (flush throws if one failed), so a resume never skips a picture.
   void checkpoint(double elapsed) {
+    if (opt.sink) opt.sink->flush();
     CutState keep = st;
     keep.wall_s += elapsed;
     save_checkpoint(opt.out_dir, m, keep.to_json(), cfg.to_toml());
@@ -339,33 +354,9 @@ struct CutRunner {
     nlohmann::json j = cut_summary(cfg, s, m, st.to_json(), total);
     j["steps"] = st.steps;
     j["particle_steps_per_s"] = total > 0 ? double(m.p.size()) * double(st.steps) / total : 0.0;
+    j["status"] = interrupted ? "interrupted" : "complete";
     j["interrupted"] = interrupted;
-    j["resumed"] = opt.resume;
-    const std::vector<std::string> names = cut_history_names();
-    write_csv(opt.out_dir, "history.csv", names, st.hist);
-    if (s.fragments_every > 0) {
-      std::vector<std::string> cn = {"penetration_mm",
-                                     "step",
-                                     "fragments",
-                                     "largest_fragment_discs",
-                                     "largest_fragment_area_mm2",
-                                     "largest_fragment_feret_mm",
-                                     "crushed_discs"};
-      const std::vector<std::string> sn = stage_row_names();
-      cn.insert(cn.end(), sn.begin() + 1, sn.end());
-      write_csv(opt.out_dir, "chip_history.csv", cn, st.chip_hist);
-    }
-    std::vector<std::vector<double>> cols(names.size());
-    for (const auto& row : st.hist)
-      for (size_t c = 0; c < names.size(); ++c) cols[c].push_back(row[c]);
-    if (opt.sink) j["images"] = plots(cols);
-    if (h5) {
-      h5->write_cracks(m.cracks);
-      h5->write_history(names, cols);
-      h5->close();
-    }
-    write_cracks_csv();
-    write_json(opt.out_dir, "summary.json", j);
+    write_outputs(j);
     if (!opt.quiet)
       std::printf(
           "cut: %zu discs, %lld steps, %.1f s; peak F_c %.3g kN/m; %d tensile, %d shear cracks; "
@@ -383,6 +374,79 @@ struct CutRunner {
       return 128 + stop_signal();
     }
     return 0;
+  }
+
+  // The run went unstable: what it had up to the step before is kept (history, cracks,
+  // the results file, pictures), the summary says why it stopped, and no checkpoint of
+  // the broken state is written (the last good one stays). Exit code 3.
+  int stop_unstable(const std::string& why, double wall) {
+    nlohmann::json j = base_summary(cfg, m, st.wall_s + wall, st.steps);
+    j["status"] = "unstable";
+    j["unstable"] = why;
+    j["interrupted"] = false;
+    j["stopped_at_penetration_mm"] = penetration() * 1e3;
+    j["stopped_at_step"] = m.step;
+    write_outputs(j);
+    std::fprintf(stderr,
+                 "rockcut: the run went unstable and was stopped at penetration %.3f mm (step "
+                 "%lld): %s\nrockcut: history, cracks and results up to there are kept; "
+                 "summary.json says \"unstable\"\n",
+                 penetration() * 1e3, static_cast<long long>(m.step), why.c_str());
+    return 3;
+  }
+
+  // The tables, the pictures, the results file, cracks.csv, then the summary j: last, so
+  // that a summary exists only beside complete outputs.
+  void write_outputs(nlohmann::json& j) {
+    j["resumed"] = opt.resume;
+    const std::vector<std::vector<double>> cols = write_tables();
+    if (opt.sink) j["images"] = images(plots(cols));
+    if (h5) {
+      h5->write_cracks(m.cracks);
+      h5->write_history(cut_history_names(), cols);
+      h5->close();
+    }
+    write_cracks_csv();
+    write_json(opt.out_dir, "summary.json", j);
+  }
+
+  // The sink's notes, with the crack maps counted on disk: a resumed run drew only those
+  // after its checkpoint, the rest were drawn (and flushed) before it.
+  nlohmann::json images(nlohmann::json notes) const {
+    size_t present = 0;
+    nlohmann::json missing = nlohmann::json::array();
+    for (const std::string& f : st.maps) {
+      std::error_code ec;
+      if (std::filesystem::is_regular_file(opt.out_dir + "/" + f, ec))
+        ++present;
+      else
+        missing.push_back(f);
+    }
+    notes["crack_maps"] = present;
+    if (!missing.empty()) notes["crack_maps_missing"] = missing;
+    return notes;
+  }
+
+  // history.csv and chip_history.csv; returns the history as columns.
+  std::vector<std::vector<double>> write_tables() const {
+    const std::vector<std::string> names = cut_history_names();
+    write_csv(opt.out_dir, "history.csv", names, st.hist);
+    if (s.fragments_every > 0) {
+      std::vector<std::string> cn = {"penetration_mm",
+                                     "step",
+                                     "fragments",
+                                     "largest_fragment_discs",
+                                     "largest_fragment_area_mm2",
+                                     "largest_fragment_feret_mm",
+                                     "crushed_discs"};
+      const std::vector<std::string> sn = stage_row_names();
+      cn.insert(cn.end(), sn.begin() + 1, sn.end());
+      write_csv(opt.out_dir, "chip_history.csv", cn, st.chip_hist);
+    }
+    std::vector<std::vector<double>> cols(names.size());
+    for (const auto& row : st.hist)
+      for (size_t c = 0; c < names.size(); ++c) cols[c].push_back(row[c]);
+    return cols;
   }
 
   void write_cracks_csv() const {

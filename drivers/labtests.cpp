@@ -8,9 +8,11 @@
 #include <cstdio>
 #include <fstream>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 
 #include "engine/engine.hpp"
+#include "io/atomic_file.hpp"
 #include "setup/bonds.hpp"
 
 namespace rockcut {
@@ -242,8 +244,7 @@ BrazilianResult run_brazilian(const Specimen& s, const Material& mat, const LabO
 }
 
 void write_ucs_csv(const UcsResult& r, const std::string& path) {
-  std::ofstream f(path);
-  if (!f) throw std::runtime_error("labtests: cannot write " + path);
+  std::ostringstream f;
   f << "step,axial_strain,lateral_strain,axial_stress_Pa,tensile_cracks,shear_cracks\n";
   char buf[200];
   for (const UcsRow& row : r.curve) {
@@ -251,12 +252,11 @@ void write_ucs_csv(const UcsResult& r, const std::string& path) {
                   row.strain_axial, row.strain_lateral, row.stress, row.tensile, row.shear);
     f << buf;
   }
-  if (!f) throw std::runtime_error("labtests: write failed for " + path);
+  write_file_atomic(path, f.str());
 }
 
 void write_brazilian_csv(const BrazilianResult& r, const std::string& path) {
-  std::ofstream f(path);
-  if (!f) throw std::runtime_error("labtests: cannot write " + path);
+  std::ostringstream f;
   f << "step,displacement_m,force_N,tensile_cracks,shear_cracks\n";
   char buf[200];
   for (const BrazilianRow& row : r.curve) {
@@ -264,7 +264,7 @@ void write_brazilian_csv(const BrazilianResult& r, const std::string& path) {
                   row.force, row.tensile, row.shear);
     f << buf;
   }
-  if (!f) throw std::runtime_error("labtests: write failed for " + path);
+  write_file_atomic(path, f.str());
 }
 
 }  // namespace rockcut

@@ -3,7 +3,9 @@
 
 #include <omp.h>
 
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <sstream>
 
@@ -11,7 +13,9 @@
 #include "drivers/scene_box.hpp"
 #include "drivers/scene_lab.hpp"
 #include "io/atomic_file.hpp"
+#include "io/checkpoint.hpp"
 #include "io/provenance.hpp"
+#include "io/run_lock.hpp"
 
 namespace rockcut {
 namespace {
@@ -100,14 +104,41 @@ const SceneType& scene_type(const std::string& name) {
   return it->second;
 }
 
+void prepare_output_folder(const std::string& dir, bool resume, bool quiet) {
+  namespace fs = std::filesystem;
+  const std::vector<std::string> temps = remove_stale_temps(dir);
+  if (!temps.empty() && !quiet)
+    std::fprintf(stderr, "rockcut: removed %zu unfinished temp file(s) of an earlier run in '%s'\n",
+                 temps.size(), dir.c_str());
+  const std::string summary = dir + "/summary.json";
+  std::error_code ec;
+  if (fs::exists(summary, ec)) {
+    // A resume keeps an interrupted run's summary (still true until the resume ends);
+    // any other summary describes outputs this run is about to replace.
+    bool interrupted = false;
+    try {
+      interrupted =
+          resume && nlohmann::json::parse(std::ifstream(summary)).value("interrupted", false);
+    } catch (const std::exception&) {
+    }
+    if (!interrupted && !fs::remove(summary, ec) && ec)
+      throw OutputError("cannot remove the old '" + summary + "': " + ec.message());
+  }
+  if (resume) return;
+  // A fresh run: an old checkpoint must not be resumed beside this run's files.
+  for (const char* f : {kCheckpointFile, kCheckpointPrev}) fs::remove(dir + "/" + f, ec);
+}
+
 int run_scene(const Config& cfg, const RunOptions& opt) {
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
-  std::filesystem::create_directories(opt.out_dir);
+  const RunLock lock(opt.out_dir);  // creates the folder; refuses one in use
+  prepare_output_folder(opt.out_dir, opt.resume, opt.quiet);
   return scene_type(cfg.scene).run(cfg, opt);
 }
 
 nlohmann::json base_summary(const Config& cfg, const Model& m, double wall_s, int64_t steps) {
   nlohmann::json j;
+  j["status"] = "complete";  // the cut says "interrupted" or "unstable" where it stopped early
   j["provenance"] = provenance();
   j["scene"] = cfg.to_json();
   j["scene_file"] = cfg.file;

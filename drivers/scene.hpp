@@ -34,7 +34,14 @@ void register_builtin_scenes();
 // Adds one scene type; the scene modules' register_* functions call it.
 void register_scene_type(SceneType t);
 const SceneType& scene_type(const std::string& name);
+// Takes the output folder's RunLock (a second run into it stops with the holder's pid),
+// prepares the folder and runs the scene.
 int run_scene(const Config& cfg, const RunOptions& opt);
+// Before a run writes into dir (under its lock): removes the temps a killed run left;
+// removes an old summary.json (kept on a resume when it says "interrupted"), so that a
+// folder whose new run fails never shows an old summary as its result; a fresh run also
+// removes old checkpoints, so that --resume cannot pick up another run.
+void prepare_output_folder(const std::string& dir, bool resume, bool quiet);
 
 // Fills SimParams from the common "sim.*" keys.
 void apply_sim_keys(const Config& cfg, SimParams& sim);

@@ -2,7 +2,7 @@
 # progress, signals, and the interface through which a run asks for pictures.
 add_library(rockcut_io STATIC
   atomic_file.cpp checkpoint.cpp config.cpp h5file.cpp progress.cpp provenance.cpp
-  results_h5.cpp signals.cpp)
+  results_h5.cpp run_lock.cpp signals.cpp)
 target_include_directories(rockcut_io PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(rockcut_io PUBLIC rockcut_engine tomlplusplus::tomlplusplus
   nlohmann_json::nlohmann_json ${HDF5_C_LIBRARIES})

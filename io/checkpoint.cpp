@@ -414,25 +414,21 @@ void parse_checkpoint(const std::string& bytes, const std::string& what, Model& 
 void save_checkpoint(const std::string& dir, const Model& m, const nlohmann::json& driver,
                      const std::string& scene) {
   if (::mkdir(dir.c_str(), 0755) != 0 && errno != EEXIST)
-    throw std::runtime_error("checkpoint folder '" + dir +
-                             "': cannot create: " + std::strerror(errno));
-  const std::string cur = dir + "/" + kCheckpointFile, prev = dir + "/" + kCheckpointPrev,
-                    tmp = dir + "/" + kCheckpointTemp;
-  write_file_synced(tmp, checkpoint_bytes(m, driver, scene));
+    throw OutputError("checkpoint folder '" + dir + "': cannot create: " + std::strerror(errno));
+  const std::string cur = dir + "/" + kCheckpointFile, prev = dir + "/" + kCheckpointPrev;
+  AtomicFile f(cur);  // a failed write removes its temp and leaves both checkpoints as they are
+  write_file_synced(f.temp_path(), checkpoint_bytes(m, driver, scene), cur);
   // The new file is complete; only now does the old one step back to .prev, as a hard
   // link, so that checkpoint.bin exists at every instant (a rename would leave a moment
   // without it, and a kill then would resume from the older file).
   if (file_exists(cur)) {
+    refuse_non_regular_target(prev);
     if (file_exists(prev) && std::remove(prev.c_str()) != 0)
-      throw std::runtime_error("cannot remove '" + prev + "': " + std::strerror(errno));
+      throw OutputError("cannot remove '" + prev + "': " + std::strerror(errno));
     if (::link(cur.c_str(), prev.c_str()) != 0 && std::rename(cur.c_str(), prev.c_str()) != 0)
-      throw std::runtime_error("cannot keep '" + cur + "' as '" + prev +
-                               "': " + std::strerror(errno));
+      throw OutputError("cannot keep '" + cur + "' as '" + prev + "': " + std::strerror(errno));
   }
-  if (std::rename(tmp.c_str(), cur.c_str()) != 0)
-    throw std::runtime_error("cannot rename '" + tmp + "' to '" + cur +
-                             "': " + std::strerror(errno));
-  fsync_parent_dir(cur);
+  f.commit();
 }
 
 bool load_checkpoint(const std::string& dir, Model& m, nlohmann::json& driver, std::string& scene,

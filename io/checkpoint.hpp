@@ -12,11 +12,11 @@ namespace rockcut {
 
 inline constexpr const char* kCheckpointFile = "checkpoint.bin";
 inline constexpr const char* kCheckpointPrev = "checkpoint.prev.bin";
-inline constexpr const char* kCheckpointTemp = "checkpoint.bin.tmp";
 
-// Writes dir/checkpoint.bin.tmp, syncs it, moves the old checkpoint.bin to
+// Writes dir/checkpoint.bin.tmp.<pid>, syncs it, moves the old checkpoint.bin to
 // checkpoint.prev.bin and renames the new one into place: at every instant one
-// complete checkpoint exists. dir is created if missing.
+// complete checkpoint exists, and a failed write (a full disk) leaves both as they
+// were and removes its temp. dir is created if missing.
 void save_checkpoint(const std::string& dir, const Model& m, const nlohmann::json& driver_state,
                      const std::string& scene_toml);
 

@@ -26,10 +26,17 @@ struct PlotRequest {
 class FrameSink {
  public:
   virtual ~FrameSink() = default;
-  // Takes a snapshot of the model at once (the caller continues stepping).
+  // Takes a snapshot of the model at once (the caller continues stepping). Throws if an
+  // earlier picture failed (a full disk), so that the run stops at the next frame.
   virtual void frame(const Model& m, const FrameRequest& req) = 0;
   virtual void plot(const PlotRequest& req) = 0;
+  // Waits until every picture asked for so far is written; throws (naming the file) if
+  // one failed. A run calls it before each checkpoint, so that a checkpoint means every
+  // picture before it is on disk, and --resume redraws only what came after.
+  virtual void flush() {}
   // Waits for pending work; returns a note for the summary (e.g. the movie's status).
+  // Throws, naming the file, if a picture could not be written. A sink destroyed
+  // without finish() (the run failed) abandons what is unfinished (the movie).
   virtual nlohmann::json finish() = 0;
 };
 

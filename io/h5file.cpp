@@ -8,6 +8,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "io/atomic_file.hpp"
+
 namespace rockcut::h5 {
 
 namespace {
@@ -65,6 +67,14 @@ std::string last_error() {
     return 0;
   };
   H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, cb, &text);
+  // A system call's failure reads "file write failed: time = ..., errno = 28, error
+  // message = 'No space left on device', ...": the system's message is what a user needs.
+  const std::string key = "error message = '";
+  const size_t at = text.find(key);
+  if (at != std::string::npos) {
+    const size_t end = text.find('\'', at + key.size());
+    return text.substr(at + key.size(), end == std::string::npos ? end : end - at - key.size());
+  }
   return text;
 }
 
@@ -83,7 +93,13 @@ void Hid::reset() {
 
 void silence_hdf5_errors() {
   static bool done = false;
-  if (!done) H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  if (!done) {
+    // No library shutdown at exit: a file whose close failed (a full disk) stays in
+    // HDF5's tables, and closing it again at exit crashed (SIGSEGV in H5F__close_cb).
+    // Every file is closed explicitly and checked, so nothing is lost by skipping it.
+    H5dont_atexit();
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  }
   done = true;
 }
 
@@ -96,15 +112,24 @@ bool is_hdf5(const std::string& path) {
 }
 
 void File::fail(const std::string& obj, const std::string& what) const {
-  throw std::runtime_error("HDF5 file '" + path_ + "'" +
-                           (obj.empty() ? "" : ", object '" + obj + "'") + ": " + what);
+  const std::string why = last_error();
+  const std::string msg = "HDF5 file '" + path_ + "'" +
+                          (obj.empty() ? "" : ", object '" + obj + "'") + ": " + what +
+                          (why.empty() ? "" : " (" + why + ")");
+  if (writable_) throw OutputError(msg);
+  throw std::runtime_error(msg);
 }
 
 File File::create(const std::string& path) {
   silence_hdf5_errors();
+  refuse_non_regular_target(path);
   hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (id < 0) throw std::runtime_error("HDF5 file '" + path + "': cannot create");
-  return File(id, path);
+  if (id < 0) {
+    const std::string why = last_error();
+    throw OutputError("HDF5 file '" + path + "': cannot create" +
+                      (why.empty() ? "" : " (" + why + ")"));
+  }
+  return File(id, path, true);
 }
 
 File File::open_read(const std::string& path) {
@@ -119,14 +144,14 @@ File File::open_read(const std::string& path) {
                              "': cannot open (truncated or damaged HDF5 file" +
                              (why.empty() ? "" : ": " + why) + ")");
   }
-  return File(id, path);
+  return File(id, path, false);
 }
 
 File File::open_rw(const std::string& path) {
   silence_hdf5_errors();
   hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
-  if (id < 0) throw std::runtime_error("HDF5 file '" + path + "': cannot open for writing");
-  return File(id, path);
+  if (id < 0) throw OutputError("HDF5 file '" + path + "': cannot open for writing");
+  return File(id, path, true);
 }
 
 void File::flush() {

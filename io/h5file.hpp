@@ -130,10 +130,13 @@ class File {
     return out;
   }
 
+  // Throws naming the file, the object and HDF5's innermost reason; an OutputError when
+  // the file was opened for writing.
   [[noreturn]] void fail(const std::string& obj, const std::string& what) const;
 
  private:
-  File(hid_t id, std::string path) : file_(id), path_(std::move(path)) {}
+  File(hid_t id, std::string path, bool writable)
+      : file_(id), path_(std::move(path)), writable_(writable) {}
   void write_raw(const std::string& obj, hid_t type, const Dims& dims, const void* data,
                  size_t count);
   void create_series_raw(const std::string& obj, hid_t type, const Dims& frame_dims);
@@ -150,9 +153,11 @@ class File {
 
   Hid file_;
   std::string path_;
+  bool writable_ = false;  // failures of a file we write are OutputErrors (a full disk)
 };
 
-// Turns off HDF5's own error stack printing: we report errors by exception.
+// Turns off HDF5's own error stack printing (we report errors by exception) and its
+// shutdown at exit; call it before any other HDF5 call.
 void silence_hdf5_errors();
 // True when the file starts with the HDF5 signature (cheap check before H5Fopen).
 bool is_hdf5(const std::string& path);

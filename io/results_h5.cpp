@@ -155,7 +155,10 @@ ResultsWriter::~ResultsWriter() {
     if (file_) file_->close();
   } catch (...) {
   }
-  // h5tmp_ removes the temp (the run failed before close()).
+  // The run failed or stopped before close(): PATH.partial stays, as after a kill, valid up
+  // to its last flush, so that --resume keeps the frames before the checkpoint; it never
+  // takes the final name. (A writer that failed in its constructor removes it.)
+  h5tmp_.keep_temp();
 }
 
 void ResultsWriter::write_static(const Model& m) {

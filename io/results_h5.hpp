@@ -40,7 +40,9 @@ class ResultsWriter {
                                                const nlohmann::json& provenance,
                                                const std::string& scene_toml, uint64_t seed,
                                                const Model& m, std::string* note = nullptr);
-  ~ResultsWriter();  // without close(): the temp is removed, nothing appears
+  // Without close(): PATH.partial stays for --resume (as a killed run leaves it); PATH
+  // does not appear.
+  ~ResultsWriter();
   ResultsWriter(const ResultsWriter&) = delete;
   ResultsWriter& operator=(const ResultsWriter&) = delete;
 

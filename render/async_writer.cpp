@@ -33,6 +33,31 @@ bool AsyncFrameWriter::try_submit(FrameData& frame, const RenderOptions& o,
   return true;
 }
 
+void AsyncFrameWriter::flush() {
+  std::unique_lock<std::mutex> lock(mu_);
+  idle_.wait(lock, [this] { return (queue_.empty() && !busy_) || finished_; });
+}
+
+void AsyncFrameWriter::abandon() {
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    if (finished_) return;
+    abandon_ = true;
+    queue_.clear();
+  }
+  finish();
+}
+
+bool AsyncFrameWriter::failed() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return !result_.errors.empty();
+}
+
+std::string AsyncFrameWriter::first_error() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return result_.errors.empty() ? "" : result_.errors.front();
+}
+
 size_t AsyncFrameWriter::pending() const {
   std::lock_guard<std::mutex> lock(mu_);
   return queue_.size();
@@ -49,6 +74,7 @@ AsyncWriterResult AsyncFrameWriter::finish() {
   worker_.join();
   std::lock_guard<std::mutex> lock(mu_);
   finished_ = true;
+  idle_.notify_all();
   return result_;
 }
 
@@ -64,14 +90,21 @@ void AsyncFrameWriter::run() {
       if (queue_.empty()) break;  // stop_ and drained
       job = std::move(queue_.front());
       queue_.pop_front();
+      busy_ = true;
       not_full_.notify_one();
     }
     process(job, renderer, movie);
   }
+  bool abandon = false;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    abandon = abandon_;
+  }
   MovieStatus ms;
-  if (movie) ms = movie->finish();
+  if (movie && abandon) movie->abandon();
+  if (movie && !abandon) ms = movie->finish();
   std::lock_guard<std::mutex> lock(mu_);
-  if (movie) {
+  if (movie && !abandon) {
     result_.movie = ms;
     if (!ms.ok) result_.errors.push_back(ms.message);
   }
@@ -93,6 +126,8 @@ void AsyncFrameWriter::process(Job& job, Renderer& r, std::unique_ptr<MovieWrite
   std::lock_guard<std::mutex> lock(mu_);
   ++result_.frames;
   if (!error.empty()) result_.errors.push_back(error);
+  busy_ = false;
+  idle_.notify_all();
 }
 
 }  // namespace rockcut::render

@@ -45,6 +45,14 @@ class AsyncFrameWriter {
   bool try_submit(FrameData& frame, const RenderOptions& o, const std::string& png_path = "");
   // Drains the queue, stops the worker, closes the movie. Idempotent.
   AsyncWriterResult finish();
+  // Waits until every frame submitted so far is drawn and written (or has failed).
+  void flush();
+  // Drops the queued frames, stops the worker and abandons the movie (its temp is
+  // removed): the run failed. Idempotent; finish() afterwards returns what was done.
+  void abandon();
+  // Whether some frame or output has failed so far; first_error() says which.
+  bool failed() const;
+  std::string first_error() const;
   size_t pending() const;
 
  private:
@@ -58,9 +66,9 @@ class AsyncFrameWriter {
 
   AsyncWriterOptions opt_;
   mutable std::mutex mu_;
-  std::condition_variable not_empty_, not_full_;
+  std::condition_variable not_empty_, not_full_, idle_;
   std::deque<Job> queue_;
-  bool stop_ = false, finished_ = false;
+  bool stop_ = false, finished_ = false, busy_ = false, abandon_ = false;
   AsyncWriterResult result_;
   std::thread worker_;
 };

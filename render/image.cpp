@@ -10,6 +10,8 @@
 #include <memory>
 #include <stdexcept>
 
+#include "io/atomic_file.hpp"
+
 namespace rockcut::render {
 
 Image::Image(int w, int h, uint32_t fill_rgb) : width(w), height(h) {
@@ -65,15 +67,7 @@ std::vector<uint8_t> encode_png(const Image& img, int zlib_level, bool no_filter
 
 void write_png(const Image& img, const std::string& path, int zlib_level, bool no_filter) {
   const std::vector<uint8_t> bytes = encode_png(img, zlib_level, no_filter);
-  const std::string tmp = path + ".tmp";
-  FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f) throw std::runtime_error("write_png: cannot open '" + tmp + "' for writing");
-  const size_t n = std::fwrite(bytes.data(), 1, bytes.size(), f);
-  const bool ok = (n == bytes.size()) & (std::fclose(f) == 0);
-  if (!ok || std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error("write_png: cannot write '" + path + "'");
-  }
+  write_file_atomic(path, std::string(bytes.begin(), bytes.end()));
 }
 
 Image read_png(const std::string& path) {

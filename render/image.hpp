@@ -23,8 +23,9 @@ struct Image {
 // PNG_FILTER_NONE instead of libpng's adaptive filtering. Throws on failure.
 std::vector<uint8_t> encode_png(const Image& img, int zlib_level, bool no_filter);
 
-// Writes a PNG atomically: to "<path>.tmp" then renamed. Level 1 + no filter is
-// the measured best trade for crack maps (docs/rendering.md). Throws with the path.
+// Writes a PNG atomically (io/atomic_file: a temp, fsync, rename; a target that is not a
+// regular file is refused). Level 1 + no filter is the measured best trade for crack maps
+// (docs/rendering.md). Throws OutputError with the path.
 void write_png(const Image& img, const std::string& path, int zlib_level = 1,
                bool no_filter = true);
 

@@ -74,7 +74,7 @@ bool write_all(int fd, const uint8_t* p, size_t n) {
 }  // namespace
 
 MovieWriter::MovieWriter(const std::string& path, int w, int h, const MovieOptions& o)
-    : path_(path), tmp_(path + ".part"), log_(path + ".ffmpeg.log"), w_(w), h_(h), opt_(o) {
+    : path_(path), log_(path + ".ffmpeg.log"), out_(path), w_(w), h_(h), opt_(o) {
   if (w <= 0 || h <= 0) throw std::runtime_error("MovieWriter: bad frame size for '" + path + "'");
   if (o.fps <= 0)
     throw std::runtime_error("MovieWriter: fps must be > 0, got " + std::to_string(o.fps));
@@ -98,19 +98,31 @@ MovieWriter::MovieWriter(const std::string& path, int w, int h, const MovieOptio
   const std::string size = std::to_string(w) + "x" + std::to_string(h);
   // Rows arrive top first (the renderer reads them so): no vflip. The pad makes
   // odd sizes even, which yuv420p needs.
-  std::vector<std::string> args = {exe,         "-y",
-                                   "-loglevel", "error",
-                                   "-f",        "rawvideo",
-                                   "-pix_fmt",  "rgba",
-                                   "-s",        size,
-                                   "-r",        std::to_string(o.fps),
-                                   "-i",        "-",
-                                   "-vf",       "pad=ceil(iw/2)*2:ceil(ih/2)*2",
-                                   "-c:v",      "libx264",
-                                   "-pix_fmt",  "yuv420p",
-                                   "-crf",      std::to_string(o.crf),
-                                   "-f",        "mp4",
-                                   tmp_};
+  std::vector<std::string> args = {exe,
+                                   "-y",
+                                   "-loglevel",
+                                   "error",
+                                   "-f",
+                                   "rawvideo",
+                                   "-pix_fmt",
+                                   "rgba",
+                                   "-s",
+                                   size,
+                                   "-r",
+                                   std::to_string(o.fps),
+                                   "-i",
+                                   "-",
+                                   "-vf",
+                                   "pad=ceil(iw/2)*2:ceil(ih/2)*2",
+                                   "-c:v",
+                                   "libx264",
+                                   "-pix_fmt",
+                                   "yuv420p",
+                                   "-crf",
+                                   std::to_string(o.crf),
+                                   "-f",
+                                   "mp4",
+                                   out_.temp_path()};
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -132,7 +144,22 @@ MovieWriter::MovieWriter(const std::string& path, int w, int h, const MovieOptio
 }
 
 MovieWriter::~MovieWriter() {
-  if (!done_) finish();
+  if (!done_) abandon();
+}
+
+void MovieWriter::abandon() {
+  if (done_) return;
+  done_ = true;
+  if (pid_ > 0) {
+    close(fd_);
+    kill(pid_, SIGKILL);
+    int ws = 0;
+    while (waitpid(pid_, &ws, 0) < 0 && errno == EINTR) {
+    }
+    std::remove(log_.c_str());
+  }
+  out_.abandon();
+  status_.message = "movie '" + path_ + "' abandoned after " + std::to_string(frames_) + " frames";
 }
 
 void MovieWriter::add(const Image& img) {
@@ -167,15 +194,25 @@ MovieStatus MovieWriter::finish() {
   while (waitpid(pid_, &ws, 0) < 0 && errno == EINTR) {
   }
   const bool ok = WIFEXITED(ws) && WEXITSTATUS(ws) == 0 && frames_ > 0;
-  if (ok && std::rename(tmp_.c_str(), path_.c_str()) == 0) {
+  std::string why = ok ? "" : frames_ == 0 ? "no frames" : tail_of(log_);
+  bool committed = false;
+  if (ok) {
+    try {
+      out_.commit();
+      committed = true;
+    } catch (const std::exception& e) {
+      why = e.what();
+    }
+  }
+  if (committed) {
     std::remove(log_.c_str());
     status_.ok = true;
     status_.output = path_;
     status_.message = "wrote " + std::to_string(frames_) + " frames to " + path_;
   } else {
-    std::remove(tmp_.c_str());
-    status_.message = "ffmpeg failed for '" + path_ + "' after " + std::to_string(frames_) +
-                      " frames: " + tail_of(log_);
+    out_.abandon();
+    status_.message =
+        "ffmpeg failed for '" + path_ + "' after " + std::to_string(frames_) + " frames: " + why;
   }
   return status_;
 }

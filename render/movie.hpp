@@ -1,9 +1,11 @@
 // rockcut: movies. Frames go as raw RGBA down a pipe into ffmpeg (libx264,
-// yuv420p), written to "<path>.part" and renamed when ffmpeg succeeds. Without
-// ffmpeg the frames are written as PNGs in "<path without extension>_frames/".
+// yuv420p), written to an atomic temp ("<path>.tmp.<pid>", io/atomic_file) and renamed
+// when ffmpeg succeeds. Without ffmpeg the frames are written as PNGs in
+// "<path without extension>_frames/".
 #pragma once
 #include <string>
 
+#include "io/atomic_file.hpp"
 #include "render/image.hpp"
 
 namespace rockcut::render {
@@ -26,9 +28,10 @@ struct MovieStatus {
 class MovieWriter {
  public:
   // Starts ffmpeg for w x h frames [px], or prepares the PNG folder (and prints
-  // why to stderr). Throws if neither can be started.
+  // why to stderr). Throws if neither can be started, or if path exists and is not a
+  // regular file.
   MovieWriter(const std::string& path, int w, int h, const MovieOptions& o = {});
-  ~MovieWriter();  // finishes if finish() was not called
+  ~MovieWriter();  // abandon() if finish() was not called: no unfinished movie appears
   MovieWriter(const MovieWriter&) = delete;
   MovieWriter& operator=(const MovieWriter&) = delete;
 
@@ -36,10 +39,13 @@ class MovieWriter {
   void add(const Image& img);
   // Closes the pipe, waits for ffmpeg, renames the file into place.
   MovieStatus finish();
+  // Stops ffmpeg and removes its temp: the run that made the movie failed.
+  void abandon();
   bool using_ffmpeg() const { return pid_ > 0; }
 
  private:
-  std::string path_, tmp_, log_, folder_;
+  std::string path_, log_, folder_;
+  AtomicFile out_;  // ffmpeg writes out_.temp_path()
   int w_, h_;
   MovieOptions opt_;
   int fd_ = -1, pid_ = -1, frames_ = 0;

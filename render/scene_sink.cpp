@@ -3,6 +3,7 @@
 
 #include <chrono>
 
+#include "io/atomic_file.hpp"
 #include "render/plot.hpp"
 #include "render/snapshot.hpp"
 
@@ -20,7 +21,25 @@ RenderSink::RenderSink(const SinkOptions& o) : opt_(o) {
   }
 }
 
+RenderSink::~RenderSink() {
+  if (finished_) return;
+  maps_->abandon();
+  if (movie_) movie_->abandon();
+}
+
+void RenderSink::throw_if_failed() const {
+  for (const AsyncFrameWriter* w : {maps_.get(), movie_.get()})
+    if (w && w->failed()) throw OutputError("a picture of the run failed: " + w->first_error());
+}
+
+void RenderSink::flush() {
+  maps_->flush();
+  if (movie_) movie_->flush();
+  throw_if_failed();
+}
+
 void RenderSink::frame(const Model& m, const FrameRequest& req) {
+  throw_if_failed();
   const auto t0 = std::chrono::steady_clock::now();
   FrameData f = snapshot(m.p, m.bonds, m.cracks, m.walls);
   f.caption = req.caption;
@@ -54,18 +73,16 @@ void RenderSink::plot(const PlotRequest& req) {
     s.y = y;
     ps.series.push_back(s);
   }
-  try {
-    write_png(plot_lines(ps), req.file);
-    notes_["plots"].push_back(req.file);
-  } catch (const std::exception& e) {
-    notes_["errors"].push_back(std::string(e.what()));
-  }
+  write_png(plot_lines(ps), req.file);  // throws naming the file
+  notes_["plots"].push_back(req.file);
 }
 
 nlohmann::json RenderSink::finish() {
+  finished_ = true;
+  std::vector<std::string> errors;
   const AsyncWriterResult mr = maps_->finish();
   notes_["crack_maps"] = mr.frames;
-  for (const auto& e : mr.errors) notes_["errors"].push_back(e);
+  errors = mr.errors;
   if (movie_) {
     const AsyncWriterResult vr = movie_->finish();
     notes_["movie"] = {{"frames", vr.frames},
@@ -73,9 +90,13 @@ nlohmann::json RenderSink::finish() {
                        {"path", vr.movie.output},
                        {"used_ffmpeg", vr.movie.used_ffmpeg},
                        {"message", vr.movie.message}};
-    for (const auto& e : vr.errors) notes_["errors"].push_back(e);
+    errors.insert(errors.end(), vr.errors.begin(), vr.errors.end());
   }
   notes_["stepping_thread_seconds"] = draw_wait_s_;
+  if (!errors.empty())
+    throw OutputError(
+        "a picture of the run failed: " + errors.front() +
+        (errors.size() > 1 ? " (and " + std::to_string(errors.size() - 1) + " more)" : ""));
   return notes_;
 }
 

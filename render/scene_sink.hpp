@@ -21,12 +21,18 @@ struct SinkOptions {
 class RenderSink : public FrameSink {
  public:
   explicit RenderSink(const SinkOptions& o);
+  ~RenderSink() override;  // without finish(): the movie is abandoned
+  RenderSink(const RenderSink&) = delete;
+  RenderSink& operator=(const RenderSink&) = delete;
   void frame(const Model& m, const FrameRequest& req) override;
   void plot(const PlotRequest& req) override;
+  void flush() override;
   nlohmann::json finish() override;
 
  private:
+  void throw_if_failed() const;
   SinkOptions opt_;
+  bool finished_ = false;
   std::unique_ptr<AsyncFrameWriter> maps_, movie_;
   nlohmann::json notes_ = nlohmann::json::object();
   double draw_wait_s_ = 0;

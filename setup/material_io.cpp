@@ -13,6 +13,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "io/atomic_file.hpp"
+
 namespace rockcut {
 namespace {
 
@@ -184,8 +186,7 @@ Material load_material(const std::string& path, SpecimenSpec* spec_out,
 
 void save_material(const std::string& path, const Material& m, const SpecimenSpec& spec,
                    const CalibrationRecord* rec) {
-  std::ofstream o(path);
-  if (!o) throw std::runtime_error("material: cannot write " + path);
+  std::ostringstream o;
   char b[160];
   auto kv = [&](const char* key, double v, const char* comment) {
     std::snprintf(b, sizeof b, "%s = %.10g%s%s\n", key, v, comment[0] ? "    # " : "", comment);
@@ -248,8 +249,7 @@ void save_material(const std::string& path, const Material& m, const SpecimenSpe
     kv("seconds", rec->seconds, "");
     kv("platen_speed_m_per_s", rec->platen_speed_m_per_s, "");
   }
-  o.flush();
-  if (!o) throw std::runtime_error("material: write failed for " + path);
+  write_file_atomic(path, o.str());
 }
 
 std::string find_material(const std::string& name) {

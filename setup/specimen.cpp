@@ -15,6 +15,7 @@
 
 #include "engine/engine.hpp"
 #include "engine/neighbor.hpp"
+#include "io/atomic_file.hpp"
 #include "kernels/wall_geometry.hpp"
 
 namespace rockcut {
@@ -351,8 +352,7 @@ std::string specimen_report(const Specimen& s) {
 // File layout: "rockcut-specimen 1", then "key value" lines, then "discs N" and N
 // lines "x y r" [m]. Every number is written with 17 digits (exact round trip).
 void save_specimen(const Specimen& s, const std::string& path) {
-  std::ofstream f(path);
-  if (!f) throw std::runtime_error("specimen: cannot write " + path);
+  std::ostringstream f;
   const SpecimenSpec& p = s.spec;
   const SpecimenReport& r = s.report;
   char buf[128];
@@ -389,8 +389,8 @@ void save_specimen(const Specimen& s, const std::string& path) {
     std::snprintf(buf, sizeof buf, "%.17g %.17g %.17g\n", s.x[k], s.y[k], s.r[k]);
     f << buf;
   }
-  f.flush();
-  if (!f) throw std::runtime_error("specimen: write failed for " + path);
+  // Atomic: parallel sweep rows share a cache, and one may read it while another writes.
+  write_file_atomic(path, f.str());
 }
 
 namespace {

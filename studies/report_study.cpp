@@ -238,7 +238,8 @@ StudyStats study_stats(const StudySpec& s, const SweepTable& t, const SweepOptio
       if (seed == 0) cs.seed1_dir = dir;
       std::ifstream in(dir + "/summary.json");
       nlohmann::json j;
-      if (!in || !(in >> j) || j.value("interrupted", false)) {
+      if (!in || !(in >> j) || j.value("interrupted", false) ||
+          j.value("status", std::string("complete")) != "complete") {
         ++st.failed_runs;
         continue;
       }

@@ -316,7 +316,8 @@ bool sweep_row_finished(const SweepRow& row, const SweepOptions& o, bool* resuma
       *resumable = fs::exists(dir + "/checkpoint.bin") || fs::exists(dir + "/checkpoint.prev.bin");
     return false;
   }
-  return true;
+  // A run that stopped unstable wrote a summary that says so: it did not finish.
+  return s.value("status", std::string("complete")) == "complete";
 }
 
 RowStatus sweep_row_status_on_disk(const SweepRow& row, const SweepOptions& o) {
@@ -325,6 +326,8 @@ RowStatus sweep_row_status_on_disk(const SweepRow& row, const SweepOptions& o) {
   nlohmann::json s;
   if (read_json_file(dir + "/summary.json", s) && s.value("interrupted", false))
     return RowStatus::kInterrupted;
+  if (s.is_object() && s.value("status", std::string("complete")) != "complete")
+    return RowStatus::kFailed;
   if (fs::exists(dir + "/error.log")) return RowStatus::kFailed;
   return RowStatus::kNotRun;
 }

@@ -69,7 +69,8 @@ std::string sweep_binary(const SweepOptions& o);
 // argv of the child run of a row (argv[0] = the binary).
 std::vector<std::string> sweep_row_command(const SweepRow& row, const SweepOptions& o, bool resume);
 
-// A row is finished when DIR/summary.json exists, was not interrupted, and records
+// A row is finished when DIR/summary.json exists, was not interrupted (nor unstable:
+// its "status", where it has one, is "complete"), and records
 // the same resolved scene as the row's scene file + overrides give now. *resumable
 // (if given) is set when an interrupted summary of the same scene and a checkpoint exist.
 bool sweep_row_finished(const SweepRow& row, const SweepOptions& o, bool* resumable = nullptr);

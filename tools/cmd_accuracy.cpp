@@ -18,12 +18,14 @@
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "engine/engine.hpp"
 #include "engine/model.hpp"
+#include "io/atomic_file.hpp"
 #include "tools/commands.hpp"
 #ifdef ROCKCUT_HAVE_RENDER
 #include "render/image.hpp"
@@ -266,7 +268,7 @@ void compute_errors(std::vector<Result>& rs) {
 }
 
 void write_csv(const std::vector<Result>& rs, const std::string& path) {
-  std::ofstream f(path);
+  std::ostringstream f;
   f << "group,knob,value,reference,wall_s,process_s,quantity,measured,rel_error,failure\n";
   for (const Result& r : rs) {
     if (!r.failure.empty()) {
@@ -279,11 +281,11 @@ void write_csv(const std::vector<Result>& rs, const std::string& path) {
         << r.wall_s << "," << r.process_s << "," << k << "," << v << ","
         << (r.err.count(k) ? fmt(r.err.at(k), 6) : "") << ",\n";
   }
-  if (!f) throw std::runtime_error("accuracy: cannot write " + path);
+  write_file_atomic(path, f.str());
 }
 
 void write_md(const std::vector<Result>& rs, const std::string& path, bool quick) {
-  std::ofstream f(path);
+  std::ostringstream f;
   f << "# rockcut accuracy " << (quick ? "(--quick)" : "(full)") << "\n\n"
     << "Relative error of each quantity against the reference run of its group (marked *: the\n"
     << "slowest/finest), or against the analytical contact time for the collision. Wall time of\n"
@@ -300,7 +302,7 @@ void write_md(const std::vector<Result>& rs, const std::string& path, bool quick
         << "; ";
     f << "|\n";
   }
-  if (!f) throw std::runtime_error("accuracy: cannot write " + path);
+  write_file_atomic(path, f.str());
 }
 
 #ifdef ROCKCUT_HAVE_RENDER

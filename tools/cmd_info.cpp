@@ -1,4 +1,5 @@
-// rockcut info FILE|DIR: what a results file, a checkpoint or a run folder holds.
+// rockcut info FILE|DIR: what a results file, a checkpoint or a run folder holds; exits 1
+// when a folder holds a damaged checkpoint, results file or summary.
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -8,6 +9,7 @@
 #include "io/checkpoint.hpp"
 #include "io/h5file.hpp"
 #include "io/results_h5.hpp"
+#include "io/run_lock.hpp"
 #include "tools/commands.hpp"
 
 namespace rockcut::tools {
@@ -62,8 +64,36 @@ std::string describe_checkpoint(const std::string& path) {
   return o.str();
 }
 
-// A run folder: its files, then each results file and checkpoint described.
-std::string describe_folder(const std::string& dir) {
+// The summary.json line: scene type (the summary holds the resolved scene as an object),
+// status, steps. Returns false when the summary does not parse.
+bool describe_summary(const std::string& path, std::ostringstream& o) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(read_bytes(path));
+  } catch (const std::exception& e) {
+    o << "summary.json: DAMAGED: does not parse: " << e.what() << "\n";
+    return false;
+  }
+  std::string scene = "?";
+  if (j.contains("scene") && j["scene"].is_object())
+    scene = j["scene"].value("scene", std::string("?"));
+  else if (j.contains("scene") && j["scene"].is_string())
+    scene = j["scene"].get<std::string>();
+  const bool interrupted = j.value("interrupted", false);
+  const std::string status = j.contains("status") && j["status"].is_string()
+                                 ? j["status"].get<std::string>()
+                                 : (interrupted ? "interrupted" : "complete");
+  o << "summary.json: scene " << scene << ", status " << status << ", steps "
+    << j.value("steps", int64_t{-1}) << ", interrupted " << interrupted << ", resumed "
+    << j.value("resumed", false) << "\n";
+  if (status == "unstable" && j.contains("unstable") && j["unstable"].is_string())
+    o << "  stopped unstable: " << j["unstable"].get<std::string>() << "\n";
+  return true;
+}
+
+// A run folder: its files, the lock, the summary, then each results file and checkpoint
+// described. *damaged is set when something there is reported DAMAGED.
+std::string describe_folder(const std::string& dir, bool* damaged) {
   std::ostringstream o;
   o << dir << ": run folder\n";
   std::vector<fs::path> files;
@@ -77,17 +107,13 @@ std::string describe_folder(const std::string& dir) {
       o << "  (unfinished: written by a run that did not close it)";
     o << "\n";
   }
+  const RunLockState lock = run_lock_state(dir);
+  if (lock.held) o << "in use: a run (pid " << lock.pid << ") is writing into this folder now\n";
   const fs::path summary = fs::path(dir) / "summary.json";
-  if (fs::exists(summary)) {
-    try {
-      const nlohmann::json j = nlohmann::json::parse(read_bytes(summary.string()));
-      o << "summary.json: scene " << j.value("scene", std::string("?")) << ", steps "
-        << j.value("steps", int64_t{-1}) << ", interrupted " << j.value("interrupted", false)
-        << ", resumed " << j.value("resumed", false) << "\n";
-    } catch (const nlohmann::json::exception& e) {
-      o << "summary.json: does not parse: " << e.what() << "\n";
-    }
-  }
+  if (fs::exists(summary))
+    *damaged |= !describe_summary(summary.string(), o);
+  else
+    o << "summary.json: none (the run has not finished, or failed)\n";
   for (const char* name : {"results.h5", kCheckpointFile, kCheckpointPrev}) {
     const fs::path p = fs::path(dir) / name;
     if (!fs::exists(p)) continue;
@@ -96,6 +122,7 @@ std::string describe_folder(const std::string& dir) {
                                               : describe_checkpoint(p.string()));
     } catch (const std::exception& e) {
       o << p.string() << ": DAMAGED: " << e.what() << "\n";
+      *damaged = true;
     }
   }
   return o.str();
@@ -106,8 +133,9 @@ int info(const std::string& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw std::runtime_error("'" + path + "': no such file or folder");
   std::string text;
+  bool damaged = false;
   if (fs::is_directory(path))
-    text = describe_folder(path);
+    text = describe_folder(path, &damaged);
   else if (h5::is_hdf5(path))
     text = describe(path);
   else if (starts_with_magic(path))
@@ -117,6 +145,11 @@ int info(const std::string& path) {
                              "': neither a rockcut results file (HDF5) nor a checkpoint "
                              "(no HDF5 signature, no ROCKCKPT magic)");
   std::fputs(text.c_str(), stdout);
+  if (damaged) {
+    std::fprintf(stderr, "rockcut: '%s' holds damaged files (marked DAMAGED above)\n",
+                 path.c_str());
+    return 1;
+  }
   return 0;
 }
 

@@ -1,4 +1,5 @@
 // rockcut run SCENE --out DIR [--set key=value]... [--threads N] [--quiet] [--resume]
+#include <filesystem>
 #include <memory>
 
 #include "drivers/scene.hpp"
@@ -17,6 +18,19 @@ struct RunArgs {
   RunOptions opt;
 };
 
+#ifdef ROCKCUT_HAVE_RENDER
+// A resume does not replace the movie of the run before it (a run stopped by a signal
+// closed its movie): its frames from the checkpoint on go to crack_movie_partN.mp4.
+std::string movie_path(const RunOptions& opt) {
+  const std::string first = opt.out_dir + "/crack_movie.mp4";
+  if (!opt.resume || !std::filesystem::exists(first)) return first;
+  for (int n = 2;; ++n) {
+    const std::string p = opt.out_dir + "/crack_movie_part" + std::to_string(n) + ".mp4";
+    if (!std::filesystem::exists(p)) return p;
+  }
+}
+#endif
+
 int run(const RunArgs& a) {
   RunOptions opt = a.opt;
   opt.scene_path = a.scene;
@@ -31,7 +45,7 @@ int run(const RunArgs& a) {
       so.mode = render::parse_colour_mode(cfg.str("output.colour_mode"));
       so.map_width = static_cast<int>(cfg.integer("output.image_width_px"));
       so.map_height = static_cast<int>(cfg.integer("output.image_height_px"));
-      if (cfg.num("output.movie_every_mm") > 0) so.movie_path = opt.out_dir + "/crack_movie.mp4";
+      if (cfg.num("output.movie_every_mm") > 0) so.movie_path = movie_path(opt);
     }
     sink = std::make_unique<render::RenderSink>(so);
     opt.sink = sink.get();

@@ -10,6 +10,7 @@
 
 #include "drivers/scene.hpp"
 #include "engine/engine.hpp"
+#include "io/atomic_file.hpp"
 #include "io/config.hpp"
 #include "io/provenance.hpp"
 #include "tools/commands.hpp"
@@ -48,6 +49,11 @@ int main(int argc, char** argv) {
   } catch (const rockcut::ConfigError& e) {
     std::fprintf(stderr, "rockcut: error: %s\n", e.what());
     return 2;
+  } catch (const rockcut::OutputError& e) {
+    // A full disk, an I/O error, a refused target or a busy folder: nothing claims success
+    // (no summary.json), and the last checkpoint, if any, is intact.
+    std::fprintf(stderr, "rockcut: error: %s\n", e.what());
+    return 4;
   } catch (const rockcut::Unstable& e) {
     std::fprintf(stderr, "rockcut: the run went unstable and was stopped: %s\n", e.what());
     return 3;

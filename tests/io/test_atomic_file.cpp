@@ -1,15 +1,23 @@
-// rockcut: atomic files, the progress reporter and the stop-signal flag.
+// rockcut: atomic files (refused targets, injected faults, stale temps), the folder lock,
+// the progress reporter and the stop-signal flag.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cerrno>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "io/atomic_file.hpp"
 #include "io/progress.hpp"
 #include "io/provenance.hpp"
+#include "io/run_lock.hpp"
 #include "io/signals.hpp"
 
 using namespace rockcut;
@@ -70,6 +78,110 @@ TEST(AtomicFile, ErrorsNameThePath) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent-dir-rockcut/x.txt"), std::string::npos);
   }
+}
+
+TEST(AtomicFile, RefusesTargetsThatAreNotRegularFiles) {
+  const std::string dir = fresh("targets");
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir + "/folder");
+  ASSERT_EQ(mkfifo((dir + "/fifo").c_str(), 0644), 0);
+  for (const std::string& t : {dir + "/folder", dir + "/fifo"}) {
+    try {
+      write_file_atomic(t, "x");
+      ADD_FAILURE() << t << " was written";
+    } catch (const OutputError& e) {
+      EXPECT_NE(std::string(e.what()).find("'" + t + "'"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
+    }
+    struct stat st;
+    ASSERT_EQ(stat(t.c_str(), &st), 0);
+    EXPECT_FALSE(S_ISREG(st.st_mode)) << t << " was replaced";
+    EXPECT_FALSE(exists(t + ".tmp." + std::to_string(getpid())));
+  }
+  // A link to a regular file is fine (the link is replaced, as rename does).
+  write_file_atomic(dir + "/real", "a");
+  std::filesystem::create_symlink(dir + "/real", dir + "/link");
+  EXPECT_NO_THROW(write_file_atomic(dir + "/link", "b"));
+}
+
+TEST(AtomicFile, InjectedFaultFailsTheNthWriteAndKeepsTheOldFile) {
+  const std::string p = fresh("inject.txt");
+  write_file_atomic(p, "complete");
+  const std::string name = p.substr(p.rfind('/') + 1);
+  setenv("ROCKCUT_FAIL_WRITE", (name + "@2:EIO").c_str(), 1);
+  EXPECT_NO_THROW(write_file_atomic(p, "first"));  // the first write of the name passes
+  try {
+    write_file_atomic(p, "second");
+    ADD_FAILURE() << "the second write passed";
+  } catch (const OutputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot write '" + p + "'"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find(std::strerror(EIO)), std::string::npos) << e.what();
+  }
+  unsetenv("ROCKCUT_FAIL_WRITE");
+  EXPECT_EQ(slurp(p), "first");
+  EXPECT_FALSE(exists(p + ".tmp." + std::to_string(getpid())));
+  EXPECT_EQ(injected_write_fault(p), 0);
+}
+
+TEST(AtomicFile, StaleTempsAreRemovedAndNothingElse) {
+  const std::string dir = fresh("stale");
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  for (const char* n : {"cracks.csv.tmp.4242", "a.png.tmp.1", "keep.tmp", "keep.tmp.x",
+                        "keep.tmp.12a", ".tmp.5", "keep.csv"})
+    std::ofstream(dir + "/" + n) << "x";
+  std::vector<std::string> removed = remove_stale_temps(dir);
+  std::sort(removed.begin(), removed.end());
+  EXPECT_EQ(removed, (std::vector<std::string>{"a.png.tmp.1", "cracks.csv.tmp.4242"}));
+  for (const char* n : {"keep.tmp", "keep.tmp.x", "keep.tmp.12a", ".tmp.5", "keep.csv"})
+    EXPECT_TRUE(exists(dir + "/" + n)) << n;
+}
+
+TEST(RunLock, SecondLockIsRefusedNamingTheHolder) {
+  const std::string dir = fresh("lock");
+  std::filesystem::remove_all(dir);
+  {
+    const RunLock first(dir);
+    EXPECT_TRUE(run_lock_state(dir).held);
+    EXPECT_EQ(run_lock_state(dir).pid, long(getpid()));
+    try {
+      const RunLock second(dir);
+      ADD_FAILURE() << "two locks on one folder";
+    } catch (const OutputError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("'" + dir + "' is in use"), std::string::npos) << m;
+      EXPECT_NE(m.find("pid " + std::to_string(getpid())), std::string::npos) << m;
+    }
+  }
+  EXPECT_FALSE(run_lock_state(dir).held);
+  EXPECT_NO_THROW(RunLock again(dir));
+}
+
+TEST(RunLock, LockOfAKilledProcessDoesNotBlock) {
+  const std::string dir = fresh("killed_lock");
+  std::filesystem::remove_all(dir);
+  int ready[2];
+  ASSERT_EQ(pipe(ready), 0);
+  const pid_t child = fork();
+  if (child == 0) {
+    const RunLock held(dir);
+    const char c = 1;
+    if (write(ready[1], &c, 1) != 1) _exit(1);
+    pause();  // until killed
+    _exit(0);
+  }
+  char c = 0;
+  ASSERT_EQ(read(ready[0], &c, 1), 1);
+  EXPECT_THROW(RunLock busy(dir), OutputError);
+  EXPECT_EQ(run_lock_state(dir).pid, long(child));
+  kill(child, SIGKILL);
+  int st = 0;
+  waitpid(child, &st, 0);
+  EXPECT_FALSE(run_lock_state(dir).held);
+  EXPECT_NO_THROW(RunLock resumed(dir));
+  close(ready[0]);
+  close(ready[1]);
 }
 
 TEST(Provenance, HasEveryKey) {

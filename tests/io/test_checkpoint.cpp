@@ -5,9 +5,11 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "io/atomic_file.hpp"
 #include "io/checkpoint.hpp"
 #include "tests/support/h5_fixture.hpp"
 
@@ -295,6 +297,30 @@ TEST(Checkpoint, FallsBackToThePreviousFile) {
     EXPECT_NE(msg.find("checkpoint.bin'"), std::string::npos) << msg;
     EXPECT_NE(msg.find("checkpoint.prev.bin'"), std::string::npos) << msg;
   }
+}
+
+// A full disk on a save: the error names checkpoint.bin, both checkpoints stay as they
+// were, and no temp is left.
+TEST(Checkpoint, FailedSaveKeepsTheLastCheckpoint) {
+  std::string dir = fresh_dir();
+  Model first = fixture::random_model(22, 10, 5, 1, 2), second = first;
+  second.step += 1000;
+  save_checkpoint(dir, first, {{"n", 1}}, kScene);
+  setenv("ROCKCUT_FAIL_WRITE", "checkpoint.bin", 1);  // the next write of that name
+  try {
+    save_checkpoint(dir, second, {{"n", 2}}, kScene);
+    ADD_FAILURE() << "the save passed";
+  } catch (const OutputError& e) {
+    EXPECT_NE(std::string(e.what()).find(dir + "/checkpoint.bin'"), std::string::npos) << e.what();
+  }
+  unsetenv("ROCKCUT_FAIL_WRITE");
+  Model m;
+  nlohmann::json drv;
+  std::string scene;
+  ASSERT_TRUE(load_checkpoint(dir, m, drv, scene));
+  EXPECT_EQ(m.step, first.step);
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
 }
 
 TEST(Checkpoint, SaveAndLoadSpeed) {

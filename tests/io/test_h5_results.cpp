@@ -146,14 +146,20 @@ TEST(ResultsH5, TempFileIsValidAfterEachAppend) {
   }
 }
 
-TEST(ResultsH5, WriterDestroyedWithoutCloseLeavesNothing) {
+// A run that fails (a full disk on its checkpoint) keeps its results.h5.partial, as a killed
+// run does, so that --resume keeps the frames before the checkpoint; the final name never
+// appears.
+TEST(ResultsH5, WriterDestroyedWithoutCloseKeepsThePartialForResume) {
   std::string path = temp_dir() + "/abandoned.h5";
+  Model m = fixture::random_model(2, 5, 2, 1, 1);
   {
     ResultsWriter w(path, provenance(), kScene, 1);
-    w.write_static(fixture::random_model(2, 5, 2, 1, 1));
+    w.write_static(m);
+    w.append_frame(m, {});
   }
   EXPECT_FALSE(file_exists(path));
-  EXPECT_FALSE(file_exists(path + ".partial"));
+  ASSERT_TRUE(file_exists(path + ".partial"));
+  EXPECT_EQ(ResultsReader(path + ".partial").frames(), 1u);
 }
 
 TEST(ResultsH5, RemovedDiscsKeepTheirSlot) {

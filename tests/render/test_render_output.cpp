@@ -2,6 +2,7 @@
 // asynchronous writer, panel figures, snapshots of core state.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -67,7 +68,7 @@ TEST(RenderMovie, FrameCountReadBack) {
     EXPECT_TRUE(s.used_ffmpeg);
   }
   EXPECT_TRUE(exists(path));
-  EXPECT_FALSE(exists(path + ".part"));
+  EXPECT_FALSE(exists(path + ".tmp." + std::to_string(getpid())));
   EXPECT_EQ(probe_frames(path), 7);
 }
 
@@ -126,6 +127,41 @@ TEST(RenderAsync, ErrorsAreCollected) {
   const AsyncWriterResult res = w.finish();
   ASSERT_EQ(res.errors.size(), 1u);
   EXPECT_NE(res.errors[0].find("/nonexistent-dir/a.png"), std::string::npos);
+}
+
+// A run flushes before each checkpoint: every frame submitted before it is on disk when
+// flush returns, and a failed one is reported with its file.
+TEST(RenderAsync, FlushWaitsForEveryFrameAndReportsFailures) {
+  AsyncFrameWriter w;
+  const RenderOptions o = movie_options();
+  const std::string base = test::out_dir() + "/render_flush_";
+  for (int k = 0; k < 3; ++k) {
+    std::remove((base + std::to_string(k) + ".png").c_str());
+    w.submit(test::small_scene(), o, base + std::to_string(k) + ".png");
+  }
+  w.flush();
+  for (int k = 0; k < 3; ++k) EXPECT_TRUE(exists(base + std::to_string(k) + ".png")) << k;
+  EXPECT_FALSE(w.failed());
+  w.submit(test::small_scene(), o, "/nonexistent-dir/b.png");
+  w.flush();
+  EXPECT_TRUE(w.failed());
+  EXPECT_NE(w.first_error().find("/nonexistent-dir/b.png"), std::string::npos);
+}
+
+// A movie of a run that failed is not left looking complete: destroyed without finish(),
+// the writer stops ffmpeg and removes its temp.
+TEST(RenderMovie, AbandonedMovieLeavesNothing) {
+  if (find_executable("ffmpeg").empty()) GTEST_SKIP() << "ffmpeg not installed";
+  const std::string path = test::out_dir() + "/render_abandoned.mp4";
+  std::remove(path.c_str());
+  Renderer r;
+  const RenderOptions o = movie_options();
+  {
+    MovieWriter m(path, o.width, o.height);
+    for (int k = 0; k < 3; ++k) m.add(r.draw(test::small_scene(), o));
+  }
+  EXPECT_FALSE(exists(path));
+  EXPECT_FALSE(exists(path + ".tmp." + std::to_string(getpid())));
 }
 
 TEST(RenderPanel, SharedScaleAndTitles) {

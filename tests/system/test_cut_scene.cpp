@@ -1,6 +1,7 @@
 // The cut scene end to end on a small block: every summary key the issue names is
 // present, and the counts agree with the crack log and the history.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -42,7 +43,8 @@ size_t lines_of(const std::string& path) {
 }  // namespace
 
 TEST(CutScene, SummaryKeysPresentAndConsistent) {
-  const std::string out = run_small_cut(fs::temp_directory_path() / "rockcut_cut_scene", "");
+  const std::string out = run_small_cut(
+      fs::temp_directory_path() / ("rockcut_cut_scene_" + std::to_string(getpid())), "");
   std::ifstream in(out + "/summary.json");
   const nlohmann::json s = nlohmann::json::parse(in);
   for (const char* k : {"peak_cutting_force_N", "mean_cutting_force_N", "fragments",
@@ -69,9 +71,11 @@ TEST(CutScene, SummaryKeysPresentAndConsistent) {
 
 TEST(CutScene, SameSeedSameResultOnOneAndTwoThreads) {
   const std::string a =
-      run_small_cut(fs::temp_directory_path() / "rockcut_cut_t2", "--set output.results_h5=false");
-  const std::string b = run_small_cut(fs::temp_directory_path() / "rockcut_cut_t1",
-                                      "--set output.results_h5=false", 1);
+      run_small_cut(fs::temp_directory_path() / ("rockcut_cut_t2_" + std::to_string(getpid())),
+                    "--set output.results_h5=false");
+  const std::string b =
+      run_small_cut(fs::temp_directory_path() / ("rockcut_cut_t1_" + std::to_string(getpid())),
+                    "--set output.results_h5=false", 1);
   nlohmann::json sa = nlohmann::json::parse(std::ifstream(a + "/summary.json"));
   nlohmann::json sb = nlohmann::json::parse(std::ifstream(b + "/summary.json"));
   EXPECT_EQ(sa["state_hash"], sb["state_hash"]);
@@ -104,7 +108,7 @@ TEST(CutScene, EachChipIsStampedWithTheCheckThatFoundItOff) {
   std::string maps = "[";
   for (int k = 1; k <= 30; ++k) maps += (k > 1 ? "," : "") + std::to_string(0.05 * k);
   const std::string out =
-      run_small_cut(fs::temp_directory_path() / "rockcut_cut_chips",
+      run_small_cut(fs::temp_directory_path() / ("rockcut_cut_chips_" + std::to_string(getpid())),
                     "--set cut.stop_penetration_mm=1.5 --set output.image_width_px=128"
                     " --set output.image_height_px=80 --set output.maps_at_mm=" +
                         maps + "]");

@@ -8,6 +8,7 @@
 // differ only by a common factor (the paper's Table 1) cannot differ in their crack
 // pattern at quasi-static speed (docs/studies.md).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -73,7 +74,8 @@ std::vector<std::string> crack_rows(const std::string& out) {
 }  // namespace
 
 TEST(CutSimilarity, StiffnessAndStrengthsScaledTogetherGiveTheSameCut) {
-  const fs::path tmp = fs::temp_directory_path() / "rockcut_similarity";
+  const fs::path tmp =
+      fs::temp_directory_path() / ("rockcut_similarity_" + std::to_string(getpid()));
   fs::create_directories(tmp);
   const auto base =
       run_cut((tmp / "base").string(), write_material((tmp / "base.toml").string(), 1, 1), 0.5);
@@ -104,7 +106,8 @@ TEST(CutSimilarity, StiffnessAndStrengthsScaledTogetherGiveTheSameCut) {
 TEST(CutSimilarity, ScalingTheStiffnessAloneChangesTheCut) {
   // The control: a softer rock of the same strengths is a different rock (4 times the
   // strain to break a bond), so its crack log must differ from the base cut's.
-  const fs::path tmp = fs::temp_directory_path() / "rockcut_similarity_control";
+  const fs::path tmp =
+      fs::temp_directory_path() / ("rockcut_similarity_control_" + std::to_string(getpid()));
   fs::create_directories(tmp);
   run_cut((tmp / "base").string(), write_material((tmp / "base.toml").string(), 1, 1), 0.5);
   run_cut((tmp / "soft").string(), write_material((tmp / "soft.toml").string(), 0.25, 1), 0.25);

@@ -1,6 +1,7 @@
 // `rockcut reproduce --quick` end to end: the report exists, names every part the
 // issue lists, embeds its images and marks the paper's trends.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -10,7 +11,10 @@
 namespace fs = std::filesystem;
 
 TEST(Reproduce, QuickReportHasEveryPart) {
-  const fs::path out = fs::temp_directory_path() / "rockcut_reproduce_quick";
+  // The pid in the name: test runs of other checkouts on the same machine must not share
+  // the folder (the second would stop at its lock).
+  const fs::path out =
+      fs::temp_directory_path() / ("rockcut_reproduce_quick_" + std::to_string(getpid()));
   fs::remove_all(out);
   const std::string cmd = std::string(ROCKCUT_BINARY) + " reproduce --quick --out " + out.string() +
                           " > " + (out.string() + ".log") + " 2>&1";
