@@ -6,13 +6,16 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <map>
 #include <mutex>
+#include <thread>
 
 namespace rockcut {
 
@@ -38,23 +41,25 @@ const char* kind_of(mode_t m) {
   return "something else";
 }
 
-// "checkpoint.bin@2:EIO" -> name, the write to fail (1-based) and its errno.
+// One fault of ROCKCUT_FAIL_WRITE: "checkpoint.bin@2:EIO" -> the file name, the write to
+// fail (1-based) and what happens then.
+constexpr int kKill = -1, kDelay = -2;
 struct Fault {
   std::string name;
   long nth = 1;
-  int err = ENOSPC;
+  int err = ENOSPC;  // an errno, kKill or kDelay
 };
 
-bool parse_fault(const char* spec, Fault& f) {
-  if (!spec || !*spec) return false;
-  std::string s = spec;
+Fault parse_fault(std::string s) {
+  Fault f;
   const size_t colon = s.find(':');
   if (colon != std::string::npos) {
     const std::string e = s.substr(colon + 1);
     f.err = e == "EIO"      ? EIO
             : e == "EDQUOT" ? EDQUOT
             : e == "EFBIG"  ? EFBIG
-            : e == "KILL"   ? -1
+            : e == "KILL"   ? kKill
+            : e == "DELAY"  ? kDelay
                             : ENOSPC;
     s.resize(colon);
   }
@@ -64,20 +69,45 @@ bool parse_fault(const char* spec, Fault& f) {
     s.resize(at);
   }
   f.name = s;
-  return !f.name.empty();
+  return f;
+}
+
+// The faults of a comma-separated list.
+std::vector<Fault> parse_faults(const char* spec) {
+  std::vector<Fault> out;
+  std::string s = spec ? spec : "";
+  for (size_t from = 0; from < s.size();) {
+    const size_t comma = std::min(s.find(',', from), s.size());
+    if (comma > from) out.push_back(parse_fault(s.substr(from, comma - from)));
+    from = comma + 1;
+  }
+  return out;
 }
 
 }  // namespace
 
 int injected_write_fault(const std::string& path) {
   static std::mutex mu;
-  static std::map<std::string, long> seen;
-  Fault f;
-  if (!parse_fault(std::getenv("ROCKCUT_FAIL_WRITE"), f) || base_name(path) != f.name) return 0;
-  std::lock_guard<std::mutex> lock(mu);
-  if (++seen[f.name] != f.nth) return 0;
-  if (f.err < 0) ::kill(::getpid(), SIGKILL);  // a kill at this very point, temp half made
-  return f.err;
+  static std::map<std::string, long> seen;  // writes so far, per file name
+  const std::string name = base_name(path);
+  const std::vector<Fault> faults = parse_faults(std::getenv("ROCKCUT_FAIL_WRITE"));
+  if (std::none_of(faults.begin(), faults.end(), [&](const Fault& f) { return f.name == name; }))
+    return 0;
+  long n = 0;
+  {
+    std::lock_guard<std::mutex> lock(mu);
+    n = ++seen[name];
+  }
+  for (const Fault& f : faults) {
+    if (f.name != name || f.nth != n) continue;
+    if (f.err == kKill) ::kill(::getpid(), SIGKILL);  // a kill at this very point, temp made
+    if (f.err == kDelay) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(500));  // a slow disk
+      continue;
+    }
+    return f.err;
+  }
+  return 0;
 }
 
 void refuse_non_regular_target(const std::string& path) {

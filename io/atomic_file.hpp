@@ -66,8 +66,9 @@ void fsync_parent_dir(const std::string& path);
 // Fault injection for tests: ROCKCUT_FAIL_WRITE="NAME[@N][:ERRNO]" makes the N-th
 // (default first) write through write_file_synced to a file whose name (without
 // folders) is NAME fail with ERRNO (ENOSPC, the default, EIO, EDQUOT or EFBIG), as a full
-// disk would; ":KILL" sends the process SIGKILL there instead, its temp just created.
-// Returns the errno to fail with, or 0.
+// disk would; ":KILL" sends the process SIGKILL there instead, its temp just created, and
+// ":DELAY" makes that write half a second late (a slow disk). Several faults: comma
+// separated. Returns the errno to fail with, or 0.
 int injected_write_fault(const std::string& path);
 
 }  // namespace rockcut

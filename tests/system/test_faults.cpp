@@ -288,9 +288,9 @@ TEST(Faults, SecondRunIntoABusyFolderStopsAtOnce) {
 }
 
 // Item 9: after SIGKILL at any point (mid-run while a crack map is written, at a
-// checkpoint, after the last checkpoint before the tables, at the plots, before the
-// summary), --resume leaves every picture the uninterrupted run leaves, no temp, and a
-// summary that counts the crack maps there (at 12f891a: crack_maps 0, the last map never
+// checkpoint, after the last checkpoint while the last map is still being written, at the
+// plots, before the summary), --resume leaves every picture the uninterrupted run leaves, no temp,
+// and a summary that counts the crack maps there (at 12f891a: crack_maps 0, the last map never
 // drawn, cracks.csv.tmp.<pid> left). The killed run's lock does not block the resume.
 TEST(Faults, ResumeAfterAKillAtAnyPointKeepsEveryPicture) {
   const std::string w = work_dir("kill");
@@ -298,10 +298,20 @@ TEST(Faults, ResumeAfterAKillAtAnyPointKeepsEveryPicture) {
   ASSERT_EQ(sh(tiny_cut(ref)).rc, 0);
   const std::set<std::string> want = pngs_in(ref);
   ASSERT_EQ(want.size(), 4u);  // two crack maps, force.png, cracks.png
-  for (const char* at :
-       {"crackmap_0.20mm.png", "checkpoint.bin@3", "history.csv", "force.png", "summary.json"}) {
-    const std::string dir = w + "/" + std::string(at).substr(0, std::string(at).find('@'));
-    const Result k = sh("ROCKCUT_FAIL_WRITE='" + std::string(at) + ":KILL' " + tiny_cut(dir));
+  struct Case {
+    std::string name, faults;
+  };
+  for (const Case& c : std::vector<Case>{
+           {"map", "crackmap_0.20mm.png:KILL"},
+           {"checkpoint", "checkpoint.bin@3:KILL"},
+           // The case: the last crack map is still being written (a slow disk) when
+           // the run ends and checkpoints, and the kill comes before the tables.
+           {"end", "crackmap_0.20mm.png:DELAY,history.csv:KILL"},
+           {"plots", "force.png:KILL"},
+           {"summary", "summary.json:KILL"}}) {
+    const std::string dir = w + "/" + c.name;
+    const std::string& at = c.faults;
+    const Result k = sh("ROCKCUT_FAIL_WRITE='" + at + "' " + tiny_cut(dir));
     ASSERT_EQ(k.rc, 128 + SIGKILL) << at << ": the run was not killed there\n" << k.err;
     ASSERT_FALSE(fs::exists(dir + "/summary.json")) << at;
     const Result r = sh(tiny_cut(dir, "--resume"));
