@@ -11,6 +11,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -243,14 +244,25 @@ TEST(Faults, OutputsRefuseTargetsThatAreNotRegularFiles) {
 }
 
 // Item 5: a second run, or a resume, into a folder a run is writing stops within a second
-// naming the other process; the first completes unharmed (the same cracks as alone).
+// (beyond the program's start) naming the other process; the first completes unharmed (the
+// same cracks as alone).
 TEST(Faults, SecondRunIntoABusyFolderStopsAtOnce) {
   const std::string w = work_dir("lock");
   const std::string alone = w + "/alone", dir = w + "/busy";
   // Cut further than the other tests, so that the first run is still going when the
   // second comes.
-  const std::string longer = "--set cut.stop_penetration_mm=0.8";
+  const std::string longer = "--set cut.stop_penetration_mm=1.5";
   ASSERT_EQ(sh(tiny_cut(alone, longer)).rc, 0);
+  auto seconds_of = [](const std::string& cmd, Result* r) {
+    const auto s0 = std::chrono::steady_clock::now();
+    *r = sh(cmd);
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count();
+  };
+  // The program's own start (two execs, the libraries) is not the lock's doing: on a
+  // loaded machine it alone can take a second, so the second run is timed against it.
+  Result v;
+  const double startup = std::max(seconds_of("'" + kBin + "' --version", &v),
+                                  seconds_of("'" + kBin + "' --version", &v));
   const pid_t first = fork();
   if (first == 0) {
     const std::string cmd = "exec " + tiny_cut(dir, longer) + " 2>'" + w + "/first.err'";
@@ -264,10 +276,8 @@ TEST(Faults, SecondRunIntoABusyFolderStopsAtOnce) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   ASSERT_TRUE(fs::exists(dir + "/specimen.txt"));
   for (const char* extra : {"", "--resume"}) {
-    const auto s0 = std::chrono::steady_clock::now();
-    const Result r = sh(tiny_cut(dir, longer + " " + extra));
-    const double secs =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count();
+    Result r;
+    const double secs = seconds_of(tiny_cut(dir, longer + " " + extra), &r);
     int st = 0;
     ASSERT_EQ(waitpid(first, &st, WNOHANG), 0) << "the first run ended before the second began";
     EXPECT_NE(r.rc, 0) << extra;
@@ -275,7 +285,8 @@ TEST(Faults, SecondRunIntoABusyFolderStopsAtOnce) {
     EXPECT_NE(r.err.find(dir), std::string::npos) << r.err;
     // The first run's pid: the shell exec'd rockcut, which re-executes itself in place.
     EXPECT_NE(r.err.find("pid " + std::to_string(first)), std::string::npos) << r.err;
-    EXPECT_LT(secs, 1.5) << "the second run took " << secs << " s to stop";
+    EXPECT_LT(secs, startup + 1.0) << "the second run took " << secs << " s to stop (" << startup
+                                   << " s to start the program)";
   }
   int st = 0;
   ASSERT_EQ(waitpid(first, &st, 0), first);
