@@ -11,7 +11,8 @@
 namespace fs = std::filesystem;
 
 TEST(Reproduce, QuickReportHasEveryPart) {
-  // The pid in the name: another checkout's suite may run this test at the same time.
+  // The pid in the name: test runs of other checkouts on the same machine must not share
+  // the folder (the second would stop at its lock).
   const fs::path out =
       fs::temp_directory_path() / ("rockcut_reproduce_quick_" + std::to_string(getpid()));
   fs::remove_all(out);
