@@ -2,7 +2,6 @@
 #include "drivers/calibrate.hpp"
 
 #include <omp.h>
-#include <sys/stat.h>
 
 #include <algorithm>
 #include <cmath>
@@ -27,27 +26,13 @@ CalibrationOptions calibration_defaults() {
 
 namespace {
 
-// A specimen for a seed, from the cache directory if it is there.
+// A specimen for a seed, through a cache file in dir if dir is given.
 Specimen get_specimen(const SpecimenSpec& spec, uint64_t seed, const std::string& dir,
                       const char* tag) {
-  if (!dir.empty()) {
-    char name[64];
-    std::snprintf(name, sizeof name, "/%s-seed%llu.txt", tag, (unsigned long long)seed);
-    const std::string path = dir + name;
-    struct stat st;
-    if (stat(path.c_str(), &st) == 0) {
-      Specimen s = load_specimen(path);
-      const SpecimenSpec& a = s.spec;
-      if (a.shape == spec.shape && a.width == spec.width && a.height == spec.height &&
-          a.diameter == spec.diameter && a.rmin == spec.rmin && a.rmax == spec.rmax &&
-          a.porosity == spec.porosity && a.kn == spec.kn && s.seed == seed)
-        return s;
-    }
-    Specimen s = make_specimen(spec, seed);
-    save_specimen(s, path);
-    return s;
-  }
-  return make_specimen(spec, seed);
+  if (dir.empty()) return make_specimen(spec, seed);
+  char name[64];
+  std::snprintf(name, sizeof name, "/%s-seed%llu.txt", tag, (unsigned long long)seed);
+  return specimen_from_cache(dir + name, spec, seed);
 }
 
 Material make_material(const CalibrationOptions& o, double kn, double ratio, double tn,
@@ -288,6 +273,13 @@ CalibrationResult calibrate(const CalibrationTarget& t, const CalibrationOptions
   if (!(t.ucs > 0 && t.tensile > 0 && t.E > 0 && t.nu > 0 && t.nu < 0.5))
     throw std::runtime_error("calibrate: target needs positive UCS, tensile, E and 0 < nu < 0.5");
   if (o.seeds.empty()) throw std::runtime_error("calibrate: no seeds");
+  for (const SpecimenSpec* sp : {&o.ucs_spec, &o.brazilian_spec}) {
+    const std::string big = specimen_size_problem(*sp, o.max_discs);
+    if (!big.empty())
+      throw std::runtime_error("calibrate: " + big +
+                               "; give larger radii (--rmin-mm, --rmax-mm) or raise the limit "
+                               "(--max-discs N) if the machine can hold it");
+  }
   const double t0 = omp_get_wtime();
   CalibrationResult r;
   Ctx c{t, o, r, {}, {}};

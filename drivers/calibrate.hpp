@@ -41,9 +41,10 @@ struct CalibrationOptions {
   double kn_over_ks_min = 0.5, kn_over_ks_max = 10.0;
   int max_elastic_runs = 5, max_strength_iterations = 8;
   double tol_E = 0.02, tol_nu = 0.01, tol_ucs = 0.03, tol_tensile = 0.05;  // stage exits
-  std::string specimen_dir;  // cache generated specimens here if not empty
-  bool verbose = true;       // progress lines on stderr
-  int threads = 1;           // lab runs side by side (one thread each)
+  std::string specimen_dir;             // cache generated specimens here if not empty
+  double max_discs = kDefaultMaxDiscs;  // refuse specimens estimated above this
+  bool verbose = true;                  // progress lines on stderr
+  int threads = 1;                      // lab runs side by side (one thread each)
 };
 
 // The defaults the shipped materials use: 25 x 50 mm UCS and 40 mm Brazilian discs,

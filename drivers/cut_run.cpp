@@ -19,6 +19,7 @@
 #include "io/checkpoint.hpp"
 #include "io/progress.hpp"
 #include "io/provenance.hpp"
+#include "io/read_file.hpp"
 #include "io/results_h5.hpp"
 #include "io/signals.hpp"
 
@@ -98,6 +99,20 @@ struct CutState {
     const size_t width = kChipColumns + stage_row_names().size() - 1;
     for (auto& row : chip_hist) row.resize(width, std::numeric_limits<double>::quiet_NaN());
   }
+  // What the driver indexes by disc, and the rows it writes, have the shapes it gave them.
+  void check(size_t discs) const {
+    auto bad = [](const std::string& why) { throw std::runtime_error(why); };
+    if (!left_body_at.empty() && left_body_at.size() != discs)
+      bad("left_body_at holds " + std::to_string(left_body_at.size()) + " entries for " +
+          std::to_string(discs) + " discs");
+    if (!zone_so_far.empty() && zone_so_far.size() != discs)
+      bad("zone_so_far holds " + std::to_string(zone_so_far.size()) + " entries for " +
+          std::to_string(discs) + " discs");
+    for (const auto& row : hist)
+      if (row.size() != hist.front().size()) bad("hist rows differ in length");
+    for (double v : {work, acc_fc, acc_fn, next_movie, next_hist, next_frag, x_entry, tip_x})
+      if (!std::isfinite(v)) bad("a counter is not a finite number");
+  }
 };
 
 struct CutRunner {
@@ -127,11 +142,18 @@ struct CutRunner {
       if (!note.empty()) std::fprintf(stderr, "rockcut: %s\n", note.c_str());
       if (toml != cfg.to_toml())
         throw ConfigError(opt.out_dir + ": --resume: the scene differs from the checkpoint's");
-      st.from_json(js);
+      try {
+        st.from_json(js);
+        st.check(m.p.size());
+      } catch (const std::exception& e) {
+        throw std::runtime_error(
+            opt.out_dir +
+            ": --resume: the checkpoint's cut state is damaged: " + json_error_text(e));
+      }
       s.x_entry = st.x_entry;
       s.pick.tip_x = st.tip_x;
     } else {
-      m = build_cut_model(cfg, s, opt.out_dir);
+      m = build_cut_model(cfg, s, opt.out_dir, !opt.quiet);
       st.x_entry = s.x_entry;
       st.tip_x = s.pick.tip_x;
       st.settle_cracks = s.settle_cracks;

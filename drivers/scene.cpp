@@ -12,6 +12,7 @@
 #include "drivers/scene_lab.hpp"
 #include "io/atomic_file.hpp"
 #include "io/provenance.hpp"
+#include "setup/specimen.hpp"
 
 namespace rockcut {
 namespace {
@@ -27,6 +28,10 @@ Schema scene_common_schema() {
       {"title", KeyType::kString, "", "", "free text shown in captions and summaries"},
       {"seed", KeyType::kInt, "1", "", "seed of the specimen and the bond strengths", 0,
        4294967295.0},
+      {"max_discs", KeyType::kInt, std::to_string(static_cast<long long>(kDefaultMaxDiscs)), "",
+       "refuse to build a specimen (or box) estimated above this many discs (about 1 kB of "
+       "memory each); raise it for a larger one",
+       1, 4e9},
       {"sim.thickness_m", KeyType::kFloat, "1.0", "m",
        "disc thickness t (PFC2D: 1 m; forces per metre)", 1e-6, 100},
       {"sim.damping",
@@ -102,7 +107,11 @@ const SceneType& scene_type(const std::string& name) {
 
 int run_scene(const Config& cfg, const RunOptions& opt) {
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
-  std::filesystem::create_directories(opt.out_dir);
+  std::error_code ec;
+  if (std::filesystem::exists(opt.out_dir, ec) && !std::filesystem::is_directory(opt.out_dir, ec))
+    throw ConfigError("--out '" + opt.out_dir + "': exists and is not a folder");
+  std::filesystem::create_directories(opt.out_dir, ec);
+  if (ec) throw ConfigError("--out '" + opt.out_dir + "': cannot create it: " + ec.message());
   return scene_type(cfg.scene).run(cfg, opt);
 }
 

@@ -12,6 +12,7 @@
 #include "drivers/scene.hpp"
 #include "engine/engine.hpp"
 #include "kernels/contact_laws.hpp"
+#include "setup/specimen.hpp"
 
 namespace rockcut {
 namespace {
@@ -90,6 +91,14 @@ void build_box(const Config& cfg, Model& m) {
   // Lattice spacing that gives the target area fraction for the mean r^2.
   const double er2 = (rmin * rmin + rmin * rmax + rmax * rmax) / 3.0;
   const double s = 2.0 * std::sqrt(0.9069 * er2 / cfg.num("box.area_fraction"));
+  // The lattice's size before it is built: a box of 10^12 discs is refused, not allocated.
+  const double rows = std::floor(std::max(0.0, H - 2 * rmax) / (s * 0.8660254037844386)) + 1;
+  const double cols = std::floor(std::max(0.0, W - 2 * rmax) / s) + 1;
+  if (rows * cols > double(cfg.integer("max_discs")))
+    cfg.fail("max_discs", "the box needs " +
+                              describe_estimate(rows * cols, rows * cols * kBytesPerDisc) +
+                              "; make it smaller or its discs larger, or raise the limit "
+                              "(--set max_discs=N) if the machine can hold it");
   std::uniform_real_distribution<double> ur(rmin, rmax), uj(-0.05 * s, 0.05 * s);
   std::uniform_real_distribution<double> ua(0, 2 * M_PI);
   const double speed = cfg.num("box.speed_m_s");

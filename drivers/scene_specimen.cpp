@@ -1,37 +1,25 @@
 // rockcut: the specimen of a scene, from its cache file when one is named.
 #include "drivers/scene_specimen.hpp"
 
-#include <cmath>
-#include <filesystem>
-
 #include "drivers/scene.hpp"
 
 namespace rockcut {
 
+void check_scene_size(const Config& cfg, const SpecimenSpec& spec) {
+  const std::string big = specimen_size_problem(spec, double(cfg.integer("max_discs")));
+  if (!big.empty())
+    cfg.fail("max_discs", big +
+                              "; make the block smaller or its discs larger, or raise the "
+                              "limit (--set max_discs=N) if the machine can hold it");
+}
+
 Specimen scene_specimen(const Config& cfg, const std::string& cache_key, const SpecimenSpec& spec,
-                        const std::string& out_dir) {
+                        const std::string& out_dir, bool progress) {
+  check_scene_size(cfg, spec);
   const std::string& cache = cfg.str(cache_key);
   const uint64_t seed = static_cast<uint64_t>(cfg.integer("seed"));
-  auto same = [](double a, double b) {
-    return std::fabs(a - b) <= 1e-9 * std::max(1.0, std::fabs(a));
-  };
-  if (!cache.empty() && std::filesystem::exists(cache)) {
-    Specimen sp = load_specimen(cache);
-    if (sp.seed != seed || sp.spec.shape != spec.shape || !same(sp.spec.width, spec.width) ||
-        !same(sp.spec.height, spec.height) || !same(sp.spec.diameter, spec.diameter) ||
-        !same(sp.spec.rmin, spec.rmin) || !same(sp.spec.rmax, spec.rmax) ||
-        !same(sp.spec.porosity, spec.porosity) || !same(sp.spec.kn, spec.kn))
-      cfg.fail(cache_key,
-               "the cached specimen was made with another seed, size, radii, porosity or "
-               "generation stiffness");
-    return sp;
-  }
-  Specimen sp = make_specimen(spec, seed);
-  if (!cache.empty()) {
-    const std::filesystem::path dir = std::filesystem::path(cache).parent_path();
-    if (!dir.empty()) std::filesystem::create_directories(dir);
-    save_specimen(sp, cache);
-  }
+  ProgressOptions po;
+  Specimen sp = specimen_from_cache(cache, spec, seed, progress ? &po : nullptr);
   save_specimen(sp, out_dir + "/specimen.txt");
   return sp;
 }

@@ -1,8 +1,8 @@
 # Files in and out: scene files, atomic writes, checkpoints, HDF5 results, provenance,
 # progress, signals, and the interface through which a run asks for pictures.
 add_library(rockcut_io STATIC
-  atomic_file.cpp checkpoint.cpp config.cpp h5file.cpp progress.cpp provenance.cpp
-  results_h5.cpp signals.cpp)
+  atomic_file.cpp checkpoint.cpp checkpoint_check.cpp config.cpp h5file.cpp progress.cpp provenance.cpp
+  read_file.cpp results_h5.cpp results_reader.cpp signals.cpp toml_guard.cpp)
 target_include_directories(rockcut_io PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(rockcut_io PUBLIC rockcut_engine tomlplusplus::tomlplusplus
   nlohmann_json::nlohmann_json ${HDF5_C_LIBRARIES})

@@ -10,11 +10,13 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <type_traits>
 
 #include "io/atomic_file.hpp"
+#include "io/read_file.hpp"
 
 namespace rockcut {
 
@@ -287,11 +289,7 @@ bool file_exists(const std::string& p) {
 }
 
 std::string read_all(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("checkpoint '" + path + "': cannot open");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return read_input_file(path, std::numeric_limits<size_t>::max(), "checkpoint");
 }
 
 }  // namespace
@@ -408,6 +406,7 @@ void parse_checkpoint(const std::string& bytes, const std::string& what, Model& 
   } catch (const std::exception& e) {
     throw std::runtime_error("checkpoint '" + what + "': driver state is not JSON: " + e.what());
   }
+  check_model(m, what);
   out = std::move(m);
 }
 

@@ -33,6 +33,13 @@ std::string checkpoint_bytes(const Model& m, const nlohmann::json& driver_state,
 void parse_checkpoint(const std::string& bytes, const std::string& what, Model& m,
                       nlohmann::json& driver_state, std::string& scene_toml);
 
+// Structural checks of a Model read back (io/checkpoint_check.cpp): arrays of equal
+// length, every index in range (pairs and bonds below the disc count, bond and wall
+// indices below theirs, materials, groups), pairs sorted, the adjacency the pair list
+// gives, finite values, positive radii. Throws std::runtime_error naming `what`, the
+// section and the field. parse_checkpoint calls it before it hands a Model out.
+void check_model(const Model& m, const std::string& what);
+
 // Hash of the entire persistent Model state (same bytes as a checkpoint's model sections):
 // equal hashes mean bit-identical runs. Cheap enough to compare after a resume.
 uint64_t model_hash(const Model& m);

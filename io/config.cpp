@@ -5,8 +5,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
+#include <cstring>
 #include <sstream>
+
+#include "io/read_file.hpp"
 
 namespace rockcut {
 namespace {
@@ -80,6 +82,56 @@ void check_number(const std::string& file, const KeySpec& ks, double v, const st
   }
 }
 
+std::string trim(const std::string& s) {
+  const size_t a = s.find_first_not_of(" \t");
+  if (a == std::string::npos) return "";
+  return s.substr(a, s.find_last_not_of(" \t") - a + 1);
+}
+
+// The items of a list given as text: "[1, 2.5]" or "1, 2.5", a trailing comma allowed as
+// in TOML, "[]" or "" empty. False for stray or nested brackets and empty items.
+bool split_list(const std::string& text, std::vector<std::string>& items) {
+  std::string t = trim(text);
+  if (!t.empty() && t.front() == '[') {
+    if (t.size() < 2 || t.back() != ']') return false;
+    t = trim(t.substr(1, t.size() - 2));
+  }
+  if (t.find_first_of("[]") != std::string::npos) return false;
+  if (t.empty()) return true;
+  std::stringstream ss(t);
+  std::string item;
+  while (std::getline(ss, item, ',')) items.push_back(trim(item));
+  if (t.back() == ',') items.push_back("");  // getline drops an empty last field
+  if (items.size() > 1 && items.back().empty()) items.pop_back();  // the trailing comma
+  for (const std::string& i : items)
+    if (i.empty()) return false;
+  return true;
+}
+
+// A TOML basic string: quotes, backslashes and control characters escaped, so that any
+// value (a NUL or a newline in a title included) writes a scene that loads back the same.
+std::string toml_string(const std::string& s) {
+  std::string o = "\"";
+  for (const char ch : s) {
+    const unsigned char c = static_cast<unsigned char>(ch);
+    if (c == '"' || c == '\\') {
+      o += '\\';
+      o += ch;
+    } else if (c == '\n') {
+      o += "\\n";
+    } else if (c == '\t') {
+      o += "\\t";
+    } else if (c < 0x20 || c == 0x7f) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      o += buf;
+    } else {
+      o += ch;
+    }
+  }
+  return o + "\"";
+}
+
 // Parses a value given as text (defaults and --set overrides).
 Value value_from_text(const std::string& file, const KeySpec& ks, const std::string& text) {
   Value v;
@@ -97,19 +149,19 @@ Value value_from_text(const std::string& file, const KeySpec& ks, const std::str
       v.flag = text == "true";
       break;
     case KeyType::kString:
+      if (!valid_utf8(text)) fail_at(file, ks.key, quote(text), "not valid UTF-8 text");
       v.str = text;
       break;
     case KeyType::kFloatList: {
-      std::string t = text;
-      t.erase(std::remove_if(t.begin(), t.end(),
-                             [](char c) { return c == '[' || c == ']' || c == ' '; }),
-              t.end());
-      std::stringstream ss(t);
-      std::string item;
-      while (std::getline(ss, item, ',')) {
+      std::vector<std::string> items;
+      if (!split_list(text, items))
+        fail_at(file, ks.key, quote(text),
+                "expected a list of numbers: [a, b, ...], the items separated by commas");
+      for (const std::string& item : items) {
         double d;
         if (!parse_double(item, d))
-          fail_at(file, ks.key, quote(text), "expected a list of numbers");
+          fail_at(file, ks.key, quote(text),
+                  "expected a list of numbers; '" + item + "' is not one");
         check_number(file, ks, d, item);
         v.list.push_back(d);
       }
@@ -180,31 +232,6 @@ void flatten(const toml::table& t, const std::string& prefix,
   }
 }
 
-// Rejects input that has no business in a scene file before the parser sees it.
-void guard_text(const std::string& text, const std::string& name) {
-  if (text.size() > (1u << 20))
-    throw ConfigError(name + ": file larger than 1 MiB; not a scene file");
-  int depth = 0, max_depth = 0;
-  bool in_str = false;
-  for (size_t k = 0; k < text.size(); ++k) {
-    const unsigned char c = static_cast<unsigned char>(text[k]);
-    if (c == 0 || (c < 0x20 && c != '\n' && c != '\r' && c != '\t') || c == 0x7f) {
-      std::ostringstream o;
-      o << name << ": byte " << k << " is a control character (0x" << std::hex << int(c)
-        << "); not a scene file";
-      throw ConfigError(o.str());
-    }
-    if (c >= 0x80)
-      throw ConfigError(name + ": byte " + std::to_string(k) +
-                        " is not ASCII; scene files are plain ASCII");
-    if (c == '"' || c == '\'') in_str = !in_str;
-    if (in_str) continue;
-    if (c == '[' || c == '{') max_depth = std::max(max_depth, ++depth);
-    if (c == ']' || c == '}') --depth;
-  }
-  if (max_depth > 8) throw ConfigError(name + ": brackets nested deeper than 8; not a scene file");
-}
-
 const KeySpec* find_key(const Schema& a, const Schema& b, const std::string& key) {
   for (const Schema* s : {&a, &b})
     for (const KeySpec& ks : *s)
@@ -242,9 +269,10 @@ const Schema& schema_for(const std::string& scene_type, const std::string& file)
   return it->second;
 }
 
-Config load_config_text(const std::string& text, const std::string& name,
+Config load_config_text(const std::string& raw, const std::string& name,
                         const std::vector<std::string>& overrides) {
-  guard_text(text, name);
+  const std::string text = strip_utf8_bom(raw);
+  guard_toml(text, name);
   toml::table tbl;
   try {
     tbl = toml::parse(text, name);
@@ -294,11 +322,13 @@ Config load_config_text(const std::string& text, const std::string& name,
 }
 
 Config load_config(const std::string& path, const std::vector<std::string>& overrides) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path + ": cannot open the scene file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return load_config_text(ss.str(), path, overrides);
+  std::string text;
+  try {
+    text = read_input_file(path, kMaxSceneBytes, "scene file");
+  } catch (const InputFileError& e) {
+    throw ConfigError(e.what());
+  }
+  return load_config_text(text, path, overrides);
 }
 
 const Value& lookup(const Config& c, const std::string& key, KeyType t) {
@@ -368,7 +398,7 @@ nlohmann::json Config::to_json() const {
 std::string Config::to_toml() const {
   std::ostringstream o;
   o.precision(17);
-  o << "scene = \"" << scene << "\"\n";
+  o << "scene = " << toml_string(scene) << "\n";
   for (auto& [k, v] : values) {
     if (k == "scene") continue;
     // Dotted keys are valid TOML at the top level.
@@ -384,7 +414,7 @@ std::string Config::to_toml() const {
         o << (v.flag ? "true" : "false");
         break;
       case KeyType::kString:
-        o << '"' << v.str << '"';
+        o << toml_string(v.str);
         break;
       case KeyType::kFloatList: {
         o << "[";

@@ -2,6 +2,7 @@
 // Every key a scene may hold is declared with its type, unit, default, range and
 // meaning; the parser accepts nothing else, and `rockcut scene-help` prints them.
 #pragma once
+#include <cstddef>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -64,9 +65,21 @@ void register_schema(const std::string& scene_type, Schema schema);
 void register_common_schema(Schema schema);
 const Schema& common_schema();
 
-// Reads a scene file, applies --set key=value overrides, fills defaults and checks
-// every key. Guards the TOML parser: size cap, no NUL or control bytes, bounded
-// nesting (Debian's toml++ 3.3.0 has input-triggered defects; nothing odd reaches it).
+// Largest scene (and material) file read.
+inline constexpr size_t kMaxSceneBytes = size_t{1} << 20;
+
+// Refuses, with a ConfigError naming `name` and the line, TOML text that has no business
+// in a scene or material file, before toml++ sees it (Debian's toml++ 3.3.0 has
+// input-triggered defects): over 1 MiB, control characters, malformed UTF-8, non-ASCII
+// outside strings and comments, brackets nested deeper than 8. A tokenizer tells strings
+// and comments apart, so any valid TOML 1.0 of that size and depth passes.
+void guard_toml(const std::string& text, const std::string& name);  // io/toml_guard.cpp
+// True when s is well-formed UTF-8 (no stray continuation byte, overlong form, surrogate).
+bool valid_utf8(const std::string& s);
+
+// Reads a scene file (a regular file of at most kMaxSceneBytes, checked before reading;
+// a UTF-8 byte-order mark is skipped), applies --set key=value overrides, fills defaults
+// and checks every key, through guard_toml first.
 Config load_config(const std::string& path, const std::vector<std::string>& overrides);
 Config load_config_text(const std::string& text, const std::string& name,
                         const std::vector<std::string>& overrides);

@@ -58,10 +58,12 @@ void Progress::print(int64_t step, double value, size_t cracks, double f, double
   double df = f - f_start_;
   double eta = df > 0 ? (t - t_start_) * (1.0 - f) / df : -1.0;
   char buf[256];
-  int n = std::snprintf(buf, sizeof buf, "step %lld  %s %.4g %s  cracks %zu  %.0f steps/s",
-                        static_cast<long long>(step), label_.c_str(), value, unit_.c_str(), cracks,
-                        rate);
-  std::string line(buf, n > 0 ? static_cast<size_t>(n) : 0);
+  int n = std::snprintf(buf, sizeof buf, "step %lld  %s %.4g%s%s", static_cast<long long>(step),
+                        label_.c_str(), value, unit_.empty() ? "" : " ", unit_.c_str());
+  std::string line = opt_.prefix + std::string(buf, n > 0 ? static_cast<size_t>(n) : 0);
+  if (!opt_.counter.empty()) line += "  " + opt_.counter + " " + std::to_string(cracks);
+  n = std::snprintf(buf, sizeof buf, "  %.0f steps/s", rate);
+  line += std::string(buf, n > 0 ? static_cast<size_t>(n) : 0);
   if (final)
     line += "  done in " + format_duration(t - t_start_);
   else

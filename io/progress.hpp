@@ -12,10 +12,12 @@ enum class ProgressMode { kAuto, kTerminal, kPlain, kQuiet };
 struct ProgressOptions {
   ProgressMode mode = ProgressMode::kAuto;  // kAuto: kTerminal if isatty(out), else kPlain
   std::FILE* out = stderr;
-  int check_every = 64;           // calls between clock reads
-  double terminal_period = 0.25;  // seconds between redraws of the live line
-  double plain_period = 10.0;     // seconds between plain lines
-  std::function<double()> clock;  // seconds; empty: steady_clock (tests inject their own)
+  int check_every = 64;            // calls between clock reads
+  double terminal_period = 0.25;   // seconds between redraws of the live line
+  double plain_period = 10.0;      // seconds between plain lines
+  std::function<double()> clock;   // seconds; empty: steady_clock (tests inject their own)
+  std::string prefix;              // printed before "step" (e.g. "specimen generation: ")
+  std::string counter = "cracks";  // name of the count shown; empty: no count
 };
 
 // On a terminal one line is redrawn in place ("\r...\33[K"); elsewhere a line is printed

@@ -95,8 +95,11 @@ struct ResultsFrame {
   std::vector<uint8_t> bond_intact;  // state of each bond at this frame
 };
 
-// Opens and validates a results file: a clear error (file and what is wrong) for a
-// non-HDF5, truncated or foreign file, or inconsistent shapes.
+// Opens and validates a results file (io/results_reader.cpp): a clear error (file and
+// what is wrong) for a non-HDF5, truncated or foreign file, inconsistent shapes, or
+// values that are not what the writer writes: radii not positive, repeated disc ids,
+// bond or crack discs out of range, unknown types, steps that go back, values not
+// finite. frame(k) also checks that frame's discs and walls.
 class ResultsReader {
  public:
   explicit ResultsReader(const std::string& path);
@@ -117,6 +120,9 @@ class ResultsReader {
 
  private:
   void validate();
+  void validate_values() const;
+  void check_frame(const ResultsFrame& fr, size_t k) const;
+  [[noreturn]] void frame_bad(size_t k, const std::string& what) const;
   std::unique_ptr<h5::File> file_;
   size_t n_ = 0;
   std::vector<int64_t> steps_;

@@ -13,6 +13,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "io/config.hpp"
+#include "io/read_file.hpp"
+
 namespace rockcut {
 namespace {
 
@@ -66,9 +69,18 @@ void apply(const std::string& file, const std::string& prefix, const toml::table
 
 Material load_material(const std::string& path, SpecimenSpec* spec_out,
                        CalibrationRecord* rec_out) {
+  return parse_material(read_input_file(path, kMaxSceneBytes, "material file"), path, spec_out,
+                        rec_out);
+}
+
+Material parse_material(const std::string& raw, const std::string& path, SpecimenSpec* spec_out,
+                        CalibrationRecord* rec_out) {
+  // The scene parser's guards: nothing odd reaches toml++.
+  const std::string text = strip_utf8_bom(raw);
+  guard_toml(text, path);
   toml::table root;
   try {
-    root = toml::parse_file(path);
+    root = toml::parse(text, path);
   } catch (const toml::parse_error& e) {
     std::ostringstream o;
     o << path << ":" << e.source().begin.line << ": " << e.description();
@@ -120,6 +132,12 @@ Material load_material(const std::string& path, SpecimenSpec* spec_out,
   m.ks = m.kn / ratio;
   if (m.bond == BondModel::kContact && !(m.tn_mean > 0.0 && m.ts_mean > 0.0))
     fail(f, "tn_mean_N", "a contact bond needs positive tn_mean_N and ts_mean_N");
+  if (m.bond == BondModel::kParallel)
+    for (const auto& [key, v] : {std::pair<const char*, double>{"pb_kn_Pa_per_m", m.pb_kn},
+                                 {"pb_ks_Pa_per_m", m.pb_ks},
+                                 {"pb_tn_mean_Pa", m.pb_tn_mean},
+                                 {"pb_ts_mean_Pa", m.pb_ts_mean}})
+      if (!(v > 0.0)) fail(f, key, "a parallel bond needs it positive (missing?)");
 
   SpecimenSpec spec;
   double rmin_mm = spec.rmin * 1e3, rmax_mm = spec.rmax * 1e3, w_mm = spec.width * 1e3,

@@ -33,8 +33,13 @@ struct CalibrationRecord {
 // Reads a material file. An unknown key, a wrong type or an out-of-range value throws
 // std::runtime_error naming the file, the key and the value. spec_out (if given)
 // receives the [specimen] radii and porosity; record_out the [calibration] table.
+// The file is read as scene files are (a regular file of at most 1 MiB, the same TOML
+// guard: io/config.hpp); a folder or a device is refused by name.
 Material load_material(const std::string& path, SpecimenSpec* spec_out = nullptr,
                        CalibrationRecord* record_out = nullptr);
+// The same from the file's text; path names it in messages.
+Material parse_material(const std::string& text, const std::string& path,
+                        SpecimenSpec* spec_out = nullptr, CalibrationRecord* record_out = nullptr);
 
 // Writes a material file that load_material reads back to the same values.
 void save_material(const std::string& path, const Material& mat, const SpecimenSpec& spec,

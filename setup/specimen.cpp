@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <random>
@@ -120,11 +121,60 @@ double isotropic_stress(const Model& m, double area) {
   return s / (2.0 * area * m.params.sim.thickness);
 }
 
+// The generation's progress line (none without options): the cycles so far, and a rough
+// share of the work: each phase fills its slice [f0, f1] by its cycle budget.
+class GenProgress {
+ public:
+  GenProgress(const ProgressOptions* o, size_t discs) : discs_(discs) {
+    if (!o) return;
+    ProgressOptions opt = *o;
+    opt.prefix = "specimen generation: ";
+    opt.counter.clear();
+    opt.check_every = 1;  // a cycle of a large specimen is long; the clock is cheap
+    p_ = std::make_unique<Progress>("discs", "", opt);
+  }
+  void phase(double f0, double f1, int budget) {
+    f0_ = f0;
+    f1_ = f1;
+    budget_ = std::max(1, budget);
+    done_ = 0;
+  }
+  void cycle() {
+    ++cycles_;
+    ++done_;
+    tick();
+  }
+  void tick() {
+    if (p_)
+      p_->update(cycles_, double(discs_), 0,
+                 f0_ + (f1_ - f0_) * std::min(1.0, double(done_) / double(budget_)));
+  }
+  void set_discs(size_t n) { discs_ = n; }
+  void finish() {
+    if (p_) p_->finish(cycles_, double(discs_), 0);
+  }
+
+ private:
+  std::unique_ptr<Progress> p_;
+  size_t discs_;
+  int64_t cycles_ = 0;
+  double f0_ = 0, f1_ = 1;
+  int budget_ = 1, done_ = 0;
+};
+
+// Engine::run(n), one step at a time so that the progress line moves.
+void run_cycles(Engine& e, int n, GenProgress& g) {
+  for (int k = 0; k < n; ++k) {
+    e.step();
+    g.cycle();
+  }
+}
+
 // Cycles in blocks until the unbalanced force ratio is below the threshold.
-int equilibrate(Engine& e, double tol, int max_cycles) {
+int equilibrate(Engine& e, double tol, int max_cycles, GenProgress& g) {
   int done = 0;
   while (done < max_cycles) {
-    e.run(100);
+    run_cycles(e, 100, g);
     done += 100;
     if (ubf_ratio(e.model()) < tol) break;
   }
@@ -158,11 +208,13 @@ std::vector<int> contact_counts(const Model& m, double tol, bool walls) {
 
 // Grows each floater by its third-smallest gap so that it touches three bodies,
 // unless that would grow it by more than cap x its radius. Returns the number grown.
-int grow_floaters(Model& m, const std::vector<int>& counts, double rho, double extra, double cap) {
+int grow_floaters(Model& m, const std::vector<int>& counts, double rho, double extra, double cap,
+                  GenProgress& g) {
   int grown = 0;
   std::vector<double> gaps;
   for (size_t k = 0; k < m.p.size(); ++k) {
     if (counts[k] >= 3) continue;
+    g.tick();  // each floater searches all discs: long for a large specimen
     gaps.clear();
     for (size_t j = 0; j < m.p.size(); ++j)
       if (j != k)
@@ -179,7 +231,7 @@ int grow_floaters(Model& m, const std::vector<int>& counts, double rho, double e
 // Shrinks all radii uniformly until the isotropic stress is below the set level.
 // The strain estimate uses a bulk modulus of ~0.15 kn / t (measured on these
 // frictionless packings near jamming; a hexagonal lattice would give 0.43 kn / t).
-int relax_stress(Engine& e, const SpecimenSpec& s, double area, int budget) {
+int relax_stress(Engine& e, const SpecimenSpec& s, double area, int budget, GenProgress& g) {
   Model& m = e.model();
   int cycles = 0;
   for (int round = 0; round < 8 && cycles < budget; ++round) {
@@ -190,7 +242,7 @@ int relax_stress(Engine& e, const SpecimenSpec& s, double area, int budget) {
     for (size_t k = 0; k < m.p.size(); ++k)
       set_radius(m.p, k, m.p.r[k] * (1.0 - eps), s.density, m.params.sim.thickness);
     e.invalidate();
-    cycles += equilibrate(e, s.ubf_ratio, std::min(1000, budget - cycles));
+    cycles += equilibrate(e, s.ubf_ratio, std::min(1000, budget - cycles), g);
     if (std::getenv("ROCKCUT_SPECIMEN_DEBUG"))
       std::fprintf(stderr, "relax round %d: stress %.4g -> %.4g MPa, shrink %.3g, ubf %.3g\n",
                    round, sig * 1e-6, isotropic_stress(m, area) * 1e-6, eps, ubf_ratio(m));
@@ -210,7 +262,7 @@ void validate_spec(const SpecimenSpec& s) {
 
 }  // namespace
 
-Specimen make_specimen(const SpecimenSpec& spec, uint64_t seed) {
+Specimen make_specimen(const SpecimenSpec& spec, uint64_t seed, const ProgressOptions* progress) {
   validate_spec(spec);
   const double t0 = omp_get_wtime();
   std::mt19937_64 rng(seed);
@@ -229,26 +281,30 @@ Specimen make_specimen(const SpecimenSpec& spec, uint64_t seed) {
   const double shrink0 = 0.45;
   place_discs(m, spec, rng, shrink0);
   const size_t n = m.p.size();
+  GenProgress g(progress, n);
   std::vector<double> r_final(m.p.r);
   for (double& r : r_final) r /= shrink0;
   auto eng = std::make_unique<Engine>(m);
   Engine& e = *eng;
   // Radius expansion in ten stages (one jump would explode), then equilibrium.
   int cycles = 0;
+  g.phase(0.0, 0.25, 1500);
   for (int stage = 1; stage <= 10; ++stage) {
     const double f = shrink0 + (1.0 - shrink0) * stage / 10.0;
     for (size_t k = 0; k < n; ++k)
       set_radius(m.p, k, r_final[k] * f, spec.density, m.params.sim.thickness);
     e.invalidate();
-    e.run(150);
+    run_cycles(e, 150, g);
     cycles += 150;
   }
   const double area = box_area(spec);
-  cycles += equilibrate(e, spec.ubf_ratio, spec.max_cycles / 4);
+  g.phase(0.25, 0.4, spec.max_cycles / 4);
+  cycles += equilibrate(e, spec.ubf_ratio, spec.max_cycles / 4, g);
   if (std::getenv("ROCKCUT_SPECIMEN_DEBUG"))
     std::fprintf(stderr, "expanded: %d cycles, stress %.4g MPa, ubf %.3g\n", cycles,
                  isotropic_stress(m, area) * 1e-6, ubf_ratio(m));
-  cycles += relax_stress(e, spec, area, spec.max_cycles / 2);
+  g.phase(0.4, 0.6, spec.max_cycles / 2);
+  cycles += relax_stress(e, spec, area, spec.max_cycles / 2, g);
 
   Specimen out;
   out.spec = spec;
@@ -258,6 +314,7 @@ Specimen make_specimen(const SpecimenSpec& spec, uint64_t seed) {
   // Floaters grown to touch three bodies, then the stress they add is relaxed again;
   // each round fills more of the rattlers' cages.
   for (int round = 0; round < 3; ++round) {
+    g.phase(0.6 + 0.08 * round, 0.68 + 0.08 * round, 3800);
     e.invalidate();
     e.step();
     const std::vector<int> cnt0 = contact_counts(m, tol, true);
@@ -267,21 +324,22 @@ Specimen make_specimen(const SpecimenSpec& spec, uint64_t seed) {
       std::fprintf(stderr, "floater round %d: %d floaters (%d free) of %zu\n", round, f, z,
                    cnt0.size());
     }
-    const int g = grow_floaters(m, cnt0, spec.density, 0.0, 0.3);
-    if (g == 0) break;
-    grown += g;
+    const int gr = grow_floaters(m, cnt0, spec.density, 0.0, 0.3, g);
+    if (gr == 0) break;
+    grown += gr;
     e.invalidate();
-    cycles += 1 + equilibrate(e, spec.ubf_ratio, 800);
-    cycles += relax_stress(e, spec, area, 3000);
+    cycles += 1 + equilibrate(e, spec.ubf_ratio, 800, g);
+    cycles += relax_stress(e, spec, area, 3000, g);
   }
   // Final pass without cycling: each remaining floater grows to touch its third
   // nearest body (so it is bonded at three points); one that would need more than
   // 2% growth (a locked-in overlap too large for the bonds) is removed, and the neighbours that
   // leaves short grow next pass.
   Scratch scratch;
+  g.phase(0.84, 1.0, 8);
   for (int pass = 0; pass < 8; ++pass) {
     rebuild_neighbours(m, scratch);
-    grown += grow_floaters(m, contact_counts(m, tol, true), spec.density, 0.5 * tol, 0.02);
+    grown += grow_floaters(m, contact_counts(m, tol, true), spec.density, 0.5 * tol, 0.02, g);
     rebuild_neighbours(m, scratch);
     const std::vector<int> cnt = contact_counts(m, tol, true);
     std::vector<char> keep(m.p.size());
@@ -290,6 +348,8 @@ Specimen make_specimen(const SpecimenSpec& spec, uint64_t seed) {
     if (kept == m.p.size()) break;
     removed += int(m.p.size() - kept);
     m.p.compact(keep);
+    g.set_discs(m.p.size());
+    g.cycle();
     m.contacts = ContactList();
     m.wall_contacts = WallContactList();
   }
@@ -326,7 +386,71 @@ Specimen make_specimen(const SpecimenSpec& spec, uint64_t seed) {
   rep.floaters_grown = grown;
   rep.floaters_removed = removed;
   rep.seconds = omp_get_wtime() - t0;
+  g.finish();
   return out;
+}
+
+SpecimenEstimate estimate_specimen(const SpecimenSpec& s) {
+  // Radii uniform in [rmin, rmax]: E[r^2] = (rmin^2 + rmin rmax + rmax^2) / 3.
+  const double er2 = (s.rmin * s.rmin + s.rmin * s.rmax + s.rmax * s.rmax) / 3.0;
+  SpecimenEstimate e;
+  e.discs = (1.0 - s.porosity) * box_area(s) / (M_PI * er2);
+  if (!std::isfinite(e.discs) || e.discs < 0) e.discs = HUGE_VAL;
+  e.bytes = e.discs * kBytesPerDisc;
+  return e;
+}
+
+std::string describe_estimate(double discs, double bytes) {
+  char buf[160];
+  auto big = [](double v, const char* unit) {
+    char b[64];
+    if (v >= 1e9)
+      std::snprintf(b, sizeof b, "%.3g billion%s", v / 1e9, unit);
+    else if (v >= 1e6)
+      std::snprintf(b, sizeof b, "%.3g million%s", v / 1e6, unit);
+    else
+      std::snprintf(b, sizeof b, "%.0f%s", v, unit);
+    return std::string(b);
+  };
+  const bool gb = bytes >= 1e9;
+  std::snprintf(buf, sizeof buf, "about %s (about %.3g %s of memory)", big(discs, " discs").c_str(),
+                gb ? bytes / 1e9 : bytes / 1e6, gb ? "GB" : "MB");
+  return buf;
+}
+
+std::string specimen_size_problem(const SpecimenSpec& spec, double max_discs) {
+  const SpecimenEstimate e = estimate_specimen(spec);
+  if (e.discs <= max_discs) return "";
+  char lim[32];
+  std::snprintf(lim, sizeof lim, "%.0f", max_discs);
+  return "the specimen needs " + describe_estimate(e.discs, e.bytes) + ", above the limit of " +
+         lim + " discs";
+}
+
+Specimen specimen_from_cache(const std::string& path, const SpecimenSpec& spec, uint64_t seed,
+                             const ProgressOptions* progress) {
+  if (path.empty()) return make_specimen(spec, seed, progress);
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec)) {
+    Specimen s;
+    std::string why;
+    if (load_specimen_cache(path, spec, seed, s, why)) return s;
+    // A file that is no specimen is somebody's data: never overwrite it.
+    std::ifstream in(path, std::ios::binary);
+    std::string first;
+    std::getline(in, first);
+    if (first.rfind("rockcut-specimen ", 0) != 0)
+      throw std::runtime_error("specimen cache '" + path +
+                               "': exists and is not a rockcut specimen file; refusing to "
+                               "overwrite it (name another file)");
+    std::fprintf(stderr, "rockcut: specimen cache not used: %s; generating a new one\n",
+                 why.c_str());
+  }
+  Specimen s = make_specimen(spec, seed, progress);
+  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+  if (!dir.empty()) std::filesystem::create_directories(dir);
+  save_specimen(s, path);
+  return s;
 }
 
 void add_specimen_discs(Model& m, const Specimen& s, uint16_t mat) {
@@ -346,163 +470,6 @@ std::string specimen_report(const Specimen& s) {
                 r.rmean * 1e3, r.residual_stress * 1e-6, r.ubf_ratio, r.cycles, r.floaters_grown,
                 r.floaters_removed, r.seconds);
   return buf;
-}
-
-// File layout: "rockcut-specimen 1", then "key value" lines, then "discs N" and N
-// lines "x y r" [m]. Every number is written with 17 digits (exact round trip).
-void save_specimen(const Specimen& s, const std::string& path) {
-  std::ofstream f(path);
-  if (!f) throw std::runtime_error("specimen: cannot write " + path);
-  const SpecimenSpec& p = s.spec;
-  const SpecimenReport& r = s.report;
-  char buf[128];
-  auto kv = [&](const char* key, double v) {
-    std::snprintf(buf, sizeof buf, "%s %.17g\n", key, v);
-    f << buf;
-  };
-  f << "rockcut-specimen 1\n";
-  f << "shape " << (p.shape == SpecimenShape::kCircle ? "circle" : "rectangle") << "\n";
-  f << "seed " << s.seed << "\n";
-  kv("x0", p.x0);
-  kv("y0", p.y0);
-  kv("width", p.width);
-  kv("height", p.height);
-  kv("diameter", p.diameter);
-  kv("rmin", p.rmin);
-  kv("rmax", p.rmax);
-  kv("porosity_target", p.porosity);
-  kv("density", p.density);
-  kv("kn_generation", p.kn);
-  kv("stress_level", p.stress_level);
-  kv("ubf_target", p.ubf_ratio);
-  kv("gap_tol", p.gap_tol);
-  kv("porosity", r.porosity);
-  kv("coordination", r.coordination);
-  kv("residual_stress", r.residual_stress);
-  kv("ubf_ratio", r.ubf_ratio);
-  kv("cycles", r.cycles);
-  kv("floaters_grown", r.floaters_grown);
-  kv("floaters_removed", r.floaters_removed);
-  kv("seconds", r.seconds);
-  f << "discs " << s.size() << "\n";
-  for (size_t k = 0; k < s.size(); ++k) {
-    std::snprintf(buf, sizeof buf, "%.17g %.17g %.17g\n", s.x[k], s.y[k], s.r[k]);
-    f << buf;
-  }
-  f.flush();
-  if (!f) throw std::runtime_error("specimen: write failed for " + path);
-}
-
-namespace {
-
-// Parses the "key value" header lines into the spec and the report.
-void read_header_value(Specimen& s, const std::string& key, const std::string& val,
-                       const std::string& where) {
-  if (key == "shape") {
-    if (val != "rectangle" && val != "circle")
-      throw std::runtime_error(where + ": shape must be rectangle or circle, not '" + val + "'");
-    s.spec.shape = val == "circle" ? SpecimenShape::kCircle : SpecimenShape::kRectangle;
-    return;
-  }
-  char* end = nullptr;
-  if (key == "seed") {
-    s.seed = std::strtoull(val.c_str(), &end, 10);
-    if (*end) throw std::runtime_error(where + ": bad seed '" + val + "'");
-    return;
-  }
-  const double v = std::strtod(val.c_str(), &end);
-  if (end == val.c_str() || *end || !std::isfinite(v))
-    throw std::runtime_error(where + ": bad number '" + val + "' for " + key);
-  SpecimenSpec& p = s.spec;
-  SpecimenReport& r = s.report;
-  struct Slot {
-    const char* key;
-    double* d;
-    int* i;
-  };
-  const Slot slots[] = {{"x0", &p.x0, nullptr},
-                        {"y0", &p.y0, nullptr},
-                        {"width", &p.width, nullptr},
-                        {"height", &p.height, nullptr},
-                        {"diameter", &p.diameter, nullptr},
-                        {"rmin", &p.rmin, nullptr},
-                        {"rmax", &p.rmax, nullptr},
-                        {"porosity_target", &p.porosity, nullptr},
-                        {"density", &p.density, nullptr},
-                        {"kn_generation", &p.kn, nullptr},
-                        {"stress_level", &p.stress_level, nullptr},
-                        {"ubf_target", &p.ubf_ratio, nullptr},
-                        {"gap_tol", &p.gap_tol, nullptr},
-                        {"porosity", &r.porosity, nullptr},
-                        {"coordination", &r.coordination, nullptr},
-                        {"residual_stress", &r.residual_stress, nullptr},
-                        {"ubf_ratio", &r.ubf_ratio, nullptr},
-                        {"cycles", nullptr, &r.cycles},
-                        {"floaters_grown", nullptr, &r.floaters_grown},
-                        {"floaters_removed", nullptr, &r.floaters_removed},
-                        {"seconds", &r.seconds, nullptr}};
-  for (const Slot& sl : slots)
-    if (key == sl.key) {
-      if (sl.d)
-        *sl.d = v;
-      else
-        *sl.i = int(v);
-      return;
-    }
-  throw std::runtime_error(where + ": unknown key '" + key + "'");
-}
-
-}  // namespace
-
-Specimen load_specimen(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) throw std::runtime_error("specimen: cannot open " + path);
-  std::string line;
-  int ln = 1;
-  if (!std::getline(f, line) || line != "rockcut-specimen 1")
-    throw std::runtime_error(path + ":1: not a rockcut specimen file (version 1)");
-  Specimen s;
-  size_t n = 0;
-  bool have_discs = false;
-  while (!have_discs && std::getline(f, line)) {
-    ++ln;
-    std::istringstream ls(line);
-    std::string key, val;
-    ls >> key >> val;
-    const std::string where = path + ":" + std::to_string(ln);
-    if (key == "discs") {
-      char* end = nullptr;
-      n = std::strtoull(val.c_str(), &end, 10);
-      if (*end || val.empty()) throw std::runtime_error(where + ": bad disc count '" + val + "'");
-      have_discs = true;
-    } else {
-      read_header_value(s, key, val, where);
-    }
-  }
-  if (!have_discs) throw std::runtime_error(path + ": missing 'discs' line");
-  s.x.resize(n);
-  s.y.resize(n);
-  s.r.resize(n);
-  for (size_t k = 0; k < n; ++k) {
-    ++ln;
-    if (!(f >> s.x[k] >> s.y[k] >> s.r[k]) || !std::isfinite(s.x[k]) || !std::isfinite(s.y[k]) ||
-        !(s.r[k] > 0.0))
-      throw std::runtime_error(path + ":" + std::to_string(ln) +
-                               ": bad disc line (want x y r, r > 0)");
-  }
-  std::string extra;
-  if (f >> extra)
-    throw std::runtime_error(path + ": trailing data after " + std::to_string(n) + " discs");
-  s.report.discs = n;
-  double rsum = 0.0;
-  s.report.rmin = 1e300;
-  for (double r : s.r) {
-    rsum += r;
-    s.report.rmin = std::min(s.report.rmin, r);
-    s.report.rmax = std::max(s.report.rmax, r);
-  }
-  s.report.rmean = n ? rsum / double(n) : 0.0;
-  return s;
 }
 
 }  // namespace rockcut

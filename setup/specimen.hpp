@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "io/progress.hpp"
+
 namespace rockcut {
 
 struct Model;
@@ -51,19 +53,62 @@ struct SpecimenReport {
 struct Specimen {
   SpecimenSpec spec;
   uint64_t seed = 0;
+  uint64_t recipe_hash = 0;     // as read from a file (0: none, a version-1 file)
   std::vector<double> x, y, r;  // disc centres and radii [m]
   SpecimenReport report;
   size_t size() const { return x.size(); }
 };
 
-// Builds a specimen from the spec and the seed (same inputs, same bits).
-Specimen make_specimen(const SpecimenSpec& spec, uint64_t seed);
+// Builds a specimen from the spec and the seed (same inputs, same bits). With progress
+// (not null) a progress line shows the generation's cycles on progress->out.
+Specimen make_specimen(const SpecimenSpec& spec, uint64_t seed,
+                       const ProgressOptions* progress = nullptr);
 
-// Text file with a versioned header, the spec, the report and one disc a line
-// (%.17g, so a round trip is exact). Load validates every field and names the
-// file and line on error.
+// What a spec will build, estimated before building: discs from the solid area over the
+// mean disc area, memory at kBytesPerDisc (the model's discs, pair list and bonds, the
+// engine's scratch, a checkpoint's buffer; docs/calibration.md).
+struct SpecimenEstimate {
+  double discs = 0;
+  double bytes = 0;
+};
+inline constexpr double kBytesPerDisc = 1000.0;
+SpecimenEstimate estimate_specimen(const SpecimenSpec& spec);
+// The default limit on the discs of one specimen (the scene key max_discs, calibrate's
+// --max-discs): ~1 GB of memory and days of cutting; a user who means it raises it.
+inline constexpr double kDefaultMaxDiscs = 1e6;
+// "" when the estimate is within max_discs, else what is wrong in words (the estimate,
+// its memory and the limit), for the caller to add how to raise the limit.
+std::string specimen_size_problem(const SpecimenSpec& spec, double max_discs);
+// The estimate in words: "about 1.2 million discs (about 1.2 GB of memory)".
+std::string describe_estimate(double discs, double bytes);
+
+// Text file with a versioned header, the spec, the report, a hash of the recipe, one
+// disc a line (%.17g, so a round trip is exact) and a hash of the disc lines
+// (setup/specimen_file.cpp). Save writes it atomically. Load refuses, naming the file,
+// the line and the field, anything but what save writes: unknown or repeated keys, a
+// count the file cannot hold or does not hold, a line that is not three numbers, disc
+// lines that do not match their hash, and what check_specimen refuses.
 void save_specimen(const Specimen& s, const std::string& path);
 Specimen load_specimen(const std::string& path);
+// The file's text, and the specimen from it (path names it in messages).
+std::string specimen_text(const Specimen& s);
+Specimen parse_specimen(const std::string& text, const std::string& path);
+// Throws (naming `where`) unless the discs are what the spec could have made: finite
+// positions inside the box (a wall overlap of half a radius allowed), radii in
+// [rmin / 2, 2.6 rmax], a porosity within 0.08 of the target.
+void check_specimen(const Specimen& s, const std::string& where);
+// Hash of everything that decides a generation: the spec, the seed, the generator's version.
+uint64_t specimen_recipe_hash(const SpecimenSpec& spec, uint64_t seed);
+// A cache on disk stands in for make_specimen(spec, seed) only if it loads and its recipe
+// hash is this spec's and seed's. Otherwise false, with why (naming the file) in words.
+bool load_specimen_cache(const std::string& path, const SpecimenSpec& spec, uint64_t seed,
+                         Specimen& out, std::string& why);
+// The specimen of (spec, seed) through the cache file path ("" for none): loaded if it
+// stands in (load_specimen_cache), else generated and saved there, saying on stderr why
+// a cache on disk was not used. A file at path that is not a specimen file is refused
+// (never overwritten).
+Specimen specimen_from_cache(const std::string& path, const SpecimenSpec& spec, uint64_t seed,
+                             const ProgressOptions* progress = nullptr);
 
 // A short human-readable summary (porosity, coordination, count, radii, stress).
 std::string specimen_report(const Specimen& s);

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "io/atomic_file.hpp"
+#include "io/read_file.hpp"
 #include "setup/material_io.hpp"
 #include "studies/paper_reference.hpp"
 #include "studies/sweep_run.hpp"
@@ -236,9 +237,13 @@ StudyStats study_stats(const StudySpec& s, const SweepTable& t, const SweepOptio
       const SweepRow& row = t.rows[c * s.seeds + seed];
       const std::string dir = sweep_row_dir(o, row);
       if (seed == 0) cs.seed1_dir = dir;
-      std::ifstream in(dir + "/summary.json");
       nlohmann::json j;
-      if (!in || !(in >> j) || j.value("interrupted", false)) {
+      try {
+        j = read_json_file(dir + "/summary.json", "run summary");
+      } catch (const InputFileError&) {
+        j = nullptr;  // missing or damaged: the run counts as failed
+      }
+      if (!j.is_object() || j.value("interrupted", false)) {
         ++st.failed_runs;
         continue;
       }

@@ -16,6 +16,7 @@
 
 #include "io/atomic_file.hpp"
 #include "io/config.hpp"
+#include "io/read_file.hpp"
 
 namespace fs = std::filesystem;
 
@@ -60,11 +61,23 @@ std::vector<std::string> split_csv_line(const std::string& line, const std::stri
 }
 
 std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open the sweep table");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return read_input_file(path, size_t{64} << 20, "sweep table");
+}
+
+// A byte that cannot stand in one line of jobs.txt (a newline splits the job) or
+// in a command line at all.
+bool has_control(const std::string& s) {
+  return std::any_of(s.begin(), s.end(), [](char ch) {
+    const unsigned char c = static_cast<unsigned char>(ch);
+    return (c < 0x20 && c != '\t') || c == 0x7f;
+  });
+}
+
+void check_cell(const std::string& col, const std::string& text, const std::string& where) {
+  if (has_control(col) || has_control(text))
+    throw std::runtime_error(where + ": column \"" + col +
+                             "\": the value holds a newline or another control character, which "
+                             "no command line (nor a line of jobs.txt) can carry");
 }
 
 // Absolute path of a row's scene: against the table's folder first, then the cwd.
@@ -103,6 +116,7 @@ SweepRow make_row(const std::vector<std::pair<std::string, std::string>>& cells,
   row.name = buf;
   row.cells.assign(t.columns.size(), "");
   for (const auto& [col, text] : cells) {
+    check_cell(col, text, where);
     if (col == "scene") {
       if (!text.empty()) scene = text;
     } else if (col == "name") {
@@ -165,11 +179,11 @@ void add_column(SweepTable& t, const std::string& c) {
 
 }  // namespace
 
-SweepTable parse_sweep_csv(const std::string& text, const std::string& file,
+SweepTable parse_sweep_csv(const std::string& raw, const std::string& file,
                            const std::string& default_scene) {
   SweepTable t;
   t.file = file;
-  std::istringstream in(text);
+  std::istringstream in(strip_utf8_bom(raw));
   std::string line;
   std::vector<std::string> header;
   int lineno = 0;
@@ -200,8 +214,10 @@ SweepTable parse_sweep_csv(const std::string& text, const std::string& file,
   return t;
 }
 
-SweepTable parse_sweep_toml(const std::string& text, const std::string& file,
+SweepTable parse_sweep_toml(const std::string& raw, const std::string& file,
                             const std::string& default_scene) {
+  const std::string text = strip_utf8_bom(raw);
+  guard_toml(text, file);
   toml::table tbl;
   try {
     tbl = toml::parse(text, file);
@@ -240,6 +256,22 @@ SweepTable read_sweep_table(const std::string& path, const std::string& default_
   if (ext == ".csv") return parse_sweep_csv(text, path, default_scene);
   if (ext == ".toml") return parse_sweep_toml(text, path, default_scene);
   throw std::runtime_error(path + ": a sweep table must end in .csv or .toml");
+}
+
+void check_sweep_rows(const SweepTable& t, const SweepOptions& o) {
+  for (const std::string& s : o.extra_sets)
+    if (has_control(s))
+      throw ConfigError("--set '" + s + "': holds a newline or control character");
+  for (const SweepRow& row : t.rows) {
+    std::vector<std::string> sets;
+    for (const auto& [k, v] : row.sets) sets.push_back(k + "=" + v);
+    sets.insert(sets.end(), o.extra_sets.begin(), o.extra_sets.end());
+    try {
+      (void)load_config(row.scene, sets);
+    } catch (const ConfigError& e) {
+      throw ConfigError(t.file + ": row \"" + row.name + "\" is not a valid scene: " + e.what());
+    }
+  }
 }
 
 const char* row_status_name(RowStatus s) {
@@ -408,6 +440,12 @@ std::string shell_quote(const std::string& s) {
 
 std::vector<std::string> emit_sweep_scripts(const SweepTable& t, const SweepOptions& o,
                                             const std::string& table_path, bool slurm) {
+  check_sweep_rows(t, o);
+  for (const std::string& p : {o.out_dir, fs::current_path().string(), table_path, o.binary})
+    if (has_control(p))
+      throw ConfigError("'" + p +
+                        "': a path with a newline or control character cannot go into "
+                        "jobs.txt");
   fs::create_directories(o.out_dir);
   const std::string out = fs::absolute(o.out_dir).lexically_normal().string();
   SweepOptions abs = o;

@@ -27,7 +27,8 @@ struct SweepTable {
 };
 
 // Reads a table: *.csv (header: optional scene and name, seed, scene keys) or *.toml
-// (an array of tables [[row]]; a top-level scene = "..." is every row's default).
+// (an array of tables [[row]]; a top-level scene = "..." is every row's default). A UTF-8
+// byte-order mark is skipped; a value holding a newline or control character is refused.
 // Scene paths are resolved against the table's folder, then the working folder;
 // default_scene (may be "") serves rows without one. Throws std::runtime_error naming
 // the file, line or row, and the bad value.
@@ -63,6 +64,11 @@ struct SweepResult {
   bool stopped = false;  // SIGINT/SIGTERM arrived; remaining rows not started
   double seconds = 0;
 };
+
+// Every row as the child would load it (its scene file, its columns and o.extra_sets),
+// before anything runs or is emitted: throws a ConfigError naming the table, the row and
+// the key for a column that is no key of the row's scene type or a value it refuses.
+void check_sweep_rows(const SweepTable& t, const SweepOptions& o);
 
 std::string sweep_row_dir(const SweepOptions& o, const SweepRow& row);
 std::string sweep_binary(const SweepOptions& o);

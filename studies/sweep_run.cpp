@@ -247,6 +247,7 @@ SweepResult run_sweep(const SweepTable& t, const SweepOptions& o, const std::vec
   } else {
     for (size_t r = 0; r < t.rows.size(); ++r) order.push_back(r);
   }
+  check_sweep_rows(t, o);
   fs::create_directories(o.out_dir);
   install_stop_handlers();
   (void)sweep_binary(o);  // fail before forking if it cannot be found

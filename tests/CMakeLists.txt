@@ -5,7 +5,8 @@ include(GoogleTest)
 #   unit       tests/<layer>/: the libraries alone, no rockcut binary (ctest -L unit)
 #   system     tests/system/: the rockcut program as a user runs it
 #   reproduce  tests/system/test_reproduce.cpp: the quick paper reproduction (rockcut binary)
-#   fuzz       the bounded libFuzzer run of the scene parser
+#   faults     tests/system/test_bad_input.cpp: bad input and crafted files (rockcut binary)
+#   fuzz       the bounded libFuzzer runs of the scene, checkpoint, specimen and material parsers
 function(rockcut_test src label)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
@@ -37,9 +38,11 @@ if(ROCKCUT_RENDER)
   endforeach()
 endif()
 file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/system/test_*.cpp)
-list(REMOVE_ITEM srcs ${CMAKE_CURRENT_SOURCE_DIR}/system/test_reproduce.cpp)
+list(REMOVE_ITEM srcs ${CMAKE_CURRENT_SOURCE_DIR}/system/test_reproduce.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/system/test_bad_input.cpp)
 foreach(src ${srcs})
   rockcut_test(${src} system)
 endforeach()
 rockcut_test(${CMAKE_CURRENT_SOURCE_DIR}/system/test_reproduce.cpp reproduce)
-rockcut_test(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/test_fuzz_config.cpp fuzz)
+rockcut_test(${CMAKE_CURRENT_SOURCE_DIR}/system/test_bad_input.cpp faults)
+rockcut_test(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/test_fuzz_parsers.cpp fuzz)

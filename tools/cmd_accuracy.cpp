@@ -24,6 +24,7 @@
 
 #include "engine/engine.hpp"
 #include "engine/model.hpp"
+#include "io/read_file.hpp"
 #include "tools/commands.hpp"
 #ifdef ROCKCUT_HAVE_RENDER
 #include "render/image.hpp"
@@ -157,9 +158,7 @@ Result run_scene_case(const Case& c, const AccArgs& a, const std::string& dir) {
     return r;
   }
   const std::string file = dir + "/summary.json";
-  std::ifstream f(file);
-  if (!f) throw std::runtime_error("accuracy: cannot read " + file);
-  const nlohmann::json j = nlohmann::json::parse(f);
+  const nlohmann::json j = read_json_file(file, "run summary");
   // The scene's own time, without process start and output writing, when it has one.
   if (j.contains("wall_time_s") && j["wall_time_s"].is_number())
     r.wall_s = j["wall_time_s"].get<double>();

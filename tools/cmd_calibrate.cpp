@@ -1,11 +1,18 @@
 // rockcut calibrate (--rock rockN | --ucs-MPa U --tensile-MPa T --E-GPa E --poisson NU)
 //                   [--name NAME] [--out-dir DIR] [--seeds 1,2,3] [--friction MU]
 //                   [--ts-tn-max B] [--bond contact|parallel] [--pb-lambda L]
-//                   [--rmin-mm R --rmax-mm R] [--threads N]
+//                   [--rmin-mm R --rmax-mm R] [--threads N] [--max-discs N]
 // Finds the micro parameters that reproduce a target with a bounded number of lab
 // runs; writes DIR/NAME.toml (loadable by scenes as material = "NAME") and
-// DIR/NAME-calibration.md.
+// DIR/NAME-calibration.md. The arguments (NAME a plain file name, DIR a folder it can
+// write, --rock or the four targets, the specimens' size) are checked before any run.
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <memory>
 
@@ -26,10 +33,41 @@ struct CalArgs {
   double friction = 0.5, ratio_max = 4.0, pb_lambda = 1.0, rmin_mm = 0, rmax_mm = 0;
   std::string bond = "contact";
   int threads = 0;
+  double max_discs = kDefaultMaxDiscs;
 };
+
+// A material name is a file name in --out-dir: nothing that leaves it or hides.
+void check_name(const std::string& n) {
+  const bool ok =
+      !n.empty() && n.size() <= 100 && n[0] != '.' && n[0] != '-' &&
+      std::all_of(n.begin(), n.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.';
+      });
+  if (!ok)
+    throw ConfigError("--name '" + n +
+                      "': a material name is a file name in --out-dir: letters, digits, '-', "
+                      "'_' and '.', not starting with '.' or '-' (no '/')");
+}
+
+// The output folder exists (or is made now) and takes files: found before any lab run.
+void check_out_dir(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw ConfigError("--out-dir '" + dir + "': exists and is not a folder");
+  fs::create_directories(dir, ec);
+  if (ec) throw ConfigError("--out-dir '" + dir + "': cannot create it: " + ec.message());
+  if (::access(dir.c_str(), W_OK | X_OK) != 0)
+    throw ConfigError("--out-dir '" + dir + "': cannot write into it: " + std::strerror(errno));
+}
 
 int calibrate_cmd(CalArgs a) {
   CalibrationTarget t;
+  const bool explicit_targets = a.ucs != 0 || a.tensile != 0 || a.E != 0 || a.nu != -1;
+  if (!a.rock.empty() && explicit_targets)
+    throw ConfigError("--rock '" + a.rock +
+                      "' sets all four targets from Table 2: give either --rock or --ucs-MPa, "
+                      "--tensile-MPa, --E-GPa and --poisson, not both");
   if (!a.rock.empty()) {
     const std::string digits = a.rock.rfind("rock", 0) == 0 ? a.rock.substr(4) : a.rock;
     const int k = digits.size() == 1 && digits[0] >= '1' && digits[0] <= '5' ? digits[0] - '0' : 0;
@@ -58,8 +96,10 @@ int calibrate_cmd(CalArgs a) {
     throw ConfigError("calibrate: --rmin-mm " + std::to_string(a.rmin_mm) +
                       " is larger than the largest radius");
   if (a.threads > 0) opt.threads = a.threads;
+  opt.max_discs = a.max_discs;
+  check_name(a.name);
+  check_out_dir(a.out_dir);
   const CalibrationResult r = calibrate(t, opt);
-  std::filesystem::create_directories(a.out_dir);
   const CalibrationRecord rec = calibration_record(r, t, opt);
   save_material(a.out_dir + "/" + a.name + ".toml", r.material, r.spec, &rec);
   write_calibration_report(r, t, opt, a.out_dir + "/" + a.name + "-calibration.md");
@@ -98,6 +138,9 @@ const RegisterCommand reg("calibrate", [](CLI::App& app) -> std::function<int()>
       ->check(CLI::Range(0.01, 100.0));
   app.add_option("--threads", a->threads, "lab runs side by side (default: all cores)")
       ->check(CLI::Range(1, 1024));
+  app.add_option("--max-discs", a->max_discs,
+                 "refuse specimens estimated above this many discs (default 1000000)")
+      ->check(CLI::Range(1.0, 4e9));
   app.add_flag("--quiet", a->quiet, "no progress lines");
   return [a] { return calibrate_cmd(*a); };
 });

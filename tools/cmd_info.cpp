@@ -3,10 +3,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "io/checkpoint.hpp"
 #include "io/h5file.hpp"
+#include "io/read_file.hpp"
 #include "io/results_h5.hpp"
 #include "tools/commands.hpp"
 
@@ -16,12 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string read_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("'" + path + "': cannot open for reading");
-  std::ostringstream s;
-  s << in.rdbuf();
-  if (in.bad()) throw std::runtime_error("'" + path + "': read error");
-  return s.str();
+  return read_input_file(path, std::numeric_limits<size_t>::max(), "file");
 }
 
 bool starts_with_magic(const std::string& path) {

@@ -14,6 +14,7 @@
 
 #include "io/atomic_file.hpp"
 #include "io/provenance.hpp"
+#include "io/read_file.hpp"
 #include "setup/material_io.hpp"
 #include "studies/named_study.hpp"
 #include "studies/paper_reference.hpp"
@@ -47,8 +48,7 @@ nlohmann::json run_child(const std::string& scene, const std::string& out,
   std::string cmd = "'" + self_exe() + "' run '" + scene + "' --out '" + out + "' --quiet";
   for (const auto& s : sets) cmd += " --set '" + s + "'";
   if (std::system(cmd.c_str()) != 0) return {};
-  std::ifstream in(out + "/summary.json");
-  return in ? nlohmann::json::parse(in) : nlohmann::json{};
+  return read_json_file(out + "/summary.json", "run summary");
 }
 
 std::string table2_markdown() {

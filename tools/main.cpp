@@ -6,12 +6,15 @@
 #include <cstdlib>
 #include <exception>
 #include <map>
+#include <new>
+#include <stdexcept>
 #include <string>
 
 #include "drivers/scene.hpp"
 #include "engine/engine.hpp"
 #include "io/config.hpp"
 #include "io/provenance.hpp"
+#include "io/read_file.hpp"
 #include "tools/commands.hpp"
 
 namespace rockcut::tools {
@@ -51,6 +54,22 @@ int main(int argc, char** argv) {
   } catch (const rockcut::Unstable& e) {
     std::fprintf(stderr, "rockcut: the run went unstable and was stopped: %s\n", e.what());
     return 3;
+  } catch (const std::bad_alloc&) {
+    // The library's own words ("std::bad_alloc") say nothing to a user.
+    std::fprintf(stderr,
+                 "rockcut: error: out of memory: the run needed more memory than the machine "
+                 "gave (a scene too large for it? the scene key max_discs bounds a specimen)\n");
+    return 1;
+  } catch (const std::length_error& e) {
+    std::fprintf(stderr,
+                 "rockcut: error: a size beyond what this machine can allocate was asked for "
+                 "(damaged input?; %s)\n",
+                 e.what());
+    return 1;
+  } catch (const nlohmann::json::exception& e) {
+    std::fprintf(stderr, "rockcut: error: malformed JSON data: %s\n",
+                 rockcut::json_error_text(e).c_str());
+    return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "rockcut: error: %s\n", e.what());
     return 1;

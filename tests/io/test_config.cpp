@@ -75,7 +75,7 @@ TEST(Config, UnknownKeyNamesFileKeyAndValue) {
 
 TEST(Config, UnknownListOrTableKeyIsWrittenOutInTheMessage) {
   // Written by node_text itself, not toml++'s formatter, which misbehaves on |x| < 1 in arrays
-  // (tests/fuzz/regressions/array-of-tables-small-float.toml).
+  // (tests/fuzz/regressions/config/array-of-tables-small-float.toml).
   expect_names(error_of("scene = \"cut\"\n[[b]]\nep = -0.5\nmm = -5.0\n"),
                {"bad.toml", "'b'", "[{ ep = -0.5, mm = -5.0 }]", "unknown key"});
   expect_names(error_of("scene = \"cut\"\nxs = [0.25, [1, 2], {}]\n"),
@@ -121,7 +121,8 @@ TEST(Config, ControlBytesAndDeepNestingAreRefused) {
   expect_names(error_of(std::string("scene = \"cut\"\n\0seed = 1\n", 22)),
                {"bad.toml", "control character"});
   expect_names(error_of("scene = \"cut\"\nx = [[[[[[[[[[1]]]]]]]]]]\n"), {"bad.toml", "nested"});
-  expect_names(error_of("scene = \"cut\"\ntitle = \"caf\xc3\xa9\"\n"), {"bad.toml", "ASCII"});
+  // Non-ASCII text is TOML only inside strings and comments (tests/io/test_scene_guard.cpp).
+  expect_names(error_of("scene = \"cut\"\ntitle = caf\xc3\xa9\n"), {"bad.toml", "non-ASCII"});
   expect_names(error_of("scene = \"cut\"\n[pick\n"),
                {"bad.toml"});  // parser's own error, with line
   expect_names(error_of(std::string(2u << 20, '#')), {"bad.toml", "1 MiB"});

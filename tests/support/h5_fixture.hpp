@@ -1,6 +1,11 @@
-// rockcut: a hand-built Model with random contents in every field, for I/O round trips.
+// rockcut: a hand-built Model with random contents in every field, for I/O round trips;
+// random but consistent (pairs sorted with i < j, bonds on pairs, the adjacency of the
+// pairs, indices in range), so that the checkpoint's check_model accepts it.
 #pragma once
+#include <algorithm>
+#include <cmath>
 #include <random>
+#include <set>
 #include <string>
 
 #include "engine/model.hpp"
@@ -27,9 +32,9 @@ inline Model random_model(uint64_t seed, size_t n = 50, size_t nb = 80, size_t n
     mat.name = "mat" + std::to_string(k);
     mat.density = 2000 + 100 * u(g);
     mat.bond = k ? BondModel::kParallel : BondModel::kContact;
-    mat.tn_mean = u(g);
-    mat.pb_ks = u(g);
-    mat.pb_ts_std = u(g);
+    mat.tn_mean = std::abs(u(g));
+    mat.pb_ks = std::abs(u(g));
+    mat.pb_ts_std = std::abs(u(g));
     m.params.materials.push_back(mat);
   }
   ParticleState& p = m.p;
@@ -37,6 +42,8 @@ inline Model random_model(uint64_t seed, size_t n = 50, size_t nb = 80, size_t n
                   &p.inv_i, &p.m, &p.inertia, &p.x0, &p.y0})
     fill(*v, n);
   for (auto& r : p.r) r = 0.001 + std::abs(r) * 0.002;
+  for (auto* v : {&p.inv_m, &p.inv_i, &p.m, &p.inertia})
+    for (double& x : *v) x = std::abs(x);
   p.mat.resize(n);
   p.fix.resize(n);
   p.id.resize(n);
@@ -45,31 +52,56 @@ inline Model random_model(uint64_t seed, size_t n = 50, size_t nb = 80, size_t n
     p.fix[k] = static_cast<uint8_t>(g() % 8);
     p.id[k] = static_cast<uint32_t>(k * 3 + 1);
   }
+  // Distinct random pairs i < j: the bonds' first, then more, sorted into the pair list.
+  auto pair_key = [](uint32_t i, uint32_t j) { return (uint64_t(i) << 32) | j; };
+  std::set<uint64_t> pairs;
+  std::vector<uint64_t> bonded;
+  const size_t ncont = std::max(2 * n, nb);
+  while (pairs.size() < ncont) {
+    uint32_t i = static_cast<uint32_t>(g() % n), j = static_cast<uint32_t>(g() % n);
+    if (i == j) continue;
+    if (i > j) std::swap(i, j);
+    if (pairs.insert(pair_key(i, j)).second && bonded.size() < nb) bonded.push_back(pair_key(i, j));
+  }
   BondState& b = m.bonds;
   b.model = BondModel::kParallel;
   for (size_t k = 0; k < nb; ++k) {
-    b.i.push_back(static_cast<uint32_t>(g() % n));
-    b.j.push_back(static_cast<uint32_t>(g() % n));
+    b.i.push_back(static_cast<uint32_t>(bonded[k] >> 32));
+    b.j.push_back(static_cast<uint32_t>(bonded[k] & 0xffffffffu));
     b.intact.push_back(static_cast<uint8_t>(k % 3 != 0));
     b.break_step.push_back(k % 3 != 0 ? -1 : static_cast<int64_t>(10 * k));
   }
   fill(b.tn, nb);
   fill(b.ts, nb);
+  for (double& x : b.tn) x = std::abs(x);
+  for (double& x : b.ts) x = std::abs(x);
   fill(b.pb_fn, nb);
   fill(b.pb_fs, nb);
   fill(b.pb_m, nb);
   ContactList& c = m.contacts;
-  size_t ncont = 2 * n;
-  for (size_t k = 0; k < ncont; ++k) {
-    c.i.push_back(static_cast<uint32_t>(g() % n));
-    c.j.push_back(static_cast<uint32_t>(g() % n));
-    c.bond.push_back(static_cast<int32_t>(g() % nb) - 1);
+  const std::vector<uint64_t> sorted(pairs.begin(), pairs.end());
+  for (uint64_t key : sorted) {
+    c.i.push_back(static_cast<uint32_t>(key >> 32));
+    c.j.push_back(static_cast<uint32_t>(key & 0xffffffffu));
+    c.bond.push_back(-1);
   }
+  for (size_t k = 0; k < nb; ++k)
+    c.bond[std::lower_bound(sorted.begin(), sorted.end(), bonded[k]) - sorted.begin()] =
+        static_cast<int32_t>(k);
   for (auto* v : {&c.fn, &c.fs, &c.fx, &c.fy, &c.ti, &c.tj, &c.kn}) fill(*v, ncont);
-  for (size_t k = 0; k <= n; ++k) c.adj_start.push_back(static_cast<uint32_t>(2 * k));
-  for (size_t k = 0; k < 2 * n; ++k) {
-    c.adj_idx.push_back(static_cast<uint32_t>(g() % ncont));
-    c.adj_sign.push_back(k % 2 ? 1 : -1);
+  for (double& x : c.kn) x = std::abs(x);
+  // The CSR adjacency of the pairs, as the engine builds it.
+  c.adj_start.assign(n + 1, 0);
+  for (size_t k = 0; k < ncont; ++k) ++c.adj_start[c.i[k] + 1], ++c.adj_start[c.j[k] + 1];
+  for (size_t q = 0; q < n; ++q) c.adj_start[q + 1] += c.adj_start[q];
+  c.adj_idx.resize(2 * ncont);
+  c.adj_sign.resize(2 * ncont);
+  std::vector<uint32_t> at(c.adj_start.begin(), c.adj_start.end() - 1);
+  for (size_t k = 0; k < ncont; ++k) {
+    const uint32_t a = at[c.i[k]]++, q = at[c.j[k]]++;
+    c.adj_idx[a] = c.adj_idx[q] = static_cast<uint32_t>(k);
+    c.adj_sign[a] = -1;
+    c.adj_sign[q] = 1;
   }
   m.walls.group_names = {"pick", "boundary"};
   for (size_t k = 0; k < nw; ++k) {
@@ -98,9 +130,12 @@ inline Model random_model(uint64_t seed, size_t n = 50, size_t nb = 80, size_t n
   for (auto* v : {&m.walls.group_fx, &m.walls.group_fy, &m.walls.group_m, &m.walls.group_refx,
                   &m.walls.group_refy})
     fill(*v, 2);
-  for (size_t k = 0; k < n / 2; ++k) {
-    m.wall_contacts.p.push_back(static_cast<uint32_t>(g() % n));
-    m.wall_contacts.w.push_back(static_cast<uint32_t>(g() % nw));
+  std::set<uint64_t> near;  // disc-wall pairs, sorted by (disc, wall)
+  while (near.size() < std::min(n / 2, n * nw))
+    near.insert(pair_key(static_cast<uint32_t>(g() % n), static_cast<uint32_t>(g() % nw)));
+  for (uint64_t key : near) {
+    m.wall_contacts.p.push_back(static_cast<uint32_t>(key >> 32));
+    m.wall_contacts.w.push_back(static_cast<uint32_t>(key & 0xffffffffu));
   }
   fill(m.wall_contacts.fn, n / 2);
   fill(m.wall_contacts.fs, n / 2);

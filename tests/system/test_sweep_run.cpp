@@ -53,7 +53,9 @@ std::string box_scene(const std::string& dir) {
   return p;
 }
 
-// Eight rows: six box rows, one out-of-range value, one tiny cut.
+// Eight rows: six box rows, one cut that fails in its child (a cut depth the block cannot
+// hold: valid for the schema, refused by the scene; values the schema refuses stop the
+// whole sweep before it starts, tests/system/test_bad_input.cpp), one tiny cut.
 std::string eight_row_table(const std::string& dir) {
   write(dir + "/prov5.toml", kMaterial);
   write(dir + "/cut.toml", "scene = \"cut\"\nmaterial = \"" + dir + "/prov5.toml\"\n");
@@ -62,7 +64,7 @@ std::string eight_row_table(const std::string& dir) {
       "cut.stop_penetration_mm,output.movie_every_mm,output.results_h5\n";
   for (int k = 1; k <= 6; ++k)
     t += "box.toml,b" + std::to_string(k) + "," + std::to_string(k) + ",200,,,,,,\n";
-  t += "box.toml,bad,7,-5,,,,,,\n";
+  t += "cut.toml,bad,7,,12,8,9,0.2,0,false\n";
   t += "cut.toml,cut,1,,12,8,3,0.2,0,false\n";
   write(dir + "/table.csv", t);
   box_scene(dir);
@@ -94,7 +96,7 @@ TEST(Sweep, RunsSkipsAndRerunsChangedRows) {
   EXPECT_EQ(r.rows[6].status, RowStatus::kFailed);
   EXPECT_EQ(r.rows[6].exit_code, 2);
   const std::string err = read(dir + "/out/bad/error.log");
-  EXPECT_NE(err.find("box.steps"), std::string::npos) << err;
+  EXPECT_NE(err.find("pick.cut_depth_mm"), std::string::npos) << err;
   EXPECT_NE(err.find("exit code: 2"), std::string::npos) << err;
   EXPECT_TRUE(fs::exists(dir + "/out/cut/summary.json"));
 
