@@ -227,48 +227,49 @@ Specimen load_specimen(const std::string& path) {
   return parse_specimen(read_input_file(path, size_t{1} << 30, "specimen file"), path);
 }
 
-Specimen parse_specimen(const std::string& text, const std::string& path) {
-  Reader in{path, text};
-  std::string line;
-  if (!in.next(line) || (line != kHeader2 && line != kHeader1))
-    throw std::runtime_error(path + ":1: not a rockcut specimen file (no '" + kHeader2 + "' line)");
-  const bool v2 = line == kHeader2;
-  Specimen s;
+namespace {
+
+// The header lines up to "discs N": every key known, none twice, the spec's all there.
+// Returns N.
+uint64_t read_header(Specimen& s, Reader& in, bool v2) {
   std::vector<std::string> seen;
-  uint64_t n = 0;
-  bool have_discs = false;
-  while (!have_discs && in.next(line)) {
+  std::string line;
+  while (in.next(line)) {
     std::istringstream ls(line);
     std::string key, val, extra;
     ls >> key >> val;
     if (key.empty()) in.fail("empty line in the header");
     if (ls >> extra) in.fail("'" + key + "': one value expected, found more");
-    for (const std::string& k : seen)
-      if (k == key) in.fail("'" + key + "' appears twice");
+    if (std::find(seen.begin(), seen.end(), key) != seen.end())
+      in.fail("'" + key + "' appears twice");
     seen.push_back(key);
+    char* end = nullptr;
     if (key == "discs") {
-      char* end = nullptr;
       errno = 0;
-      n = std::strtoull(val.c_str(), &end, 10);
+      const uint64_t n = std::strtoull(val.c_str(), &end, 10);
       if (val.empty() || *end || errno || val[0] == '-') in.fail("bad disc count '" + val + "'");
-      have_discs = true;
-    } else if (key == "recipe_hash") {
-      char* end = nullptr;
+      for (const char* k : {"shape", "seed", "x0", "y0", "width", "height", "diameter", "rmin",
+                            "rmax", "porosity_target", "density", "kn_generation"})
+        if (std::find(seen.begin(), seen.end(), k) == seen.end())
+          in.fail("the header lacks '" + std::string(k) + "'");
+      if (v2 && !s.recipe_hash) in.fail("the header lacks 'recipe_hash'");
+      return n;
+    }
+    if (key == "recipe_hash") {
       s.recipe_hash = std::strtoull(val.c_str(), &end, 16);
       if (val.size() != 16 || *end) in.fail("bad recipe_hash '" + val + "'");
     } else {
       read_header_value(s, key, val, in);
     }
   }
-  if (!have_discs) throw std::runtime_error(path + ": missing 'discs' line (truncated?)");
-  for (const char* key : {"shape", "seed", "x0", "y0", "width", "height", "diameter", "rmin",
-                          "rmax", "porosity_target", "density", "kn_generation"})
-    if (std::find(seen.begin(), seen.end(), key) == seen.end())
-      throw std::runtime_error(path + ": header lacks '" + key + "'");
-  if (v2 && !s.recipe_hash) throw std::runtime_error(path + ": header lacks 'recipe_hash'");
+  throw std::runtime_error(in.path + ": missing 'discs' line (truncated?)");
+}
+
+// The n disc lines, then (version 2) the "end" line with their hash, then nothing.
+void read_discs(Specimen& s, uint64_t n, Reader& in, bool v2) {
   if (n == 0) in.fail("the specimen holds no discs");
   // Checked before any allocation: a count the file cannot hold is refused, not tried.
-  const uint64_t room = (text.size() - std::min(in.at, text.size())) / kMinDiscLine;
+  const uint64_t room = (in.text.size() - std::min(in.at, in.text.size())) / kMinDiscLine;
   if (n > room)
     in.fail("claims " + std::to_string(n) + " discs, but the rest of the file holds at most " +
             std::to_string(room) + " disc lines (truncated or damaged)");
@@ -276,9 +277,10 @@ Specimen parse_specimen(const std::string& text, const std::string& path) {
   s.y.resize(n);
   s.r.resize(n);
   Fnv h;
+  std::string line;
   for (size_t k = 0; k < n; ++k) {
     if (!in.next(line))
-      throw std::runtime_error(path + ": holds " + std::to_string(k) +
+      throw std::runtime_error(in.path + ": holds " + std::to_string(k) +
                                " disc lines, its header says " + std::to_string(n) +
                                " (truncated)");
     read_disc(s, k, line, in);
@@ -286,7 +288,7 @@ Specimen parse_specimen(const std::string& text, const std::string& path) {
   }
   if (v2) {
     if (!in.next(line) || line.rfind("end ", 0) != 0)
-      throw std::runtime_error(path + ": no 'end' line after the " + std::to_string(n) +
+      throw std::runtime_error(in.path + ": no 'end' line after the " + std::to_string(n) +
                                " discs (truncated, or more discs than the header says)");
     if (line != "end " + hex(h.h))
       in.fail("the disc lines do not match their hash (the file was changed after it was written)");
@@ -294,17 +296,30 @@ Specimen parse_specimen(const std::string& text, const std::string& path) {
   while (in.next(line))
     if (line.find_first_not_of(" \t") != std::string::npos)
       in.fail("trailing data after the " + std::to_string(n) + " discs");
+}
+
+}  // namespace
+
+Specimen parse_specimen(const std::string& text, const std::string& path) {
+  Reader in{path, text};
+  std::string line;
+  if (!in.next(line) || (line != kHeader2 && line != kHeader1))
+    throw std::runtime_error(path + ":1: not a rockcut specimen file (no '" + kHeader2 + "' line)");
+  const bool v2 = line == kHeader2;
+  Specimen s;
+  read_discs(s, read_header(s, in, v2), in, v2);
   check_specimen(s, path);
-  s.report.discs = n;
+  SpecimenReport& rep = s.report;
+  rep.discs = s.size();
+  rep.rmin = 1e300;
+  rep.rmax = 0.0;
   double rsum = 0.0;
-  s.report.rmin = 1e300;
-  s.report.rmax = 0.0;
   for (double r : s.r) {
     rsum += r;
-    s.report.rmin = std::min(s.report.rmin, r);
-    s.report.rmax = std::max(s.report.rmax, r);
+    rep.rmin = std::min(rep.rmin, r);
+    rep.rmax = std::max(rep.rmax, r);
   }
-  s.report.rmean = rsum / double(n);
+  rep.rmean = rsum / double(s.size());
   return s;
 }
 

@@ -46,16 +46,19 @@ share() {  # the target's seconds out of secs, by the weights above
 flags=(-std=c++17 -O1 -g -DNDEBUG -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
        -I"$root")
 obj_of() { echo "$bdir/obj/$(echo "$1" | tr / _).o"; }
-headers=$(ls "$root"/io/*.hpp "$root"/setup/*.hpp "$root"/engine/*.hpp "$root"/kernels/*.hpp "$root"/tests/support/*.hpp)
-stale() {  # an object older than its source, a header or this script
-  local o=$1 s=$2
-  [ ! -f "$o" ] || [ -n "$(find "$root/$s" $headers "$0" -newer "$o" | head -1)" ]
+# An object is stale when it is missing or older than its source, a header it includes (its
+# .d file, written by -MMD) or this script.
+stale() {
+  local o=$1 s=$2 deps
+  [ -f "$o" ] && [ -f "$o.d" ] || return 0
+  deps=$(sed -e 's/^[^:]*://' -e 's/\\$//' "$o.d")
+  [ -n "$(find "$root/$s" $deps "$0" -newer "$o" 2>/dev/null | head -1)" ]
 }
 compile() {
   local s=$1 o
   o=$(obj_of "$s")
   # Built into a temp and renamed: a killed build leaves no half object.
-  "$cxx" "${flags[@]}" -c "$root/$s" -o "$o.new" && mv "$o.new" "$o"
+  "$cxx" "${flags[@]}" -MMD -MF "$o.d" -c "$root/$s" -o "$o.new" && mv "$o.new" "$o"
 }
 todo=()
 for t in $targets; do
@@ -75,7 +78,10 @@ while [ $running -gt 0 ]; do wait -n || failed=1; running=$((running - 1)); done
 for t in $targets; do
   objs=()
   for s in $(sources "$t"); do objs+=("$(obj_of "$s")"); done
-  "$cxx" -fsanitize=fuzzer,address,undefined "${objs[@]}" -o "$bdir/fuzz_$t"
+  exe=$bdir/fuzz_$t
+  if [ ! -x "$exe" ] || [ -n "$(find "${objs[@]}" -newer "$exe" | head -1)" ]; then
+    "$cxx" -fsanitize=fuzzer,address,undefined "${objs[@]}" -o "$exe"
+  fi
 done
 
 export ROCKCUT_SCENE_KEYS=$root/docs/scene-keys.md

@@ -107,21 +107,24 @@ std::vector<std::string> tiny_cut(const std::string& out, std::vector<std::strin
 // particle arrays of unequal lengths, crashed --resume (SIGSEGV) and passed `info`.
 TEST(BadInput, CraftedCheckpointsAreRefusedByResumeAndInfo) {
   const std::string dir = fresh_dir("ckpt");
-  ASSERT_EQ(run_bin(tiny_cut(dir), "ckpt-run").rc, 0);
+  // Checkpoints every 1000 steps: checkpoint.prev.bin is one from the middle of the cut,
+  // from which a resume steps on.
+  ASSERT_EQ(run_bin(tiny_cut(dir, {"output.checkpoint_every=1000"}), "ckpt-run").rc, 0);
   rockcut::Model m;
   nlohmann::json driver;
   std::string scene;
   const std::string path = dir + "/" + rockcut::kCheckpointFile;
-  rockcut::parse_checkpoint(slurp(path), path, m, driver, scene);
+  const std::string prev = dir + "/" + rockcut::kCheckpointPrev;
+  rockcut::parse_checkpoint(slurp(prev), prev, m, driver, scene);
   for (int variant = 0; variant < 2; ++variant) {
     rockcut::Model bad = m;
     if (variant == 0)
-      bad.contacts.j.back() = static_cast<uint32_t>(bad.p.size() + 1000);
+      bad.contacts.j.back() = 0xfffffff0u;  // far past the disc arrays
     else
       bad.p.vx.resize(bad.p.size() / 2);
     spit(path, rockcut::checkpoint_bytes(bad, driver, scene));
-    fs::remove(dir + "/" + rockcut::kCheckpointPrev);
-    std::vector<std::string> args = tiny_cut(dir);
+    fs::remove(prev);
+    std::vector<std::string> args = tiny_cut(dir, {"output.checkpoint_every=1000"});
     args.push_back("--resume");
     const Result r = run_bin(args, "ckpt-resume");
     expect_refused(r, {path, variant == 0 ? "section contacts" : "section particles",
