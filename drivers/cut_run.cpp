@@ -153,7 +153,7 @@ struct CutRunner {
       s.x_entry = st.x_entry;
       s.pick.tip_x = st.tip_x;
     } else {
-      m = build_cut_model(cfg, s, opt.out_dir, !opt.quiet);
+      m = build_cut_model(cfg, s, opt);
       st.x_entry = s.x_entry;
       st.tip_x = s.pick.tip_x;
       st.settle_cracks = s.settle_cracks;

@@ -293,11 +293,11 @@ void settle_block(Model& m, CutSetup& s) {
 
 }  // namespace
 
-Model build_cut_model(const Config& cfg, CutSetup& s, const std::string& out_dir, bool progress) {
+Model build_cut_model(const Config& cfg, CutSetup& s, const RunOptions& opt) {
   Model m;
   apply_sim_keys(cfg, m.params.sim);
   m.params.materials = {s.mat};
-  const Specimen sp = scene_specimen(cfg, "block.specimen_file", s.spec, out_dir, progress);
+  const Specimen sp = scene_specimen(cfg, "block.specimen_file", s.spec, opt);
   add_specimen_discs(m, sp, 0);
   double W = s.block_width, H = s.block_height;
   const uint64_t seed = static_cast<uint64_t>(cfg.integer("seed"));

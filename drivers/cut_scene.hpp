@@ -39,8 +39,7 @@ struct CutSetup {
 CutSetup cut_setup(const Config& cfg);
 
 // The block (specimen discs, bonds), its fixed walls and the pick, ready to step.
-Model build_cut_model(const Config& cfg, CutSetup& setup, const std::string& out_dir,
-                      bool progress = false);
+Model build_cut_model(const Config& cfg, CutSetup& setup, const RunOptions& opt);
 
 // Penetration after the pick has travelled `travel` metres.
 double cut_penetration(const CutSetup& s, double travel);

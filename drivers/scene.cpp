@@ -12,7 +12,6 @@
 #include "drivers/scene_lab.hpp"
 #include "io/atomic_file.hpp"
 #include "io/provenance.hpp"
-#include "setup/specimen.hpp"
 
 namespace rockcut {
 namespace {
@@ -28,10 +27,6 @@ Schema scene_common_schema() {
       {"title", KeyType::kString, "", "", "free text shown in captions and summaries"},
       {"seed", KeyType::kInt, "1", "", "seed of the specimen and the bond strengths", 0,
        4294967295.0},
-      {"max_discs", KeyType::kInt, std::to_string(static_cast<long long>(kDefaultMaxDiscs)), "",
-       "refuse to build a specimen (or box) estimated above this many discs (about 1 kB of "
-       "memory each); raise it for a larger one",
-       1, 4e9},
       {"sim.thickness_m", KeyType::kFloat, "1.0", "m",
        "disc thickness t (PFC2D: 1 m; forces per metre)", 1e-6, 100},
       {"sim.damping",

@@ -8,6 +8,7 @@
 #include "engine/model.hpp"
 #include "io/config.hpp"
 #include "io/frame_sink.hpp"
+#include "setup/specimen.hpp"
 
 namespace rockcut {
 
@@ -18,6 +19,9 @@ struct RunOptions {
   bool quiet = false;
   bool resume = false;        // continue from out_dir's last checkpoint
   FrameSink* sink = nullptr;  // pictures; nullptr draws nothing
+  // Refuse a specimen or box estimated above this many discs (--max-discs): a limit of
+  // the machine, not part of the scene (a sweep's finished rows stay finished).
+  double max_discs = kDefaultMaxDiscs;
 };
 
 struct SceneType {

@@ -10,9 +10,9 @@
 #include <cstdio>
 
 #include "drivers/scene.hpp"
+#include "drivers/scene_specimen.hpp"
 #include "engine/engine.hpp"
 #include "kernels/contact_laws.hpp"
-#include "setup/specimen.hpp"
 
 namespace rockcut {
 namespace {
@@ -77,7 +77,7 @@ Wall make_segment(double ax, double ay, double bx, double by, double k, int grou
   return w;
 }
 
-void build_box(const Config& cfg, Model& m) {
+void build_box(const Config& cfg, Model& m, double max_discs) {
   const double W = cfg.num("box.width_mm") * 1e-3, H = cfg.num("box.height_mm") * 1e-3;
   const double rmin = cfg.num("box.rmin_mm") * 1e-3, rmax = cfg.num("box.rmax_mm") * 1e-3;
   if (rmin > rmax) cfg.fail("box.rmin_mm", "larger than box.rmax_mm");
@@ -94,11 +94,7 @@ void build_box(const Config& cfg, Model& m) {
   // The lattice's size before it is built: a box of 10^12 discs is refused, not allocated.
   const double rows = std::floor(std::max(0.0, H - 2 * rmax) / (s * 0.8660254037844386)) + 1;
   const double cols = std::floor(std::max(0.0, W - 2 * rmax) / s) + 1;
-  if (rows * cols > double(cfg.integer("max_discs")))
-    cfg.fail("max_discs", "the box needs " +
-                              describe_estimate(rows * cols, rows * cols * kBytesPerDisc) +
-                              "; make it smaller or its discs larger, or raise the limit "
-                              "(--set max_discs=N) if the machine can hold it");
+  check_scene_size(cfg, "the box", rows * cols, max_discs);
   std::uniform_real_distribution<double> ur(rmin, rmax), uj(-0.05 * s, 0.05 * s);
   std::uniform_real_distribution<double> ua(0, 2 * M_PI);
   const double speed = cfg.num("box.speed_m_s");
@@ -156,10 +152,10 @@ void bond_box(const Config& cfg, Model& m) {
 
 }  // namespace
 
-Model build_box_model(const Config& cfg) {
+Model build_box_model(const Config& cfg, double max_discs) {
   Model m;
   apply_sim_keys(cfg, m.params.sim);
-  build_box(cfg, m);
+  build_box(cfg, m, max_discs);
   {
     // Relax the lattice overlaps with strong local damping before anything else.
     const SimParams keep = m.params.sim;
@@ -184,7 +180,7 @@ Model build_box_model(const Config& cfg) {
 namespace {
 
 int run_box(const Config& cfg, const RunOptions& opt) {
-  Model m = build_box_model(cfg);
+  Model m = build_box_model(cfg, opt.max_discs);
   Engine e(m);
   const int64_t steps = cfg.integer("box.steps"), every = cfg.integer("output.history_every");
   std::vector<std::vector<double>> hist;

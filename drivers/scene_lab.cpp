@@ -121,7 +121,7 @@ uint64_t lab_bond_seed(const Config& cfg) { return static_cast<uint64_t>(cfg.int
 
 int run_ucs_scene(const Config& cfg, const RunOptions& opt) {
   const LabSetup ls = lab_setup(cfg, true);
-  const Specimen sp = scene_specimen(cfg, "specimen.file", ls.spec, opt.out_dir, !opt.quiet);
+  const Specimen sp = scene_specimen(cfg, "specimen.file", ls.spec, opt);
   const UcsResult r = run_ucs(sp, ls.mat, ls.lab, lab_bond_seed(cfg));
   write_ucs_csv(r, opt.out_dir + "/stress_strain.csv");
   nlohmann::json j =
@@ -157,7 +157,7 @@ int run_ucs_scene(const Config& cfg, const RunOptions& opt) {
 
 int run_brazilian_scene(const Config& cfg, const RunOptions& opt) {
   const LabSetup ls = lab_setup(cfg, false);
-  const Specimen sp = scene_specimen(cfg, "specimen.file", ls.spec, opt.out_dir, !opt.quiet);
+  const Specimen sp = scene_specimen(cfg, "specimen.file", ls.spec, opt);
   const BrazilianResult r = run_brazilian(sp, ls.mat, ls.lab, lab_bond_seed(cfg));
   write_brazilian_csv(r, opt.out_dir + "/force_displacement.csv");
   nlohmann::json j =

@@ -1,26 +1,40 @@
 // rockcut: the specimen of a scene, from its cache file when one is named.
 #include "drivers/scene_specimen.hpp"
 
-#include "drivers/scene.hpp"
+#include <cstdio>
 
 namespace rockcut {
 
-void check_scene_size(const Config& cfg, const SpecimenSpec& spec) {
-  const std::string big = specimen_size_problem(spec, double(cfg.integer("max_discs")));
-  if (!big.empty())
-    cfg.fail("max_discs", big +
-                              "; make the block smaller or its discs larger, or raise the "
-                              "limit (--set max_discs=N) if the machine can hold it");
+namespace {
+
+[[noreturn]] void too_large(const Config& cfg, const std::string& problem) {
+  throw ConfigError(cfg.file + ": " + problem +
+                    "; make the block smaller or its discs larger, or raise the limit with "
+                    "--max-discs N if the machine can hold it");
+}
+
+}  // namespace
+
+void check_scene_size(const Config& cfg, const SpecimenSpec& spec, double max_discs) {
+  const std::string big = specimen_size_problem(spec, max_discs);
+  if (!big.empty()) too_large(cfg, big);
+}
+
+void check_scene_size(const Config& cfg, const std::string& what, double discs, double max_discs) {
+  if (discs <= max_discs) return;
+  char lim[32];
+  std::snprintf(lim, sizeof lim, "%.0f", max_discs);
+  too_large(cfg, what + " needs " + describe_estimate(discs, discs * kBytesPerDisc) +
+                     ", above the limit of " + lim + " discs");
 }
 
 Specimen scene_specimen(const Config& cfg, const std::string& cache_key, const SpecimenSpec& spec,
-                        const std::string& out_dir, bool progress) {
-  check_scene_size(cfg, spec);
-  const std::string& cache = cfg.str(cache_key);
+                        const RunOptions& opt) {
+  check_scene_size(cfg, spec, opt.max_discs);
   const uint64_t seed = static_cast<uint64_t>(cfg.integer("seed"));
   ProgressOptions po;
-  Specimen sp = specimen_from_cache(cache, spec, seed, progress ? &po : nullptr);
-  save_specimen(sp, out_dir + "/specimen.txt");
+  Specimen sp = specimen_from_cache(cfg.str(cache_key), spec, seed, opt.quiet ? nullptr : &po);
+  save_specimen(sp, opt.out_dir + "/specimen.txt");
   return sp;
 }
 

@@ -73,8 +73,8 @@ struct SpecimenEstimate {
 };
 inline constexpr double kBytesPerDisc = 1000.0;
 SpecimenEstimate estimate_specimen(const SpecimenSpec& spec);
-// The default limit on the discs of one specimen (the scene key max_discs, calibrate's
-// --max-discs): ~1 GB of memory and days of cutting; a user who means it raises it.
+// The default limit on the discs of one specimen (--max-discs of run, sweep and
+// calibrate): ~1 GB of memory and days of cutting; a user who means it raises it.
 inline constexpr double kDefaultMaxDiscs = 1e6;
 // "" when the estimate is within max_discs, else what is wrong in words (the estimate,
 // its memory and the limit), for the caller to add how to raise the limit.

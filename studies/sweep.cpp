@@ -309,6 +309,11 @@ std::vector<std::string> sweep_row_command(const SweepRow& row, const SweepOptio
   for (const auto& [k, v] : row.sets) a.insert(a.end(), {"--set", k + "=" + v});
   for (const std::string& s : o.extra_sets) a.insert(a.end(), {"--set", s});
   a.insert(a.end(), {"--quiet", "--threads", std::to_string(o.threads_per_job)});
+  if (o.max_discs > 0) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.0f", o.max_discs);
+    a.insert(a.end(), {"--max-discs", buf});
+  }
   if (resume) a.push_back("--resume");
   return a;
 }

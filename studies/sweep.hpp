@@ -44,6 +44,7 @@ struct SweepOptions {
   int threads_per_job = 1;  // --threads of each child
   std::string binary;       // the rockcut executable; "" = this process (/proc/self/exe)
   std::vector<std::string> extra_sets;  // key=value given to every row, after its own
+  double max_discs = 0;                 // --max-discs of every row; 0: the run's default
   bool progress = true;                 // progress line on `log`
   std::FILE* log = stderr;
   int error_tail_lines = 20;  // stderr lines kept in error.log

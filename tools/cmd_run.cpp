@@ -1,4 +1,5 @@
 // rockcut run SCENE --out DIR [--set key=value]... [--threads N] [--quiet] [--resume]
+//             [--max-discs N]
 #include <memory>
 
 #include "drivers/scene.hpp"
@@ -50,6 +51,10 @@ const RegisterCommand reg("run", [](CLI::App& app) -> std::function<int()> {
       ->check(CLI::Range(0, 1024));
   app.add_flag("--quiet", a->opt.quiet, "no progress output");
   app.add_flag("--resume", a->opt.resume, "continue from the output folder's last checkpoint");
+  app.add_option("--max-discs", a->opt.max_discs,
+                 "refuse a specimen or box estimated above this many discs (default 1000000, "
+                 "about 1 GB)")
+      ->check(CLI::Range(1.0, 4e9));
   return [a] { return run(*a); };
 });
 

@@ -65,6 +65,9 @@ const RegisterCommand reg("sweep", [](CLI::App& app) -> std::function<int()> {
                  "jobs.txt + combine.sh) or parallel (jobs.txt + combine.sh)")
       ->check(CLI::IsMember({"slurm", "parallel"}));
   app.add_option("--binary", a->opt.binary, "rockcut executable the rows run (default: this one)");
+  app.add_option("--max-discs", a->opt.max_discs,
+                 "--max-discs of every row's run (default: the run's, 1000000)")
+      ->check(CLI::Range(1.0, 4e9));
   app.add_flag("--combine-only", a->combine_only,
                "only (re)build DIR/sweep.csv from the row folders");
   app.add_flag("--quiet", a->quiet, "no progress line");

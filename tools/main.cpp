@@ -58,7 +58,7 @@ int main(int argc, char** argv) {
     // The library's own words ("std::bad_alloc") say nothing to a user.
     std::fprintf(stderr,
                  "rockcut: error: out of memory: the run needed more memory than the machine "
-                 "gave (a scene too large for it? the scene key max_discs bounds a specimen)\n");
+                 "gave (a scene too large for it? --max-discs bounds a specimen)\n");
     return 1;
   } catch (const std::length_error& e) {
     std::fprintf(stderr,

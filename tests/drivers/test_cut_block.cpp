@@ -33,7 +33,10 @@ Model build(const Config& cfg, CutSetup& s) {
   s = cut_setup(cfg);
   const std::string out = fs::temp_directory_path() / "rockcut_carve";
   fs::create_directories(out);
-  return build_cut_model(cfg, s, out);
+  RunOptions opt;
+  opt.out_dir = out;
+  opt.quiet = true;
+  return build_cut_model(cfg, s, opt);
 }
 
 }  // namespace

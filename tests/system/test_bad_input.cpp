@@ -182,18 +182,24 @@ TEST(BadInput, HugeSpecimensAreRefusedBeforeBuildingAndGenerationShowsProgress) 
   Result r = run_bin({"run", kRoot + "/scenes/cut.toml", "--out", dir + "/a", "--set",
                       "block.width_mm=2000", "--set", "block.height_mm=2000"},
                      "size-cut");
-  expect_refused(r, {"max_discs", "million discs", "GB of memory", "--set max_discs="});
+  expect_refused(r, {"scenes/cut.toml", "million discs", "GB of memory", "--max-discs N"});
   EXPECT_LT(r.seconds, 5.0);
   r = run_bin({"run", kRoot + "/scenes/cut.toml", "--out", dir + "/b", "--set",
                "block.width_mm=2000", "--set", "block.height_mm=2000", "--set",
                "block.rmin_mm=0.001", "--set", "block.rmax_mm=0.001"},
               "size-cut-huge");
-  expect_refused(r, {"max_discs", "billion discs"});
+  expect_refused(r, {"billion discs", "--max-discs"});
   r = run_bin(
       {"run", kRoot + "/scenes/box.toml", "--out", dir + "/c", "--set", "box.width_mm=1e5", "--set",
        "box.height_mm=1e5", "--set", "box.rmin_mm=0.001", "--set", "box.rmax_mm=0.001"},
       "size-box");
-  expect_refused(r, {"max_discs", "the box needs"});
+  expect_refused(r, {"the box needs", "--max-discs"});
+  // The limit is the run's (a flag, not a scene key: finished sweep rows stay finished).
+  std::vector<std::string> small = tiny_cut(dir + "/e");
+  small.insert(small.end(), {"--max-discs", "50"});
+  expect_refused(run_bin(small, "size-limit"), {"above the limit of 50 discs"});
+  small.back() = "400";
+  EXPECT_EQ(run_bin(small, "size-raised").rc, 0);
   r = run_bin({"calibrate", "--rock", "rock5", "--rmin-mm", "0.01", "--rmax-mm", "0.01",
                "--out-dir", dir + "/cal", "--quiet"},
               "size-cal");
@@ -248,10 +254,13 @@ TEST(BadInput, SweepTablesAreCheckedBeforeAnythingRunsOrIsEmitted) {
   expect_refused(r, {"nl.toml", "title", "newline"});
   EXPECT_FALSE(fs::exists(dir + "/o3/jobs.txt"));
   spit(dir + "/bom.csv", "\xEF\xBB\xBFscene,seed\nbox.toml,1\nbox.toml,2\n");
-  r = run_bin({"sweep", dir + "/bom.csv", "--out", dir + "/o4", "--emit", "parallel"}, "sweep-bom");
+  r = run_bin({"sweep", dir + "/bom.csv", "--out", dir + "/o4", "--emit", "parallel", "--max-discs",
+               "2000000"},
+              "sweep-bom");
   EXPECT_EQ(r.rc, 0) << r.err;
   const std::string jobs = slurp(dir + "/o4/jobs.txt");
   EXPECT_EQ(std::count(jobs.begin(), jobs.end(), '\n'), 2) << jobs;
+  EXPECT_NE(jobs.find(" --max-discs 2000000 "), std::string::npos) << jobs;
 }
 
 // Item 12: calibrate's arguments are checked before its minutes of lab runs.
