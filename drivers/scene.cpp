@@ -131,6 +131,9 @@ void prepare_output_folder(const std::string& dir, bool resume, bool quiet) {
 
 int run_scene(const Config& cfg, const RunOptions& opt) {
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
+  std::error_code ec;
+  if (std::filesystem::exists(opt.out_dir, ec) && !std::filesystem::is_directory(opt.out_dir, ec))
+    throw ConfigError("--out '" + opt.out_dir + "': exists and is not a folder");
   const RunLock lock(opt.out_dir);  // creates the folder; refuses one in use
   prepare_output_folder(opt.out_dir, opt.resume, opt.quiet);
   return scene_type(cfg.scene).run(cfg, opt);

@@ -1,38 +1,40 @@
 // rockcut: the specimen of a scene, from its cache file when one is named.
 #include "drivers/scene_specimen.hpp"
 
-#include <cmath>
-#include <filesystem>
-
-#include "drivers/scene.hpp"
+#include <cstdio>
 
 namespace rockcut {
 
+namespace {
+
+[[noreturn]] void too_large(const Config& cfg, const std::string& problem) {
+  throw ConfigError(cfg.file + ": " + problem +
+                    "; make the block smaller or its discs larger, or raise the limit with "
+                    "--max-discs N if the machine can hold it");
+}
+
+}  // namespace
+
+void check_scene_size(const Config& cfg, const SpecimenSpec& spec, double max_discs) {
+  const std::string big = specimen_size_problem(spec, max_discs);
+  if (!big.empty()) too_large(cfg, big);
+}
+
+void check_scene_size(const Config& cfg, const std::string& what, double discs, double max_discs) {
+  if (discs <= max_discs) return;
+  char lim[32];
+  std::snprintf(lim, sizeof lim, "%.0f", max_discs);
+  too_large(cfg, what + " needs " + describe_estimate(discs, discs * kBytesPerDisc) +
+                     ", above the limit of " + lim + " discs");
+}
+
 Specimen scene_specimen(const Config& cfg, const std::string& cache_key, const SpecimenSpec& spec,
-                        const std::string& out_dir) {
-  const std::string& cache = cfg.str(cache_key);
+                        const RunOptions& opt) {
+  check_scene_size(cfg, spec, opt.max_discs);
   const uint64_t seed = static_cast<uint64_t>(cfg.integer("seed"));
-  auto same = [](double a, double b) {
-    return std::fabs(a - b) <= 1e-9 * std::max(1.0, std::fabs(a));
-  };
-  if (!cache.empty() && std::filesystem::exists(cache)) {
-    Specimen sp = load_specimen(cache);
-    if (sp.seed != seed || sp.spec.shape != spec.shape || !same(sp.spec.width, spec.width) ||
-        !same(sp.spec.height, spec.height) || !same(sp.spec.diameter, spec.diameter) ||
-        !same(sp.spec.rmin, spec.rmin) || !same(sp.spec.rmax, spec.rmax) ||
-        !same(sp.spec.porosity, spec.porosity) || !same(sp.spec.kn, spec.kn))
-      cfg.fail(cache_key,
-               "the cached specimen was made with another seed, size, radii, porosity or "
-               "generation stiffness");
-    return sp;
-  }
-  Specimen sp = make_specimen(spec, seed);
-  if (!cache.empty()) {
-    const std::filesystem::path dir = std::filesystem::path(cache).parent_path();
-    if (!dir.empty()) std::filesystem::create_directories(dir);
-    save_specimen(sp, cache);
-  }
-  save_specimen(sp, out_dir + "/specimen.txt");
+  ProgressOptions po;
+  Specimen sp = specimen_from_cache(cfg.str(cache_key), spec, seed, opt.quiet ? nullptr : &po);
+  save_specimen(sp, opt.out_dir + "/specimen.txt");
   return sp;
 }
 

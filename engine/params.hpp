@@ -9,7 +9,7 @@
 namespace rockcut {
 
 // Micro parameters of one material (PFC's ball and contact properties).
-// Stiffnesses are per particle; a contact combines two in series (MODEL.md).
+// Stiffnesses are per particle; a contact combines two in series (docs/dev/model.md).
 struct Material {
   std::string name = "default";
   double density = 2700.0;  // [kg/m^3]

@@ -1,8 +1,9 @@
 # Files in and out: scene files, atomic writes, checkpoints, HDF5 results, provenance,
 # progress, signals, child processes, and the interface through which a run asks for pictures.
 add_library(rockcut_io STATIC
-  atomic_file.cpp checkpoint.cpp child_process.cpp config.cpp h5file.cpp progress.cpp provenance.cpp
-  results_h5.cpp run_lock.cpp signals.cpp)
+  atomic_file.cpp checkpoint.cpp checkpoint_check.cpp child_process.cpp config.cpp h5file.cpp
+  progress.cpp provenance.cpp read_file.cpp results_h5.cpp results_reader.cpp run_lock.cpp
+  signals.cpp toml_guard.cpp)
 target_include_directories(rockcut_io PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(rockcut_io PUBLIC rockcut_engine tomlplusplus::tomlplusplus
   nlohmann_json::nlohmann_json ${HDF5_C_LIBRARIES})

@@ -14,6 +14,7 @@
 #include "engine/model.hpp"
 #include "io/atomic_file.hpp"
 #include "io/child_process.hpp"
+#include "io/read_file.hpp"
 #include "io/signals.hpp"
 #include "studies/report_study.hpp"
 
@@ -96,9 +97,7 @@ AccuracyResult run_scene_case(const AccuracyCase& c, const AccuracyOptions& a,
     return r;
   }
   const std::string file = dir + "/summary.json";
-  std::ifstream f(file);
-  if (!f) throw std::runtime_error("accuracy: cannot read " + file);
-  const nlohmann::json j = nlohmann::json::parse(f);
+  const nlohmann::json j = read_json_file(file, "run summary");
   // The scene's own time, without process start and output writing, when it has one.
   if (j.contains("wall_time_s") && j["wall_time_s"].is_number())
     r.wall_s = j["wall_time_s"].get<double>();

@@ -11,6 +11,7 @@
 #include "io/atomic_file.hpp"
 #include "io/child_process.hpp"
 #include "io/provenance.hpp"
+#include "io/read_file.hpp"
 #include "io/signals.hpp"
 #include "setup/material_io.hpp"
 #include "studies/paper_reference.hpp"
@@ -34,8 +35,7 @@ nlohmann::json run_scene(const std::string& what, const std::string& scene, cons
                  e.describe().c_str(), out.c_str());
     return {};
   }
-  std::ifstream in(out + "/summary.json");
-  return in ? nlohmann::json::parse(in) : nlohmann::json{};
+  return read_json_file(out + "/summary.json", "run summary");
 }
 
 std::string base64_file(const std::string& path) {

@@ -27,7 +27,8 @@ struct SweepTable {
 };
 
 // Reads a table: *.csv (header: optional scene and name, seed, scene keys) or *.toml
-// (an array of tables [[row]]; a top-level scene = "..." is every row's default).
+// (an array of tables [[row]]; a top-level scene = "..." is every row's default). A UTF-8
+// byte-order mark is skipped; a value holding a newline or control character is refused.
 // Scene paths are resolved against the table's folder, then the working folder;
 // default_scene (may be "") serves rows without one. Throws std::runtime_error naming
 // the file, line or row, and the bad value.
@@ -43,6 +44,7 @@ struct SweepOptions {
   int threads_per_job = 1;  // --threads of each child
   std::string binary;       // the rockcut executable; "" = this process (/proc/self/exe)
   std::vector<std::string> extra_sets;  // key=value given to every row, after its own
+  double max_discs = 0;                 // --max-discs of every row; 0: the run's default
   bool progress = true;                 // progress line on `log`
   std::FILE* log = stderr;
   int error_tail_lines = 20;  // stderr lines kept in error.log
@@ -63,6 +65,11 @@ struct SweepResult {
   bool stopped = false;  // SIGINT/SIGTERM arrived; remaining rows not started
   double seconds = 0;
 };
+
+// Every row as the child would load it (its scene file, its columns and o.extra_sets),
+// before anything runs or is emitted: throws a ConfigError naming the table, the row and
+// the key for a column that is no key of the row's scene type or a value it refuses.
+void check_sweep_rows(const SweepTable& t, const SweepOptions& o);
 
 std::string sweep_row_dir(const SweepOptions& o, const SweepRow& row);
 std::string sweep_binary(const SweepOptions& o);

@@ -81,7 +81,10 @@ Model build_cut(const Variant& v) {
   sets.push_back(std::string("material=") + ROCKCUT_TEST_DATA + "/prov5.toml");
   Config cfg = load_config_text("scene = \"cut\"\n", "golden-cut", sets);
   CutSetup setup = cut_setup(cfg);
-  return build_cut_model(cfg, setup, dir);
+  RunOptions opt;
+  opt.out_dir = dir;
+  opt.quiet = true;
+  return build_cut_model(cfg, setup, opt);
 }
 
 Model build(const Variant& v) {
