@@ -9,6 +9,7 @@
 #include "drivers/scene_specimen.hpp"
 #include "engine/engine.hpp"
 #include "engine/fields.hpp"
+#include "engine/order.hpp"
 #include "setup/bonds.hpp"
 
 namespace rockcut {
@@ -135,10 +136,11 @@ CutSetup cut_setup(const Config& cfg) {
   s.fragments_every = cfg.num("output.fragments_every_mm") * 1e-3;
   s.window_size = cfg.num("output.window_mm") * 1e-3;
   if (s.speed > kQuasiStaticSpeed)
-    std::fprintf(stderr,
-                 "rockcut: warning: %s: pick.speed_m_s = %g is above %g m/s, where the cut's "
-                 "peak force and crack count were checked to be quasi-static (docs/cutting.md)\n",
-                 cfg.file.c_str(), s.speed, kQuasiStaticSpeed);
+    std::fprintf(
+        stderr,
+        "rockcut: warning: %s: pick.speed_m_s = %g is above %g m/s, where the cut's "
+        "peak force and crack count were checked to be quasi-static (docs/findings/cutting.md)\n",
+        cfg.file.c_str(), s.speed, kQuasiStaticSpeed);
   return s;
 }
 
@@ -276,17 +278,18 @@ void settle_block(Model& m, CutSetup& s) {
 
 }  // namespace
 
-Model build_cut_model(const Config& cfg, CutSetup& s, const std::string& out_dir) {
+Model build_cut_model(const Config& cfg, CutSetup& s, const RunOptions& opt) {
   Model m;
   apply_sim_keys(cfg, m.params.sim);
   m.params.materials = {s.mat};
-  const Specimen sp = scene_specimen(cfg, "block.specimen_file", s.spec, out_dir);
+  const Specimen sp = scene_specimen(cfg, "block.specimen_file", s.spec, opt);
   add_specimen_discs(m, sp, 0);
   double W = s.block_width, H = s.block_height;
   const uint64_t seed = static_cast<uint64_t>(cfg.integer("seed"));
   install_bonds(m, s.mat, s.spec.gap_tol * 0.5 * (s.spec.rmin + s.spec.rmax),
                 seed ^ 0x9e3779b97f4a7c15ull);
   if (s.spec.width > W || s.spec.height > H) carve(m, W, -H);
+  reorder_spatially(m);  // speed only: the discs of a pair close in memory
   settle_block(m, s);
   // The entry face is where the discs start; settled supports touch the block.
   double xmin = 1e300, xmax = -1e300, ymin = 1e300;

@@ -1,4 +1,5 @@
-// rockcut: the pick-cutting scene (MODEL.md "Pick and cutting scene", Fig. 5).
+// rockcut: the pick-cutting scene (docs/dev/model.md, "Pick and cutting scene";
+// Fig. 5).
 #pragma once
 #include <string>
 #include <vector>
@@ -39,7 +40,7 @@ struct CutSetup {
 CutSetup cut_setup(const Config& cfg);
 
 // The block (specimen discs, bonds), its fixed walls and the pick, ready to step.
-Model build_cut_model(const Config& cfg, CutSetup& setup, const std::string& out_dir);
+Model build_cut_model(const Config& cfg, CutSetup& setup, const RunOptions& opt);
 
 // Penetration after the pick has travelled `travel` metres.
 double cut_penetration(const CutSetup& s, double travel);
@@ -47,7 +48,7 @@ double cut_penetration(const CutSetup& s, double travel);
 Schema cut_schema();
 
 // Up to this pick speed the default cut's peak force is quasi-static: halving it to
-// 0.25 m/s changes the peak by 0.6%; at 2 m/s it is 44% higher (docs/cutting.md).
+// 0.25 m/s changes the peak by 0.6%; at 2 m/s it is 44% higher (docs/findings/cutting.md).
 constexpr double kQuasiStaticSpeed = 0.5;  // [m/s]
 
 }  // namespace rockcut

@@ -1,4 +1,4 @@
-// rockcut: the keys of the general scene "discs" (docs/discs-scene.md).
+// rockcut: the keys of the general scene "discs" (docs/user/discs-scene.md).
 #include "drivers/discs_model.hpp"
 
 namespace rockcut {

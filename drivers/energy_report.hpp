@@ -1,4 +1,4 @@
-// rockcut: the energy budget a scene reports when output.energy is on (docs/energy.md):
+// rockcut: the energy budget a scene reports when output.energy is on (docs/user/energy.md):
 // the engine's ledger (engine/energy.hpp) under PFC's names, the stored energies, and the
 // balance error, as history.csv columns and a summary.json object.
 #pragma once

@@ -8,11 +8,14 @@
 #include <cstdio>
 #include <fstream>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 
 #include "analysis/fragments.hpp"
 #include "drivers/energy_report.hpp"
 #include "engine/engine.hpp"
+#include "engine/order.hpp"
+#include "io/atomic_file.hpp"
 #include "setup/bonds.hpp"
 
 namespace rockcut {
@@ -47,6 +50,7 @@ void setup_model(Model& m, const Specimen& s, const Material& mat, const LabOpti
   install_bonds(m, bm, tol, bond_seed);
   if (o.unbreakable)
     for (size_t k = 0; k < m.bonds.size(); ++k) m.bonds.tn[k] = m.bonds.ts[k] = 1e300;
+  reorder_spatially(m);  // speed only: the discs of a pair close in memory
 }
 
 // A horizontal platen at height y from xa to xb moving with vertical speed vy.
@@ -314,8 +318,7 @@ std::string energy_values(const std::vector<double>& v) {
 }  // namespace
 
 void write_ucs_csv(const UcsResult& r, const std::string& path) {
-  std::ofstream f(path);
-  if (!f) throw std::runtime_error("labtests: cannot write " + path);
+  std::ostringstream f;
   const bool energy = !r.curve.empty() && !r.curve[0].energy.empty();
   f << "step,axial_strain,lateral_strain,axial_stress_Pa,tensile_cracks,shear_cracks,"
        "top_platen_force_N,bottom_platen_force_N"
@@ -327,12 +330,11 @@ void write_ucs_csv(const UcsResult& r, const std::string& path) {
                   row.force_top, row.force_bottom);
     f << buf << energy_values(row.energy) << "\n";
   }
-  if (!f) throw std::runtime_error("labtests: write failed for " + path);
+  write_file_atomic(path, f.str());
 }
 
 void write_brazilian_csv(const BrazilianResult& r, const std::string& path) {
-  std::ofstream f(path);
-  if (!f) throw std::runtime_error("labtests: cannot write " + path);
+  std::ostringstream f;
   const bool energy = !r.curve.empty() && !r.curve[0].energy.empty();
   f << "step,displacement_m,force_N,tensile_cracks,shear_cracks" << (energy ? energy_header() : "")
     << "\n";
@@ -342,7 +344,7 @@ void write_brazilian_csv(const BrazilianResult& r, const std::string& path) {
                   row.force, row.tensile, row.shear);
     f << buf << energy_values(row.energy) << "\n";
   }
-  if (!f) throw std::runtime_error("labtests: write failed for " + path);
+  write_file_atomic(path, f.str());
 }
 
 }  // namespace rockcut

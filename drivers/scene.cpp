@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <sstream>
 
@@ -15,6 +16,7 @@
 #include "io/atomic_file.hpp"
 #include "io/checkpoint.hpp"
 #include "io/provenance.hpp"
+#include "io/run_lock.hpp"
 
 namespace rockcut {
 namespace {
@@ -57,7 +59,7 @@ Schema scene_common_schema() {
       {"output.energy", KeyType::kBool, "false", "",
        "keep the energy budget (boundary and body work, kinetic and strain energy, slip, "
        "damping, bond breaks, the balance error): history.csv columns and summary.json's energy "
-       "(docs/energy.md)"},
+       "(docs/user/energy.md)"},
       {"output.history_every", KeyType::kInt, "100", "steps",
        "steps between history rows (lab scenes: between curve rows)", 1, 1e9},
       {"output.checkpoint_every", KeyType::kInt, "0", "steps",
@@ -137,14 +139,44 @@ const SceneType& scene_type(const std::string& name) {
   return it->second;
 }
 
+void prepare_output_folder(const std::string& dir, bool resume, bool quiet) {
+  namespace fs = std::filesystem;
+  const std::vector<std::string> temps = remove_stale_temps(dir);
+  if (!temps.empty() && !quiet)
+    std::fprintf(stderr, "rockcut: removed %zu unfinished temp file(s) of an earlier run in '%s'\n",
+                 temps.size(), dir.c_str());
+  const std::string summary = dir + "/summary.json";
+  std::error_code ec;
+  if (fs::exists(summary, ec)) {
+    // A resume keeps an interrupted run's summary (still true until the resume ends);
+    // any other summary describes outputs this run is about to replace.
+    bool interrupted = false;
+    try {
+      interrupted =
+          resume && nlohmann::json::parse(std::ifstream(summary)).value("interrupted", false);
+    } catch (const std::exception&) {
+    }
+    if (!interrupted && !fs::remove(summary, ec) && ec)
+      throw OutputError("cannot remove the old '" + summary + "': " + ec.message());
+  }
+  if (resume) return;
+  // A fresh run: an old checkpoint must not be resumed beside this run's files.
+  for (const char* f : {kCheckpointFile, kCheckpointPrev}) fs::remove(dir + "/" + f, ec);
+}
+
 int run_scene(const Config& cfg, const RunOptions& opt) {
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
-  std::filesystem::create_directories(opt.out_dir);
+  std::error_code ec;
+  if (std::filesystem::exists(opt.out_dir, ec) && !std::filesystem::is_directory(opt.out_dir, ec))
+    throw ConfigError("--out '" + opt.out_dir + "': exists and is not a folder");
+  const RunLock lock(opt.out_dir);  // creates the folder; refuses one in use
+  prepare_output_folder(opt.out_dir, opt.resume, opt.quiet);
   return scene_type(cfg.scene).run(cfg, opt);
 }
 
 nlohmann::json base_summary(const Config& cfg, const Model& m, double wall_s, int64_t steps) {
   nlohmann::json j;
+  j["status"] = "complete";  // the cut says "interrupted" or "unstable" where it stopped early
   j["provenance"] = provenance();
   j["scene"] = cfg.to_json();
   j["scene_file"] = cfg.file;

@@ -10,6 +10,7 @@
 #include "io/config.hpp"
 #include "io/frame_sink.hpp"
 #include "io/results_h5.hpp"
+#include "setup/specimen.hpp"
 
 namespace rockcut {
 
@@ -20,6 +21,9 @@ struct RunOptions {
   bool quiet = false;
   bool resume = false;        // continue from out_dir's last checkpoint
   FrameSink* sink = nullptr;  // pictures; nullptr draws nothing
+  // Refuse a specimen or box estimated above this many discs (--max-discs): a limit of
+  // the machine, not part of the scene (a sweep's finished rows stay finished).
+  double max_discs = kDefaultMaxDiscs;
 };
 
 struct SceneType {
@@ -37,7 +41,14 @@ void register_builtin_scenes();
 // Adds one scene type; the scene modules' register_* functions call it.
 void register_scene_type(SceneType t);
 const SceneType& scene_type(const std::string& name);
+// Takes the output folder's RunLock (a second run into it stops with the holder's pid),
+// prepares the folder and runs the scene.
 int run_scene(const Config& cfg, const RunOptions& opt);
+// Before a run writes into dir (under its lock): removes the temps a killed run left;
+// removes an old summary.json (kept on a resume when it says "interrupted"), so that a
+// folder whose new run fails never shows an old summary as its result; a fresh run also
+// removes old checkpoints, so that --resume cannot pick up another run.
+void prepare_output_folder(const std::string& dir, bool resume, bool quiet);
 
 // --resume: loads out_dir's checkpoint into m and returns the driver's state; throws a
 // ConfigError when there is none or it holds another scene.

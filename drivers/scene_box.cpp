@@ -11,7 +11,9 @@
 
 #include "drivers/energy_report.hpp"
 #include "drivers/scene.hpp"
+#include "drivers/scene_specimen.hpp"
 #include "engine/engine.hpp"
+#include "engine/order.hpp"
 #include "kernels/contact_laws.hpp"
 
 namespace rockcut {
@@ -55,7 +57,8 @@ Schema box_schema() {
   };
 }
 
-// Truncated normal: redraw until positive (MODEL.md), with a seeded generator.
+// Truncated normal: redraw until positive (docs/dev/model.md, "Contact bond"), with a
+// seeded generator.
 double draw_positive(std::mt19937_64& rng, double mean, double sd) {
   if (sd <= 0.0 || mean <= 0.0) return std::max(mean, 0.0);
   std::normal_distribution<double> nd(mean, sd);
@@ -77,7 +80,7 @@ Wall make_segment(double ax, double ay, double bx, double by, double k, int grou
   return w;
 }
 
-void build_box(const Config& cfg, Model& m) {
+void build_box(const Config& cfg, Model& m, double max_discs) {
   const double W = cfg.num("box.width_mm") * 1e-3, H = cfg.num("box.height_mm") * 1e-3;
   const double rmin = cfg.num("box.rmin_mm") * 1e-3, rmax = cfg.num("box.rmax_mm") * 1e-3;
   if (rmin > rmax) cfg.fail("box.rmin_mm", "larger than box.rmax_mm");
@@ -91,6 +94,10 @@ void build_box(const Config& cfg, Model& m) {
   // Lattice spacing that gives the target area fraction for the mean r^2.
   const double er2 = (rmin * rmin + rmin * rmax + rmax * rmax) / 3.0;
   const double s = 2.0 * std::sqrt(0.9069 * er2 / cfg.num("box.area_fraction"));
+  // The lattice's size before it is built: a box of 10^12 discs is refused, not allocated.
+  const double rows = std::floor(std::max(0.0, H - 2 * rmax) / (s * 0.8660254037844386)) + 1;
+  const double cols = std::floor(std::max(0.0, W - 2 * rmax) / s) + 1;
+  check_scene_size(cfg, "the box", rows * cols, max_discs);
   std::uniform_real_distribution<double> ur(rmin, rmax), uj(-0.05 * s, 0.05 * s);
   std::uniform_real_distribution<double> ua(0, 2 * M_PI);
   const double speed = cfg.num("box.speed_m_s");
@@ -141,10 +148,10 @@ void bond_box(const Config& cfg, Model& m) {
 
 }  // namespace
 
-Model build_box_model(const Config& cfg) {
+Model build_box_model(const Config& cfg, double max_discs) {
   Model m;
   apply_sim_keys(cfg, m.params.sim);
-  build_box(cfg, m);
+  build_box(cfg, m, max_discs);
   {
     // Relax the lattice overlaps with strong local damping before anything else.
     const SimParams keep = m.params.sim;
@@ -163,13 +170,14 @@ Model build_box_model(const Config& cfg) {
   m.time = 0.0;
   m.dt = 0.0;
   m.cracks.clear();
+  reorder_spatially(m);  // speed only: the discs of a pair close in memory
   return m;
 }
 
 namespace {
 
 int run_box(const Config& cfg, const RunOptions& opt) {
-  Model m = build_box_model(cfg);
+  Model m = build_box_model(cfg, opt.max_discs);
   Engine e(m);
   const int64_t steps = cfg.integer("box.steps"), every = cfg.integer("output.history_every");
   std::vector<std::vector<double>> hist;

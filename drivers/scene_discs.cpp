@@ -288,7 +288,7 @@ int run_discs(const Config& cfg, const RunOptions& opt) {
 void register_discs_scene() {
   register_scene_type({"discs",
                        "any discs (listed, from a file, on a lattice or packed), walls, bonds "
-                       "and gravity (docs/discs-scene.md)",
+                       "and gravity (docs/user/discs-scene.md)",
                        discs_schema(), run_discs});
 }
 

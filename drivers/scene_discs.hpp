@@ -1,4 +1,4 @@
-// rockcut: the general scene "discs" (docs/discs-scene.md): its run and outputs
+// rockcut: the general scene "discs" (docs/user/discs-scene.md): its run and outputs
 // (history.csv, trajectory.csv, walls.csv, results.h5, summary.json).
 #pragma once
 

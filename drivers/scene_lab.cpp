@@ -1,6 +1,6 @@
-// rockcut: the laboratory scenes "ucs" and "brazilian" (MODEL.md "Laboratory tests"):
-// a calibrated material's specimen loaded by two platens; the curve and the macro
-// properties in summary.json (ucs_MPa, E_GPa, poisson; tensile_MPa).
+// rockcut: the laboratory scenes "ucs" and "brazilian" (docs/dev/model.md, "Laboratory
+// tests"): a calibrated material's specimen loaded by two platens; the curve and the
+// macro properties in summary.json (ucs_MPa, E_GPa, poisson; tensile_MPa).
 #include "drivers/scene_lab.hpp"
 
 #include <cmath>
@@ -30,7 +30,7 @@ Schema lab_schema(bool ucs) {
        "specimen cache: loaded if it exists, else generated and saved there"},
       {"lab.platen_speed_m_s", KeyType::kFloat, "0.1", "m/s",
        "speed of each platen toward the other (halving it changes UCS by 1.4%, "
-       "docs/calibration.md)",
+       "docs/findings/calibration.md)",
        1e-6, 100},
       {"lab.platen_friction", KeyType::kFloat, "0", "", "platen-rock friction coefficient", 0, 10},
       {"lab.stop_fraction", KeyType::kFloat, "0.7", "",
@@ -142,7 +142,7 @@ uint64_t lab_bond_seed(const Config& cfg) { return static_cast<uint64_t>(cfg.int
 
 int run_ucs_scene(const Config& cfg, const RunOptions& opt) {
   const LabSetup ls = lab_setup(cfg, true);
-  const Specimen sp = scene_specimen(cfg, "specimen.file", ls.spec, opt.out_dir);
+  const Specimen sp = scene_specimen(cfg, "specimen.file", ls.spec, opt);
   const UcsResult r = run_ucs(sp, ls.mat, ls.lab, lab_bond_seed(cfg));
   write_ucs_csv(r, opt.out_dir + "/stress_strain.csv");
   nlohmann::json j = lab_base(cfg, ls, sp, r.run, r.tensile, r.shear);
@@ -181,7 +181,7 @@ int run_ucs_scene(const Config& cfg, const RunOptions& opt) {
 
 int run_brazilian_scene(const Config& cfg, const RunOptions& opt) {
   const LabSetup ls = lab_setup(cfg, false);
-  const Specimen sp = scene_specimen(cfg, "specimen.file", ls.spec, opt.out_dir);
+  const Specimen sp = scene_specimen(cfg, "specimen.file", ls.spec, opt);
   const BrazilianResult r = run_brazilian(sp, ls.mat, ls.lab, lab_bond_seed(cfg));
   write_brazilian_csv(r, opt.out_dir + "/force_displacement.csv");
   nlohmann::json j = lab_base(cfg, ls, sp, r.run, r.tensile, r.shear);

@@ -107,6 +107,17 @@ double Engine::estimate_critical_dt() {
   double dt = vwall > 0.0 ? 0.5 * m_.skin / vwall / m_.params.sim.dt_safety : 1e300;
   // Translation: sqrt(m / sum k_n); rotation: sqrt(I / (r^2 sum k_s)) (PFC's estimate).
   // A disc with no contact is rated by its own stiffness, so its first contact is safe.
+  // The stiffness each pair counts (and its shear stiffness), once a pair; then each
+  // disc's sums over its pair ends in the gather's order.
+  const size_t np = c.size();
+  std::vector<double>& kn_of = s_.pair_kn;
+  std::vector<double>& ks_of = s_.pair_ks;
+  kn_of.resize(np);
+  ks_of.resize(np);
+  for (size_t k = 0; k < np; ++k) {
+    kn_of[k] = pair_stiffness(k);
+    ks_of[k] = mt_.count == 1 ? mt_.ks_pair[0] : mt_.ks_pair[mt_.pair(p.mat[c.i[k]], p.mat[c.j[k]])];
+  }
   double v2max = 0.0;
 #pragma omp parallel for schedule(static) reduction(min   \
                                                     : dt) \
@@ -115,11 +126,11 @@ double Engine::estimate_critical_dt() {
   for (long q = 0; q < n; ++q) {
     double kn_sum = wall_k[q], ks_sum = wall_k[q];
     for (uint32_t a = g.start[q]; a < g.start[q + 1]; ++a) {
-      const uint32_t k = g.adj[a];
-      const double kk = pair_stiffness(k);
+      const uint32_t k = g.adj[a] >> 1;  // the end's pair
+      const double kk = kn_of[k];
       if (kk <= 0.0) continue;
       kn_sum += kk;
-      ks_sum += mt_.ks_pair[mt_.pair(p.mat[c.i[k]], p.mat[c.j[k]])];
+      ks_sum += ks_of[k];
     }
     if (kn_sum <= 0.0) {
       kn_sum = mt_.kn[p.mat[q]];
@@ -136,119 +147,8 @@ double Engine::estimate_critical_dt() {
   return dt < 1e300 ? dt : 1.0;
 }
 
-// The pair kernels over the bond list and the unbonded list; returns the bonds broken.
-size_t Engine::pair_forces() {
-  const size_t n_discs = m_.p.size();
-  s_.hot.resize(n_discs);
-  kernels_.pack(disc_source(m_), s_.hot.data(), 0, n_discs);
-  const simd::DiscArrays d{s_.hot.data()};
-  const simd::PairArrays pa = pair_arrays(m_, s_);
-  const simd::PairLaw law = pair_law(m_, mt_, s_);
-  const simd::PairEnergy en{plan_.energy ? s_.e_friction.data() : nullptr,
-                            plan_.energy && plan_.viscous ? s_.e_viscous.data() : nullptr};
-  const simd::PairVariant v{mt_.count == 1, plan_.viscous, plan_.energy};
-  const size_t nb = m_.contacts.bonded, n = m_.contacts.size();
-  size_t broken = 0;
-  if (plan_.bonds == BondModel::kContact) broken = kernels_.contact_bonds(d, pa, law, en, 0, nb, v);
-  if (plan_.bonds == BondModel::kParallel)
-    broken = kernels_.parallel_bonds(d, pa, law, en, 0, nb, v);
-  kernels_.contacts(d, pa, law, en, nb, n, v);
-  if (plan_.energy) {
-    double f = 0.0, vis = 0.0;
-    for (size_t k = 0; k < s_.e_friction.size(); ++k) f += s_.e_friction[k];
-    for (size_t k = 0; k < s_.e_viscous.size(); ++k) vis += s_.e_viscous[k];
-    m_.energy.friction += f;
-    m_.energy.viscous += vis;
-  }
-  return broken;
-}
 
-double Engine::gather_and_integrate() {
-  ParticleState& p = m_.p;
-  const ContactList& c = m_.contacts;
-  simd::DiscUpdate u{};
-  u.start = s_.plan.start.data();
-  u.mid = s_.plan.mid.data();
-  u.adj = s_.plan.adj.data();
-  u.cfx = c.fx.data();
-  u.cfy = c.fy.data();
-  u.cti = c.ti.data();
-  u.ctj = c.tj.data();
-  u.wfx = s_.wfx.data();
-  u.wfy = s_.wfy.data();
-  u.wt = s_.wt.data();
-  u.x = p.x.data();
-  u.y = p.y.data();
-  u.theta = p.theta.data();
-  u.vx = p.vx.data();
-  u.vy = p.vy.data();
-  u.w = p.w.data();
-  u.fx = p.fx.data();
-  u.fy = p.fy.data();
-  u.t = p.t.data();
-  u.m = p.m.data();
-  u.inv_m = p.inv_m.data();
-  u.inv_i = p.inv_i.data();
-  u.fix = p.fix.data();
-  u.x_ref = m_.x_ref.data();
-  u.y_ref = m_.y_ref.data();
-  u.dt = m_.dt;
-  u.gx = m_.params.sim.gx;
-  u.gy = m_.params.sim.gy;
-  u.alpha = plan_.damping == DampingKind::kLocal ? m_.params.sim.local_damping : 0.0;
-  u.damping_work = s_.e_damping.data();
-  u.body_work = s_.e_body.data();
-  const simd::DiscVariant v{plan_.walls, u.alpha > 0.0, plan_.gravity, plan_.energy};
-  const size_t n = p.size();
-  kernels_.gather(u, 0, n, v);
-  const double maxd2 = kernels_.integrate(u, 0, n, v);
-  if (plan_.energy) {
-    double dmp = 0.0, body = 0.0;
-    for (size_t q = 0; q < s_.e_damping.size(); ++q) dmp += s_.e_damping[q];
-    for (size_t q = 0; q < s_.e_body.size(); ++q) body += s_.e_body[q];
-    m_.energy.local_damping += dmp;
-    m_.energy.body_work += body;
-  }
-  return maxd2;
-}
 
-void Engine::step() {
-  const SimParams& sp = m_.params.sim;
-  double t0 = omp_get_wtime();
-  if (m_.need_rebuild) {
-    rebuild_neighbours(m_, s_);
-    plan_pairs(m_, plan_, mt_, s_);
-    ++times_.rebuilds;
-    update_timestep();
-  } else if (sp.dt_every > 0 && m_.step % sp.dt_every == 0) {
-    update_timestep();
-  }
-  double t1 = omp_get_wtime();
-  times_.neighbour += t1 - t0;
-  const size_t broken = pair_forces();
-  double t2 = omp_get_wtime();
-  times_.contacts += t2 - t1;
-  if (broken > 0) record_breaks(m_, s_, plan_, mt_);
-  double t3 = omp_get_wtime();
-  times_.breaks += t3 - t2;
-  if (plan_.walls) wall_forces(m_, s_, plan_, mt_);
-  double t4 = omp_get_wtime();
-  times_.walls += t4 - t3;
-  const double maxd2 = gather_and_integrate();
-  if (plan_.walls) {
-    m_.walls.advance(m_.dt);
-    double vmax = 0.0;
-    for (const Wall& w : m_.walls.walls) vmax = std::max(vmax, std::hypot(w.vx, w.vy));
-    m_.wall_travel += vmax * m_.dt;
-  }
-  double t5 = omp_get_wtime();
-  times_.integrate += t5 - t4;
-  m_.time += m_.dt;
-  ++m_.step;
-  if (sp.guard_every > 0 && m_.step % sp.guard_every == 0) check_stability();
-  if (needs_rebuild(m_, maxd2)) m_.need_rebuild = true;
-  times_.guard += omp_get_wtime() - t5;
-}
 
 size_t Engine::memory_bytes() const {
   size_t b = fields::bytes(m_.p) + fields::bytes(m_.bonds) + fields::bytes(m_.contacts) +
@@ -257,7 +157,7 @@ size_t Engine::memory_bytes() const {
   b += cap(m_.x_ref) + cap(m_.y_ref);
   const Scratch& s = s_;
   for (const auto* v :
-       {&s.cell_start, &s.cell_items, &s.cell_of, &s.plan.start, &s.plan.mid, &s.plan.adj})
+       {&s.cell_start, &s.cell_items, &s.cell_of, &s.plan.start, &s.plan.adj})
     b += cap(*v);
   for (const auto* v :
        {&s.law.kn,      &s.law.ks,      &s.law.mu,         &s.law.cn,    &s.law.cs,
@@ -266,13 +166,11 @@ size_t Engine::memory_bytes() const {
         &s.wfy,         &s.wt,          &s.e_friction,     &s.e_viscous, &s.e_damping,
         &s.e_body})
     b += cap(*v);
-  b += cap(s.candidates) + cap(s.broke) + cap(s.own_a) + cap(s.own_b) + cap(s.breaks);
+  b += cap(s.candidates) + cap(s.broke) + cap(s.own_a) + cap(s.own_b) + cap(s.breaks) + cap(s.hot) +
+       cap(s.ends);
   for (const auto& v : s.pairs) b += cap(v);
   return b;
 }
 
-void Engine::run(int64_t steps) {
-  for (int64_t k = 0; k < steps; ++k) step();
-}
 
 }  // namespace rockcut

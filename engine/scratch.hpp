@@ -25,10 +25,10 @@ struct PairConstants {
   std::vector<double> rbar, area, inertia, kn_area, ks_area, kn_inertia;
 };
 
-// The gather's plan: the pairs of each disc in ascending partner id (see
-// simd::DiscUpdate), built at each plan.
+// The gather's plan: the pair ends of each disc in ascending partner id (see
+// simd::DiscUpdate), built at each plan; adj holds end indices (pair k's are 2k, 2k + 1).
 struct GatherPlan {
-  std::vector<uint32_t> start, mid, adj;
+  std::vector<uint32_t> start, adj;
 };
 
 struct Scratch {
@@ -39,19 +39,21 @@ struct Scratch {
   // Per-thread buffers (static schedule: thread t owns a contiguous chunk, so
   // concatenating in thread order keeps the global order fixed).
   std::vector<std::vector<uint64_t>> pairs;
-  std::vector<uint64_t> candidates;
+  std::vector<uint64_t> candidates, wall_keys;
+  std::vector<uint32_t> index_of_id;
   PairConstants law;
   GatherPlan plan;
   std::vector<uint8_t> broke;  // per bond-list entry: kernels::BreakKind of this step
   std::vector<BreakEvent> breaks;
   // Per wall: whether it owns its end A / end B (a shared vertex belongs to one wall).
   std::vector<uint8_t> own_a, own_b;
-  // Per disc: sum of active contact stiffness, for the timestep estimate.
-  std::vector<double> ksum;
+  // Per disc: the walls' stiffness; per pair: what it counts; for the timestep estimate.
+  std::vector<double> ksum, pair_kn, pair_ks;
   // Per disc: force and torque from walls this step, read (and cleared) by the gather.
   std::vector<double> wfx, wfy, wt;
-  // The pair kernels' packed disc records, refreshed every step.
+  // The pair kernels' packed disc records, refreshed every step, and their output per end.
   std::vector<simd::DiscHot> hot;
+  std::vector<simd::EndForce> ends, force;
   // Energy accounting (sized only when it is on): per pair and per disc terms of a step.
   std::vector<double> e_friction, e_viscous, e_damping, e_body;
 };

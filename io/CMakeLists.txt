@@ -1,9 +1,10 @@
 # Files in and out: scene files, atomic writes, checkpoints, HDF5 results, provenance,
-# progress, signals, and the interface through which a run asks for pictures.
+# progress, signals, child processes, and the interface through which a run asks for pictures.
 add_library(rockcut_io STATIC
-  atomic_file.cpp checkpoint.cpp config.cpp config_write.cpp csv_table.cpp h5file.cpp lammps_export.cpp progress.cpp
-  provenance.cpp
-  results_h5.cpp results_read.cpp results_xdmf.cpp signals.cpp wall_outline.cpp)
+  atomic_file.cpp checkpoint.cpp checkpoint_check.cpp child_process.cpp config.cpp config_write.cpp
+  csv_table.cpp h5file.cpp lammps_export.cpp progress.cpp provenance.cpp read_file.cpp
+  results_h5.cpp results_reader.cpp results_xdmf.cpp run_lock.cpp signals.cpp toml_guard.cpp
+  wall_outline.cpp)
 target_include_directories(rockcut_io PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(rockcut_io PUBLIC rockcut_engine tomlplusplus::tomlplusplus
   nlohmann_json::nlohmann_json ${HDF5_C_LIBRARIES})

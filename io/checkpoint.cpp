@@ -11,12 +11,14 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <type_traits>
 
 #include "engine/fields.hpp"
 #include "io/atomic_file.hpp"
+#include "io/read_file.hpp"
 
 namespace rockcut {
 
@@ -283,11 +285,7 @@ bool file_exists(const std::string& p) {
 }
 
 std::string read_all(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("checkpoint '" + path + "': cannot open");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return read_input_file(path, std::numeric_limits<size_t>::max(), "checkpoint");
 }
 
 }  // namespace
@@ -405,31 +403,28 @@ void parse_checkpoint(const std::string& bytes, const std::string& what, Model& 
   } catch (const std::exception& e) {
     throw std::runtime_error("checkpoint '" + what + "': driver state is not JSON: " + e.what());
   }
+  check_model(m, what);
   out = std::move(m);
 }
 
 void save_checkpoint(const std::string& dir, const Model& m, const nlohmann::json& driver,
                      const std::string& scene) {
   if (::mkdir(dir.c_str(), 0755) != 0 && errno != EEXIST)
-    throw std::runtime_error("checkpoint folder '" + dir +
-                             "': cannot create: " + std::strerror(errno));
-  const std::string cur = dir + "/" + kCheckpointFile, prev = dir + "/" + kCheckpointPrev,
-                    tmp = dir + "/" + kCheckpointTemp;
-  write_file_synced(tmp, checkpoint_bytes(m, driver, scene));
+    throw OutputError("checkpoint folder '" + dir + "': cannot create: " + std::strerror(errno));
+  const std::string cur = dir + "/" + kCheckpointFile, prev = dir + "/" + kCheckpointPrev;
+  AtomicFile f(cur);  // a failed write removes its temp and leaves both checkpoints as they are
+  write_file_synced(f.temp_path(), checkpoint_bytes(m, driver, scene), cur);
   // The new file is complete; only now does the old one step back to .prev, as a hard
   // link, so that checkpoint.bin exists at every instant (a rename would leave a moment
   // without it, and a kill then would resume from the older file).
   if (file_exists(cur)) {
+    refuse_non_regular_target(prev);
     if (file_exists(prev) && std::remove(prev.c_str()) != 0)
-      throw std::runtime_error("cannot remove '" + prev + "': " + std::strerror(errno));
+      throw OutputError("cannot remove '" + prev + "': " + std::strerror(errno));
     if (::link(cur.c_str(), prev.c_str()) != 0 && std::rename(cur.c_str(), prev.c_str()) != 0)
-      throw std::runtime_error("cannot keep '" + cur + "' as '" + prev +
-                               "': " + std::strerror(errno));
+      throw OutputError("cannot keep '" + cur + "' as '" + prev + "': " + std::strerror(errno));
   }
-  if (std::rename(tmp.c_str(), cur.c_str()) != 0)
-    throw std::runtime_error("cannot rename '" + tmp + "' to '" + cur +
-                             "': " + std::strerror(errno));
-  fsync_parent_dir(cur);
+  f.commit();
 }
 
 bool load_checkpoint(const std::string& dir, Model& m, nlohmann::json& driver, std::string& scene,

@@ -1,5 +1,6 @@
 // rockcut: a resolved scene written out: as JSON (summaries), as TOML (re-loadable, in
 // checkpoints and results files) and the key documentation (`rockcut scene-help`).
+#include <cstdio>
 #include <sstream>
 
 #include "io/config.hpp"
@@ -7,6 +8,30 @@
 namespace rockcut {
 
 namespace {
+
+// A TOML basic string: quotes, backslashes and control characters escaped, so that any
+// value (a NUL or a newline in a title included) writes a scene that loads back the same.
+std::string toml_string(const std::string& s) {
+  std::string o = "\"";
+  for (const char ch : s) {
+    const unsigned char c = static_cast<unsigned char>(ch);
+    if (c == '"' || c == '\\') {
+      o += '\\';
+      o += ch;
+    } else if (c == '\n') {
+      o += "\\n";
+    } else if (c == '\t') {
+      o += "\\t";
+    } else if (c < 0x20 || c == 0x7f) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      o += buf;
+    } else {
+      o += ch;
+    }
+  }
+  return o + "\"";
+}
 
 nlohmann::json value_json(const Value& v) {
   switch (v.type) {
@@ -38,7 +63,7 @@ void write_toml_value(std::ostream& o, const Value& v) {
       o << (v.flag ? "true" : "false");
       break;
     case KeyType::kString:
-      o << '"' << v.str << '"';
+      o << toml_string(v.str);
       break;
     case KeyType::kFloatList: {
       o << "[";
@@ -71,7 +96,7 @@ nlohmann::json Config::to_json() const {
 std::string Config::to_toml() const {
   std::ostringstream o;
   o.precision(17);
-  o << "scene = \"" << scene << "\"\n";
+  o << "scene = " << toml_string(scene) << "\n";
   for (auto& [k, v] : values) {
     if (k == "scene") continue;
     // Dotted keys are valid TOML at the top level.

@@ -1,5 +1,5 @@
 // rockcut: a model's initial state as a LAMMPS data file and input script with the
-// matching laws (docs/lammps.md): gran/hooke/history for the contacts (kn, kt, xmu,
+// matching laws (docs/user/lammps.md): gran/hooke/history for the contacts (kn, kt, xmu,
 // dampflag), fix nve/sphere disc and fix enforce2d, fix wall/gran/region for the walls,
 // fix gravity; bonded models as harmonic bonds of the same topology (for runs in which no
 // bond breaks). What a model holds that LAMMPS cannot express is refused, by name.

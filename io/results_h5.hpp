@@ -1,5 +1,5 @@
 // rockcut: the results file, HDF5 laid out after H5MD 1.1, plus an XDMF sidecar for ParaView.
-// The layout is documented in docs/results-format.md.
+// The layout is documented in docs/user/results-format.md.
 #pragma once
 #include <cstdint>
 #include <memory>
@@ -40,7 +40,9 @@ class ResultsWriter {
                                                const nlohmann::json& provenance,
                                                const std::string& scene_toml, uint64_t seed,
                                                const Model& m, std::string* note = nullptr);
-  ~ResultsWriter();  // without close(): the temp is removed, nothing appears
+  // Without close(): PATH.partial stays for --resume (as a killed run leaves it); PATH
+  // does not appear.
+  ~ResultsWriter();
   ResultsWriter(const ResultsWriter&) = delete;
   ResultsWriter& operator=(const ResultsWriter&) = delete;
 
@@ -99,8 +101,11 @@ struct ResultsFrame {
   std::vector<uint8_t> bond_intact;  // state of each bond at this frame
 };
 
-// Opens and validates a results file: a clear error (file and what is wrong) for a
-// non-HDF5, truncated or foreign file, or inconsistent shapes.
+// Opens and validates a results file (io/results_reader.cpp): a clear error (file and
+// what is wrong) for a non-HDF5, truncated or foreign file, inconsistent shapes, or
+// values that are not what the writer writes: radii not positive, repeated disc ids,
+// bond or crack discs out of range, unknown types, steps that go back, values not
+// finite. frame(k) also checks that frame's discs and walls.
 class ResultsReader {
  public:
   explicit ResultsReader(const std::string& path);
@@ -124,6 +129,9 @@ class ResultsReader {
 
  private:
   void validate();
+  void validate_values() const;
+  void check_frame(const ResultsFrame& fr, size_t k) const;
+  [[noreturn]] void frame_bad(size_t k, const std::string& what) const;
   std::unique_ptr<h5::File> file_;
   size_t n_ = 0;
   std::vector<int64_t> steps_;

@@ -1,5 +1,5 @@
-// rockcut: names shared by the results writer and reader (io/results_h5.cpp,
-// io/results_read.cpp); docs/results-format.md describes the layout.
+// rockcut: names inside results.h5 shared by its writer and its reader (io/results_h5.cpp,
+// io/results_reader.cpp; docs/user/results-format.md). Internal to io/.
 #pragma once
 #include <string>
 

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "io/atomic_file.hpp"
+#include "io/read_file.hpp"
 #include "setup/material_io.hpp"
 #include "studies/paper_reference.hpp"
 #include "studies/sweep_run.hpp"
@@ -30,11 +31,7 @@ std::vector<std::string> base_sets(bool quick) {
           "output.maps_at_mm=[2.0]", "output.movie_every_mm=0"};
 }
 
-std::string fmt(double v, int prec = 3) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*g", prec, v);
-  return b;
-}
+std::string fmt(double v, int prec = 3) { return format_g(v, prec); }
 
 }  // namespace
 
@@ -236,9 +233,14 @@ StudyStats study_stats(const StudySpec& s, const SweepTable& t, const SweepOptio
       const SweepRow& row = t.rows[c * s.seeds + seed];
       const std::string dir = sweep_row_dir(o, row);
       if (seed == 0) cs.seed1_dir = dir;
-      std::ifstream in(dir + "/summary.json");
       nlohmann::json j;
-      if (!in || !(in >> j) || j.value("interrupted", false)) {
+      try {
+        j = read_json_file(dir + "/summary.json", "run summary");
+      } catch (const InputFileError&) {
+        j = nullptr;  // missing or damaged: the run counts as failed
+      }
+      if (!j.is_object() || j.value("interrupted", false) ||
+          j.value("status", std::string("complete")) != "complete") {
         ++st.failed_runs;
         continue;
       }
@@ -269,5 +271,11 @@ size_t metric_index(const std::string& key) {
 }
 
 const MeanSd& stat(const CaseStats& c, const std::string& key) { return c.m.at(metric_index(key)); }
+
+std::string format_g(double v, int prec) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*g", prec, v);
+  return b;
+}
 
 }  // namespace rockcut

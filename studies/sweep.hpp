@@ -2,7 +2,7 @@
 // row, each row a child `rockcut run` process, several at once. Re-running skips the
 // rows already finished with the same resolved scene; a combined CSV collects every
 // row's summary; cluster scripts (Slurm job array, GNU parallel list) run the same
-// commands elsewhere. docs/sweeps.md describes the formats.
+// commands elsewhere. docs/user/sweeps.md describes the formats.
 #pragma once
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -27,7 +27,8 @@ struct SweepTable {
 };
 
 // Reads a table: *.csv (header: optional scene and name, seed, scene keys) or *.toml
-// (an array of tables [[row]]; a top-level scene = "..." is every row's default).
+// (an array of tables [[row]]; a top-level scene = "..." is every row's default). A UTF-8
+// byte-order mark is skipped; a value holding a newline or control character is refused.
 // Scene paths are resolved against the table's folder, then the working folder;
 // default_scene (may be "") serves rows without one. Throws std::runtime_error naming
 // the file, line or row, and the bad value.
@@ -43,6 +44,7 @@ struct SweepOptions {
   int threads_per_job = 1;  // --threads of each child
   std::string binary;       // the rockcut executable; "" = this process (/proc/self/exe)
   std::vector<std::string> extra_sets;  // key=value given to every row, after its own
+  double max_discs = 0;                 // --max-discs of every row; 0: the run's default
   bool progress = true;                 // progress line on `log`
   std::FILE* log = stderr;
   int error_tail_lines = 20;  // stderr lines kept in error.log
@@ -64,12 +66,18 @@ struct SweepResult {
   double seconds = 0;
 };
 
+// Every row as the child would load it (its scene file, its columns and o.extra_sets),
+// before anything runs or is emitted: throws a ConfigError naming the table, the row and
+// the key for a column that is no key of the row's scene type or a value it refuses.
+void check_sweep_rows(const SweepTable& t, const SweepOptions& o);
+
 std::string sweep_row_dir(const SweepOptions& o, const SweepRow& row);
 std::string sweep_binary(const SweepOptions& o);
 // argv of the child run of a row (argv[0] = the binary).
 std::vector<std::string> sweep_row_command(const SweepRow& row, const SweepOptions& o, bool resume);
 
-// A row is finished when DIR/summary.json exists, was not interrupted, and records
+// A row is finished when DIR/summary.json exists, was not interrupted (nor unstable:
+// its "status", where it has one, is "complete"), and records
 // the same resolved scene as the row's scene file + overrides give now. *resumable
 // (if given) is set when an interrupted summary of the same scene and a checkpoint exist.
 bool sweep_row_finished(const SweepRow& row, const SweepOptions& o, bool* resumable = nullptr);

@@ -5,9 +5,16 @@ include(GoogleTest)
 #   unit       tests/<layer>/: the libraries alone, no rockcut binary (ctest -L unit)
 #   system     tests/system/: the rockcut program as a user runs it
 #   reproduce  tests/system/test_reproduce.cpp: the quick paper reproduction (rockcut binary)
-#   fuzz       the bounded libFuzzer run of the scene parser
+#   fuzz       the bounded libFuzzer runs of the scene, checkpoint, specimen and material parsers
+#   faults     tests/system/test_faults.cpp: full disks, failed writes, kills, busy folders
+#              (rockcut binary; the tmpfs cases need root and skip without it)
+#              tests/system/test_bad_input.cpp: bad input and crafted files (rockcut binary)
 #   verification  the verification suite of scene files (rockcut verify)
 function(rockcut_test src label)
+  set(timeout 300)
+  if(ARGC GREATER 2)
+    set(timeout ${ARGV2})
+  endif()
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
@@ -22,8 +29,14 @@ function(rockcut_test src label)
     target_compile_definitions(${name} PRIVATE ROCKCUT_BINARY="$<TARGET_FILE:rockcut>")
     add_dependencies(${name} rockcut)
   endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS "${label}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${timeout} LABELS "${label}")
+  if(label STREQUAL "unit")
+    add_dependencies(unit_tests ${name})
+  endif()
 endfunction()
+# `cmake --build DIR --target unit_tests` builds what `ctest -L unit` runs, and not the
+# rockcut program or the benchmarks (the sanitizer build of .ci/run).
+add_custom_target(unit_tests)
 
 foreach(layer kernels engine io setup analysis drivers studies)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/test_*.cpp)
@@ -38,12 +51,18 @@ if(ROCKCUT_RENDER)
   endforeach()
 endif()
 file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/system/test_*.cpp)
-list(REMOVE_ITEM srcs ${CMAKE_CURRENT_SOURCE_DIR}/system/test_reproduce.cpp)
+list(REMOVE_ITEM srcs ${CMAKE_CURRENT_SOURCE_DIR}/system/test_reproduce.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/system/test_faults.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/system/test_bad_input.cpp)
 foreach(src ${srcs})
   rockcut_test(${src} system)
 endforeach()
 rockcut_test(${CMAKE_CURRENT_SOURCE_DIR}/system/test_reproduce.cpp reproduce)
-rockcut_test(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/test_fuzz_config.cpp fuzz)
+rockcut_test(${CMAKE_CURRENT_SOURCE_DIR}/system/test_faults.cpp faults)
+rockcut_test(${CMAKE_CURRENT_SOURCE_DIR}/system/test_bad_input.cpp faults)
+# A first run compiles the four fuzz targets with sanitizers (minutes on 2 cores); later runs
+# recompile only what changed, and fuzz for 48 s.
+rockcut_test(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/test_fuzz_parsers.cpp fuzz 1200)
 
 # The verification suite (verification/README.md): every case within its tolerance, and the
 # README's table the one this build measures (label verification).

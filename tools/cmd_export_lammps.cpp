@@ -1,7 +1,7 @@
 // rockcut export-lammps SCENE --out DIR [--set key=value]... [--steps N] [--thermo-every N]
 //                        [--dt S]
 // Writes the initial state of a discs (or box) scene as DIR/data.lmp and DIR/in.lmp for
-// LAMMPS (docs/lammps.md), and DIR/export.json: the timestep both codes must use, the
+// LAMMPS (docs/user/lammps.md), and DIR/export.json: the timestep both codes must use, the
 // commands that run each, and what differs between the two models.
 #include <cstdio>
 #include <filesystem>

@@ -47,7 +47,7 @@ const RegisterCommand reg("sweep", [](CLI::App& app) -> std::function<int()> {
   auto a = std::make_shared<SweepArgs>();
   a->opt.jobs = 0;
   app.description(
-      "run every row of a table (CSV or TOML) as its own `rockcut run` (docs/sweeps.md)");
+      "run every row of a table (CSV or TOML) as its own `rockcut run` (docs/user/sweeps.md)");
   app.add_option("table", a->table,
                  "sweep table: .csv (header: scene, name, seed, scene keys) or .toml ([[row]])")
       ->required();
@@ -65,6 +65,9 @@ const RegisterCommand reg("sweep", [](CLI::App& app) -> std::function<int()> {
                  "jobs.txt + combine.sh) or parallel (jobs.txt + combine.sh)")
       ->check(CLI::IsMember({"slurm", "parallel"}));
   app.add_option("--binary", a->opt.binary, "rockcut executable the rows run (default: this one)");
+  app.add_option("--max-discs", a->opt.max_discs,
+                 "--max-discs of every row's run (default: the run's, 1000000)")
+      ->check(CLI::Range(1.0, 4e9));
   app.add_flag("--combine-only", a->combine_only,
                "only (re)build DIR/sweep.csv from the row folders");
   app.add_flag("--quiet", a->quiet, "no progress line");

@@ -1,17 +1,20 @@
 // rockcut: command-line entry point. Each subcommand is a thin wrapper over core/
 // and render/, in its own tools/cmd_*.cpp.
-#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <map>
+#include <new>
+#include <stdexcept>
 #include <string>
 
 #include "drivers/scene.hpp"
 #include "engine/engine.hpp"
+#include "io/atomic_file.hpp"
 #include "io/config.hpp"
 #include "io/provenance.hpp"
+#include "io/read_file.hpp"
 #include "tools/commands.hpp"
 
 namespace rockcut::tools {
@@ -22,14 +25,6 @@ std::vector<CommandEntry>& command_registry() {
 }  // namespace rockcut::tools
 
 int main(int argc, char** argv) {
-  // Idle OpenMP threads sleep rather than spin: on a shared 2-core machine spinning
-  // made 2 threads ~10x slower than 1 (bench/peers, docs/performance.md). libgomp
-  // reads the variable when it loads, so set it and start again; OMP_WAIT_POLICY=active
-  // in the environment keeps spinning.
-  if (!std::getenv("OMP_WAIT_POLICY")) {
-    setenv("OMP_WAIT_POLICY", "passive", 1);
-    execv("/proc/self/exe", argv);
-  }
   rockcut::register_builtin_scenes();
   CLI::App app{"rockcut: 2D bonded-particle DEM of rock cutting by a roadheader pick"};
   app.require_subcommand(1);
@@ -48,9 +43,30 @@ int main(int argc, char** argv) {
   } catch (const rockcut::ConfigError& e) {
     std::fprintf(stderr, "rockcut: error: %s\n", e.what());
     return 2;
+  } catch (const rockcut::OutputError& e) {
+    // A full disk, an I/O error, a refused target or a busy folder: nothing claims success
+    // (no summary.json), and the last checkpoint, if any, is intact.
+    std::fprintf(stderr, "rockcut: error: %s\n", e.what());
+    return 4;
   } catch (const rockcut::Unstable& e) {
     std::fprintf(stderr, "rockcut: the run went unstable and was stopped: %s\n", e.what());
     return 3;
+  } catch (const std::bad_alloc&) {
+    // The library's own words ("std::bad_alloc") say nothing to a user.
+    std::fprintf(stderr,
+                 "rockcut: error: out of memory: the run needed more memory than the machine "
+                 "gave (a scene too large for it? --max-discs bounds a specimen)\n");
+    return 1;
+  } catch (const std::length_error& e) {
+    std::fprintf(stderr,
+                 "rockcut: error: a size beyond what this machine can allocate was asked for "
+                 "(damaged input?; %s)\n",
+                 e.what());
+    return 1;
+  } catch (const nlohmann::json::exception& e) {
+    std::fprintf(stderr, "rockcut: error: malformed JSON data: %s\n",
+                 rockcut::json_error_text(e).c_str());
+    return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "rockcut: error: %s\n", e.what());
     return 1;

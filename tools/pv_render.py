@@ -1,6 +1,6 @@
 # Draws a frame of a rockcut results.xdmf with ParaView (pvbatch): the discs as circles of
 # their radius, the cracks as lines coloured by type (red tensile, blue shear) and the walls
-# (the pick in green, the other walls in black), as the crack maps do (docs/rendering.md).
+# (the pick in green, the other walls in black), as the crack maps do (docs/user/rendering.md).
 #   xvfb-run -a pvbatch tools/pv_render.py out/cut/results.xdmf picture.png [--frame K]
 #                      [--size 1600x1000] [--centre X_MM,Y_MM --width-mm W]
 import argparse

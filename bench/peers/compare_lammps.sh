@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# One scene in rockcut and in LAMMPS, from the same initial state (docs/lammps.md):
+# One scene in rockcut and in LAMMPS, from the same initial state (docs/user/lammps.md):
 #   bash bench/peers/compare_lammps.sh SCENE [STEPS] [DT_S] [BUILD_DIR]
 # Exports SCENE with rockcut export-lammps, runs it with lmp (serial) and with rockcut at
 # the same fixed step, and prints the kinetic energies of both (LAMMPS' at the half step

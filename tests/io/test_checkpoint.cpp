@@ -3,13 +3,15 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "engine/fields.hpp"
+#include "io/atomic_file.hpp"
 #include "io/checkpoint.hpp"
+#include "tests/support/files.hpp"
 #include "tests/support/h5_fixture.hpp"
 
 using namespace rockcut;
@@ -25,12 +27,7 @@ std::string fresh_dir() {
   return d;
 }
 
-std::string slurp(const std::string& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using rockcut::fixture::slurp;
 
 void spit(const std::string& p, const std::string& b) { std::ofstream(p, std::ios::binary) << b; }
 
@@ -284,27 +281,42 @@ TEST(Checkpoint, FallsBackToThePreviousFile) {
   }
 }
 
-TEST(Checkpoint, SaveAndLoadSpeed) {
-  // Informational: 50k discs, 100k bonds and contacts (a mid-size cutting scene).
-  using clk = std::chrono::steady_clock;
-  auto secs = [](clk::time_point a, clk::time_point b) {
-    return std::chrono::duration<double>(b - a).count();
-  };
+// A full disk on a save: the error names checkpoint.bin, both checkpoints stay as they
+// were, and no temp is left.
+TEST(Checkpoint, FailedSaveKeepsTheLastCheckpoint) {
+  std::string dir = fresh_dir();
+  Model first = fixture::random_model(22, 10, 5, 1, 2), second = first;
+  second.step += 1000;
+  save_checkpoint(dir, first, {{"n", 1}}, kScene);
+  setenv("ROCKCUT_FAIL_WRITE", "checkpoint.bin", 1);  // the next write of that name
+  try {
+    save_checkpoint(dir, second, {{"n", 2}}, kScene);
+    ADD_FAILURE() << "the save passed";
+  } catch (const OutputError& e) {
+    EXPECT_NE(std::string(e.what()).find(dir + "/checkpoint.bin'"), std::string::npos) << e.what();
+  }
+  unsetenv("ROCKCUT_FAIL_WRITE");
+  Model m;
+  nlohmann::json drv;
+  std::string scene;
+  ASSERT_TRUE(load_checkpoint(dir, m, drv, scene));
+  EXPECT_EQ(m.step, first.step);
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+}
+
+TEST(Checkpoint, MidSizeModelRoundTrips) {
+  // 50k discs, 100k bonds and contacts (a mid-size cutting scene); its speed is
+  // bench/bench_io's.
   std::string dir = fresh_dir();
   Model a = fixture::random_model(31, 50000, 100000, 10, 1000);
-  auto t0 = clk::now();
-  std::string bytes = checkpoint_bytes(a, kDriver, kScene);
-  auto t1 = clk::now();
   save_checkpoint(dir, a, kDriver, kScene);
-  auto t2 = clk::now();
   Model b;
   nlohmann::json drv;
   std::string scene;
   ASSERT_TRUE(load_checkpoint(dir, b, drv, scene));
-  auto t3 = clk::now();
-  std::printf(
-      "checkpoint %.1f MB: serialize %.3f s, save (serialize+write+fsync+rename) %.3f s, load %.3f "
-      "s\n",
-      bytes.size() / 1e6, secs(t0, t1), secs(t1, t2), secs(t2, t3));
+  EXPECT_EQ(slurp(dir + "/checkpoint.bin"), checkpoint_bytes(a, kDriver, kScene));
   EXPECT_EQ(model_hash(a), model_hash(b));
+  EXPECT_EQ(b.p.size(), 50000u);
+  EXPECT_EQ(b.bonds.size(), 100000u);
 }

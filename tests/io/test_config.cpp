@@ -1,5 +1,5 @@
 // rockcut: scene files: the good path, and malformed scenes refused with a ConfigError
-// that names the file, the key and the value. Also: docs/scene-keys.md and the parser agree.
+// that names the file, the key and the value. Also: docs/user/scene-keys.md and the parser agree.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -12,6 +12,7 @@
 #include "drivers/scene.hpp"
 #include "io/config.hpp"
 #include "setup/material_io.hpp"
+#include "tests/support/files.hpp"
 
 using namespace rockcut;
 
@@ -44,12 +45,7 @@ std::string toml_value(KeyType t, const std::string& def) {
   return t == KeyType::kString ? "\"" + def + "\"" : def;
 }
 
-std::string slurp(const std::string& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using rockcut::fixture::slurp;
 
 }  // namespace
 
@@ -76,7 +72,7 @@ TEST(Config, UnknownKeyNamesFileKeyAndValue) {
 
 TEST(Config, UnknownListOrTableKeyIsWrittenOutInTheMessage) {
   // Written by node_text itself, not toml++'s formatter, which misbehaves on |x| < 1 in arrays
-  // (tests/fuzz/regressions/array-of-tables-small-float.toml).
+  // (tests/fuzz/regressions/config/array-of-tables-small-float.toml).
   expect_names(error_of("scene = \"cut\"\n[[b]]\nep = -0.5\nmm = -5.0\n"),
                {"bad.toml", "'b'", "[{ ep = -0.5, mm = -5.0 }]", "unknown key"});
   expect_names(error_of("scene = \"cut\"\nxs = [0.25, [1, 2], {}]\n"),
@@ -122,7 +118,8 @@ TEST(Config, ControlBytesAndDeepNestingAreRefused) {
   expect_names(error_of(std::string("scene = \"cut\"\n\0seed = 1\n", 22)),
                {"bad.toml", "control character"});
   expect_names(error_of("scene = \"cut\"\nx = [[[[[[[[[[1]]]]]]]]]]\n"), {"bad.toml", "nested"});
-  expect_names(error_of("scene = \"cut\"\ntitle = \"caf\xc3\xa9\"\n"), {"bad.toml", "ASCII"});
+  // Non-ASCII text is TOML only inside strings and comments (tests/io/test_scene_guard.cpp).
+  expect_names(error_of("scene = \"cut\"\ntitle = caf\xc3\xa9\n"), {"bad.toml", "non-ASCII"});
   expect_names(error_of("scene = \"cut\"\n[pick\n"),
                {"bad.toml"});  // parser's own error, with line
   expect_names(error_of(std::string(2u << 20, '#')), {"bad.toml", "1 MiB"});
@@ -160,10 +157,10 @@ TEST(Config, EverySchemaKeyOfEverySceneTypeParses) {
   }
 }
 
-// docs/scene-keys.md lists every key of every type, and only keys the parser accepts.
+// docs/user/scene-keys.md lists every key of every type, and only keys the parser accepts.
 TEST(Config, SceneKeysDocumentMatchesTheParser) {
-  const std::string doc = slurp(std::string(ROCKCUT_TEST_DATA) + "/../../docs/scene-keys.md");
-  ASSERT_FALSE(doc.empty()) << "docs/scene-keys.md missing";
+  const std::string doc = slurp(std::string(ROCKCUT_TEST_DATA) + "/../../docs/user/scene-keys.md");
+  ASSERT_FALSE(doc.empty()) << "docs/user/scene-keys.md missing";
   struct DocKey {
     std::string key, type, def;
   };
@@ -182,10 +179,11 @@ TEST(Config, SceneKeysDocumentMatchesTheParser) {
     else if (std::regex_search(line, m, row))
       keys[section].push_back({m[1], m[2], m[3]});
   }
-  ASSERT_FALSE(keys[""].empty()) << "no common keys found in docs/scene-keys.md";
+  ASSERT_FALSE(keys[""].empty()) << "no common keys found in docs/user/scene-keys.md";
   std::vector<std::string> types = scene_types();
   for (const std::string& type : types) {
-    ASSERT_TRUE(keys.count(type)) << "docs/scene-keys.md has no section for scene type " << type;
+    ASSERT_TRUE(keys.count(type)) << "docs/user/scene-keys.md has no section for scene type "
+                                  << type;
     // A scene holding every documented key, at its documented default, parses.
     std::vector<std::string> documented;
     std::string text = "scene = \"" + type + "\"\n";
@@ -208,10 +206,10 @@ TEST(Config, SceneKeysDocumentMatchesTheParser) {
     std::sort(schema.begin(), schema.end());
     EXPECT_EQ(documented, schema)
         << "scene type " << type
-        << ": regenerate with build/rockcut scene-help > docs/scene-keys.md";
+        << ": regenerate with build/rockcut scene-help > docs/user/scene-keys.md";
   }
   EXPECT_EQ(keys.size(), types.size() + 1)
-      << "docs/scene-keys.md documents a scene type the parser lacks";
+      << "docs/user/scene-keys.md documents a scene type the parser lacks";
 }
 
 // Every shipped scene file parses, and the material it names is shipped too.

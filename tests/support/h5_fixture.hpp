@@ -1,10 +1,15 @@
 // rockcut: a hand-built Model with random contents in every field, for I/O round trips.
+// Random but consistent (unique sorted pairs, every intact bond listed, indices in range,
+// positive radii and masses), so that the checkpoint's check_model accepts it.
 #pragma once
+#include <algorithm>
 #include <random>
+#include <set>
 #include <string>
 #include <type_traits>
 
 #include "engine/model.hpp"
+#include "engine/neighbor.hpp"
 
 namespace rockcut::fixture {
 
@@ -28,9 +33,9 @@ inline Model random_model(uint64_t seed, size_t n = 50, size_t nb = 80, size_t n
     mat.name = "mat" + std::to_string(k);
     mat.density = 2000 + 100 * u(g);
     mat.bond = k ? BondModel::kParallel : BondModel::kContact;
-    mat.tn_mean = u(g);
-    mat.pb_ks = u(g);
-    mat.pb_ts_std = u(g);
+    mat.tn_mean = std::abs(u(g));
+    mat.pb_ks = std::abs(u(g));
+    mat.pb_ts_std = std::abs(u(g));
     m.params.materials.push_back(mat);
   }
   // Every array of a container, from its field list: random bits of the right type.
@@ -43,30 +48,58 @@ inline Model random_model(uint64_t seed, size_t n = 50, size_t nb = 80, size_t n
   ParticleState& p = m.p;
   fill_all(p, n);
   for (auto& r : p.r) r = 0.001 + std::abs(u(g)) * 0.002;
+  for (auto* v : {&p.inv_m, &p.inv_i, &p.m, &p.inertia})
+    for (double& x : *v) x = std::abs(x);
   for (size_t k = 0; k < n; ++k) {
     p.mat[k] = static_cast<uint16_t>(g() % 2);
     p.fix[k] = static_cast<uint8_t>(g() % 8);
     p.id[k] = static_cast<uint32_t>(k * 3 + 1);
   }
+  // Ids ascend with the index, so a pair (i, j) with i < j has i of the lower id.
+  const auto random_pairs = [&](size_t count, std::set<uint64_t> taken) {
+    std::set<uint64_t> out;
+    while (out.size() < count) {
+      uint32_t a = static_cast<uint32_t>(g() % n), z = static_cast<uint32_t>(g() % n);
+      if (a == z) continue;
+      const uint64_t key = pair_key(std::min(a, z), std::max(a, z));
+      if (!taken.count(key)) out.insert(key);
+    }
+    return out;
+  };
   BondState& b = m.bonds;
   b.model = BondModel::kParallel;
   fill_all(b, nb);
+  const std::set<uint64_t> bonded = random_pairs(nb, {});
+  std::vector<uint64_t> bond_keys(bonded.begin(), bonded.end());
+  std::shuffle(bond_keys.begin(), bond_keys.end(), g);  // bonds in any order
   for (size_t k = 0; k < nb; ++k) {
-    b.i[k] = static_cast<uint32_t>(g() % n);
-    b.j[k] = static_cast<uint32_t>(g() % n);
+    b.i[k] = static_cast<uint32_t>(bond_keys[k] >> 32);
+    b.j[k] = static_cast<uint32_t>(bond_keys[k] & 0xffffffffu);
+    b.tn[k] = std::abs(b.tn[k]);
+    b.ts[k] = std::abs(b.ts[k]);
     b.intact[k] = static_cast<uint8_t>(k % 3 != 0);
     b.break_step[k] = k % 3 != 0 ? -1 : static_cast<int64_t>(10 * k);
   }
+  // The bond list: the intact bonds, sorted; then the unbonded pairs (broken bonds among
+  // them), sorted.
+  std::vector<std::pair<uint64_t, int32_t>> bond_list, rest;
+  for (size_t k = 0; k < nb; ++k)
+    (b.intact[k] ? bond_list : rest).push_back({bond_keys[k], static_cast<int32_t>(k)});
+  for (uint64_t key : random_pairs(n, bonded)) rest.push_back({key, -1});
+  std::sort(bond_list.begin(), bond_list.end());
+  std::sort(rest.begin(), rest.end());
   ContactList& c = m.contacts;
-  const size_t ncont = 2 * n;
-  fill_all(c, ncont);
-  for (size_t k = 0; k < ncont; ++k) {
-    c.i[k] = static_cast<uint32_t>(g() % n);
-    c.j[k] = static_cast<uint32_t>(g() % n);
-    c.bond[k] = static_cast<int32_t>(g() % nb) - 1;
-    c.state[k] = static_cast<uint8_t>(g() % 4);
-  }
-  c.bonded = ncont / 3;
+  fill_all(c, bond_list.size() + rest.size());
+  c.bonded = bond_list.size();
+  size_t at = 0;
+  for (const auto* list : {&bond_list, &rest})
+    for (const auto& [key, bond] : *list) {
+      c.i[at] = static_cast<uint32_t>(key >> 32);
+      c.j[at] = static_cast<uint32_t>(key & 0xffffffffu);
+      c.bond[at] = bond;
+      c.state[at] = static_cast<uint8_t>(g() % 4);
+      ++at;
+    }
   m.walls.group_names = {"pick", "boundary"};
   for (size_t k = 0; k < nw; ++k) {
     Wall w;
@@ -94,10 +127,14 @@ inline Model random_model(uint64_t seed, size_t n = 50, size_t nb = 80, size_t n
   for (auto* v : {&m.walls.group_fx, &m.walls.group_fy, &m.walls.group_m, &m.walls.group_refx,
                   &m.walls.group_refy})
     fill(*v, 2);
-  fill_all(m.wall_contacts, n / 2);
-  for (size_t k = 0; k < n / 2; ++k) {
-    m.wall_contacts.p[k] = static_cast<uint32_t>(g() % n);
-    m.wall_contacts.w[k] = static_cast<uint32_t>(g() % nw);
+  std::set<uint64_t> near;  // disc-wall pairs, sorted by (disc, wall)
+  while (near.size() < std::min(n / 2, n * nw))
+    near.insert(pair_key(static_cast<uint32_t>(g() % n), static_cast<uint32_t>(g() % nw)));
+  fill_all(m.wall_contacts, near.size());
+  size_t w_at = 0;
+  for (uint64_t key : near) {
+    m.wall_contacts.p[w_at] = static_cast<uint32_t>(key >> 32);
+    m.wall_contacts.w[w_at++] = static_cast<uint32_t>(key & 0xffffffffu);
   }
   for (size_t k = 0; k < nc; ++k)
     m.cracks.push_back(CrackEvent{static_cast<int64_t>(100 * k), 1e-6 * k, u(g), u(g), u(g), u(g),

@@ -1,8 +1,9 @@
-// rockcut: reading a results file back, and describing it (`rockcut info`).
+// rockcut: reading results.h5 back, every shape and every index checked before use.
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <unordered_set>
 
 #include "io/h5file.hpp"
 #include "io/results_h5.hpp"
@@ -47,7 +48,9 @@ void ResultsReader::validate() {
     std::string g;
     h5::Dims frame;
   };
-  const hsize_t nw = f.is_dataset("/walls/value") ? f.shape("/walls/value").at(1) : 0;
+  const h5::Dims wshape = need("/walls/value");
+  if (wshape.size() != 3) bad("/walls/value is not three-dimensional (frames, walls, columns)");
+  const hsize_t nw = wshape[1];
   for (const Elem& e : {Elem{kRock + "/position", {n_, 2}}, Elem{kRock + "/velocity", {n_, 2}},
                         Elem{kRock + "/angular_velocity", {n_}}, Elem{kRock + "/speed", {n_}},
                         Elem{kRock + "/fragment_id", {n_}},
@@ -68,13 +71,6 @@ void ResultsReader::validate() {
   for (const char* c : kCrackCols)
     if (need(std::string("/cracks/") + c) != nc)
       bad(std::string("/cracks/") + c + " length differs");
-  // The line cells of results.xdmf (absent from files written before them).
-  if (f.is_dataset("/lines/cracks/nodes") &&
-      (f.shape("/lines/cracks/nodes") != h5::Dims{2 * nc.at(0), 2} ||
-       need("/lines/cracks/connectivity") != h5::Dims{nc.at(0), 2}))
-    bad("/lines/cracks/nodes or /lines/cracks/connectivity does not match the crack count");
-  if (f.is_dataset("/lines/walls/nodes") && f.shape("/lines/walls/nodes").at(0) != nf)
-    bad("/lines/walls/nodes does not have one row per frame");
   if (!f.has_attr("/parameters", "scene_toml") || !f.has_attr("/parameters", "seed"))
     bad("/parameters lacks the scene_toml or seed attribute");
   steps_ = f.read<int64_t>(kRock + "/position/step");
@@ -84,6 +80,59 @@ void ResultsReader::validate() {
   for (const auto& n : h)
     if (need("/observables/history/" + n) != need("/observables/history/" + h[0]))
       bad("history column '" + n + "' length differs from '" + h[0] + "'");
+  // The line cells of results.xdmf (absent from files written before them).
+  if (f.is_dataset("/lines/cracks/nodes") &&
+      (f.shape("/lines/cracks/nodes") != h5::Dims{2 * nc.at(0), 2} ||
+       need("/lines/cracks/connectivity") != h5::Dims{nc.at(0), 2}))
+    bad("/lines/cracks/nodes or /lines/cracks/connectivity does not match the crack count");
+  if (f.is_dataset("/lines/walls/nodes") && f.shape("/lines/walls/nodes").at(0) != nf)
+    bad("/lines/walls/nodes does not have one row per frame");
+  validate_values();
+}
+
+// The static data and the crack log, entry by entry: what render and info index with.
+void ResultsReader::validate_values() const {
+  h5::File& f = *file_;
+  auto bad = [&](const std::string& what) {
+    throw std::runtime_error("results file '" + f.path() + "': " + what);
+  };
+  auto at = [](const std::string& ds, size_t k) { return ds + "[" + std::to_string(k) + "]"; };
+  const std::vector<double> r = f.read<double>(kRock + "/radius");
+  for (size_t k = 0; k < r.size(); ++k)
+    if (!(std::isfinite(r[k]) && r[k] > 0))
+      bad(at(kRock + "/radius", k) + " = " + std::to_string(r[k]) + ": not a positive radius");
+  const std::vector<uint32_t> id = f.read<uint32_t>(kRock + "/id");
+  std::unordered_set<uint32_t> ids(id.size());
+  for (size_t k = 0; k < id.size(); ++k)
+    if (!ids.insert(id[k]).second) bad(at(kRock + "/id", k) + ": disc id repeated");
+  for (size_t k = 0; k < steps_.size(); ++k)
+    if (steps_[k] < 0 || (k > 0 && steps_[k] < steps_[k - 1]) || !std::isfinite(times_[k]))
+      bad(at(kRock + "/position/step", k) + ": frame steps must increase, times be finite");
+  const std::vector<int32_t> model = f.read<int32_t>("/bonds/model");
+  if (model.size() != 1 || model[0] < 0 || model[0] > int32_t(BondModel::kParallel))
+    bad("/bonds/model: expected one value 0, 1 or 2");
+  const BondState b = bonds();
+  for (size_t k = 0; k < b.size(); ++k) {
+    if (b.i[k] >= n_ || b.j[k] >= n_ || b.i[k] == b.j[k])
+      bad(at("/bonds/i, j", k) + " = " + std::to_string(b.i[k]) + ", " + std::to_string(b.j[k]) +
+          ": not two of the " + std::to_string(n_) + " discs");
+    if (b.intact[k] > 1 || b.break_step[k] < -1 || !std::isfinite(b.tn[k]) ||
+        !std::isfinite(b.ts[k]))
+      bad(at("/bonds", k) + ": intact not 0 or 1, break_step below -1 or a strength not finite");
+  }
+  const std::vector<int64_t> type = f.read<int64_t>("/cracks/type");
+  const std::vector<int64_t> ci = f.read<int64_t>("/cracks/i"), cj = f.read<int64_t>("/cracks/j");
+  for (size_t k = 0; k < type.size(); ++k) {
+    if (type[k] != 0 && type[k] != 1) bad(at("/cracks/type", k) + ": not 0 (tensile) or 1 (shear)");
+    if (ci[k] < 0 || cj[k] < 0 || uint64_t(ci[k]) >= n_ || uint64_t(cj[k]) >= n_)
+      bad(at("/cracks/i, j", k) + ": not discs of the file");
+  }
+  for (const CrackEvent& c : cracks())
+    for (double v : {c.time, c.x, c.y, c.angle, c.length, c.energy, c.penetration})
+      if (!std::isfinite(v))
+        bad("/cracks: a value of crack at step " + std::to_string(c.step) + " is not finite");
+  const size_t groups = wall_group_names().size();
+  if (groups == 0) bad("/walls: no group_names attribute");
 }
 
 std::vector<CrackEvent> ResultsReader::cracks() const {
@@ -123,6 +172,26 @@ BondState ResultsReader::bonds() const {
   return b;
 }
 
+void ResultsReader::frame_bad(size_t k, const std::string& what) const {
+  throw std::runtime_error("results file '" + file_->path() + "': frame " + std::to_string(k) +
+                           ": " + what);
+}
+
+// A disc present at the frame has finite state; one removed is marked so.
+void ResultsReader::check_frame(const ResultsFrame& fr, size_t k) const {
+  for (size_t s = 0; s < n_; ++s) {
+    const int32_t frag = fr.fragment_id[s];
+    if (frag < kFragmentRemoved)
+      frame_bad(k, "disc slot " + std::to_string(s) + ": fragment_id " + std::to_string(frag) +
+                       " is none of the documented values");
+    if (frag == kFragmentRemoved) continue;
+    if (!(std::isfinite(fr.x[s]) && std::isfinite(fr.y[s]) && std::isfinite(fr.vx[s]) &&
+          std::isfinite(fr.vy[s]) && std::isfinite(fr.w[s])))
+      frame_bad(k, "disc slot " + std::to_string(s) +
+                       ": position or velocity not finite for a disc not marked removed");
+  }
+}
+
 ResultsFrame ResultsReader::frame(size_t k) const {
   h5::File& f = *file_;
   if (k >= frames())
@@ -147,9 +216,18 @@ ResultsFrame ResultsReader::frame(size_t k) const {
   }
   fr.w = f.read_frame<double>(kRock + "/angular_velocity/value", k);
   fr.fragment_id = f.read_frame<int32_t>(kRock + "/fragment_id/value", k);
+  check_frame(fr, k);
   std::vector<double> wv = f.read_frame<double>("/walls/value", k);
+  const size_t groups = wall_group_names().size();
   for (size_t r = 0; r + kWallColumns <= wv.size(); r += kWallColumns) {
     const double* c = &wv[r];
+    for (int q = 0; q < kWallColumns; ++q)
+      if (!std::isfinite(c[q]))
+        frame_bad(k, "/walls/value: wall " + std::to_string(r / kWallColumns) +
+                         " has a value that is not finite");
+    if ((c[0] != 0 && c[0] != 1) || c[1] < 0 || c[1] >= double(groups) || c[1] != std::floor(c[1]))
+      frame_bad(k, "/walls/value: wall " + std::to_string(r / kWallColumns) +
+                       " has a shape other than 0 or 1, or a group not in group_names");
     Wall w;
     w.shape = static_cast<WallShape>(static_cast<int>(c[0]));
     w.group = static_cast<int>(c[1]);
