@@ -6,7 +6,7 @@
 //
 //   bench_engine [--discs N] [--steps S] [--repeats R] [--threads 1,2]
 //                [--scenes bonded,unbonded] [--csv FILE] [--rmin MM] [--rmax MM]
-//                [--damping local|viscous|none] [--dt S]
+//                [--damping local|viscous|none] [--dt S] [--skin FRACTION of r_max]
 #include <omp.h>
 
 #include <algorithm>
@@ -32,6 +32,7 @@ struct Options {
   std::vector<std::string> scenes = {"bonded", "unbonded"};
   std::string csv, damping = "local";
   double rmin = 0.25, rmax = 0.375, dt = 0.0;
+  double skin = 0.0;  // sim.skin_fraction for the timed run; 0 keeps the scene's
 };
 
 std::vector<std::string> split(const std::string& s) {
@@ -64,6 +65,8 @@ Options parse(int argc, char** argv) {
       o.damping = v;
     else if (k == "--dt")
       o.dt = std::stod(v);
+    else if (k == "--skin")
+      o.skin = std::stod(v);
     else if (k == "--scenes")
       o.scenes = split(v);
     else if (k == "--threads") {
@@ -86,9 +89,15 @@ struct Row {
   StageTimes st;
 };
 
-Row run_once(const Model& start, const std::string& scene, int threads, int rep, long steps) {
+Row run_once(const Model& start, const std::string& scene, int threads, int rep, long steps,
+             double skin) {
   omp_set_num_threads(threads);
   Model m = start;
+  if (skin > 0) {  // a new skin: the engine derives it from the fraction and rebuilds
+    m.params.sim.skin_fraction = skin;
+    m.skin = 0;
+    m.need_rebuild = true;
+  }
   Engine e(m);
   const double t0 = omp_get_wtime();
   e.run(steps);
@@ -149,7 +158,7 @@ int main(int argc, char** argv) try {
       std::vector<double> rates;
       Row last{};
       for (int rep = 0; rep < o.repeats; ++rep) {
-        last = run_once(start, scene, t, rep, o.steps);
+        last = run_once(start, scene, t, rep, o.steps, o.skin);
         write_row(csv, last, o.steps);
         std::fflush(csv);
         rates.push_back(last.psps);
