@@ -285,13 +285,8 @@ struct CutRunner {
     if (opt.quiet) po.mode = ProgressMode::kQuiet;
     Progress progress("cut", "mm", po);
     const bool movie_on = opt.sink && s.movie_every > 0;
-    const int64_t ck_steps = cfg.integer("output.checkpoint_every");
-    const double ck_secs = cfg.num("output.checkpoint_every_s");
-    const auto t0 = std::chrono::steady_clock::now();
-    auto elapsed = [&] {
-      return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    };
-    double last_ck = 0;
+    CheckpointClock clock(cfg);
+    const auto elapsed = [&] { return clock.elapsed(); };
     if (m.step == 0) observe(movie_on);
     while (!done() && !stop_requested()) {
       // The engine knows nothing of the pick: the cut stamps its cracks with the
@@ -316,10 +311,8 @@ struct CutRunner {
       st.acc_fn += fn;
       ++st.acc_n;
       observe(movie_on);
-      if ((ck_steps > 0 && m.step % ck_steps == 0) ||
-          (ck_secs > 0 && elapsed() - last_ck >= ck_secs)) {
+      if (clock.due(m.step)) {
         checkpoint(elapsed());
-        last_ck = elapsed();
       }
       progress.update(
           m.step, penetration() * 1e3, m.cracks.size(),

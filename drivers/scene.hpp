@@ -1,6 +1,7 @@
 // rockcut: scene types. A scene type declares its keys (a Schema) and a run
 // function that builds the model from a Config, drives it and writes its outputs.
 #pragma once
+#include <chrono>
 #include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -57,6 +58,33 @@ nlohmann::json resume_checkpoint(const Config& cfg, const RunOptions& opt, Model
 // interrupted run left (io/results_h5.hpp, ResultsWriter::resume).
 std::unique_ptr<ResultsWriter> open_results(const Config& cfg, const RunOptions& opt,
                                             const Model& m);
+
+// When a run checkpoints: every output.checkpoint_every steps and every
+// output.checkpoint_every_s seconds of its loop; also the loop's clock.
+class CheckpointClock {
+ public:
+  explicit CheckpointClock(const Config& cfg)
+      : every_steps_(cfg.integer("output.checkpoint_every")),
+        every_s_(cfg.num("output.checkpoint_every_s")),
+        t0_(std::chrono::steady_clock::now()) {}
+  double elapsed() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+  }
+  // True when a checkpoint is due after `step`; the caller then writes it.
+  bool due(int64_t step) {
+    if (!((every_steps_ > 0 && step % every_steps_ == 0) ||
+          (every_s_ > 0 && elapsed() - last_ >= every_s_)))
+      return false;
+    last_ = elapsed();
+    return true;
+  }
+
+ private:
+  int64_t every_steps_;
+  double every_s_;
+  std::chrono::steady_clock::time_point t0_;
+  double last_ = 0;
+};
 
 // Fills SimParams from the common "sim.*" keys.
 void apply_sim_keys(const Config& cfg, SimParams& sim);

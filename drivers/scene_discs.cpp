@@ -198,23 +198,16 @@ int DiscsRunner::loop() {
   ProgressOptions po;
   if (opt.quiet) po.mode = ProgressMode::kQuiet;
   Progress progress("discs", "s", po);
-  const int64_t ck_steps = cfg.integer("output.checkpoint_every");
-  const double ck_secs = cfg.num("output.checkpoint_every_s");
-  const auto t0 = std::chrono::steady_clock::now();
-  auto elapsed = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  };
-  double last_ck = 0;
+  CheckpointClock clock(cfg);
+  const auto elapsed = [&] { return clock.elapsed(); };
   if (m.step == 0) observe(false);
   while (!done() && !stop_requested()) {
     e.step();
     st.energy.after_step(m);
     stop_walls();
     observe(false);
-    if ((ck_steps > 0 && m.step % ck_steps == 0) ||
-        (ck_secs > 0 && elapsed() - last_ck >= ck_secs)) {
+    if (clock.due(m.step)) {
       checkpoint(elapsed());
-      last_ck = elapsed();
     }
     progress.update(m.step, m.time, m.cracks.size(),
                     len.steps > 0 ? double(m.step) / double(len.steps) : m.time / len.time);

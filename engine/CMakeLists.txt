@@ -3,7 +3,7 @@
 add_library(rockcut_engine STATIC
   contacts.cpp diagnostics.cpp energy.cpp engine.cpp engine_step.cpp forces.cpp isa.cpp neighbor.cpp order.cpp
   plan.cpp
-  state.cpp walls.cpp)
+  state.cpp validate.cpp walls.cpp)
 target_link_libraries(rockcut_engine PUBLIC rockcut_kernels OpenMP::OpenMP_CXX)
 add_dependencies(rockcut_engine rockcut_kernels_check)
 rockcut_layer(rockcut_engine engine MAY_INCLUDE kernels FORBID ${ROCKCUT_NO_IO_HEADERS})

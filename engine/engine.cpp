@@ -10,6 +10,7 @@
 #include "engine/fields.hpp"
 #include "engine/neighbor.hpp"
 #include "engine/parallel.hpp"
+#include "engine/validate.hpp"
 #include "kernels/contact_laws.hpp"
 
 namespace rockcut {
@@ -43,6 +44,9 @@ Engine::Engine(Model& m) : m_(m), kernels_(simd::kernels()) {
     link_wall_ends(m_.walls, s_);
   }
   plan_pairs(m_, plan_, mt_, s_);
+#ifdef ROCKCUT_VALIDATE
+  validate_lists(m_, s_);
+#endif
   if (m_.dt <= 0.0) update_timestep();
 }
 

@@ -13,6 +13,7 @@
 #include "engine/engine.hpp"
 #include "engine/neighbor.hpp"
 #include "engine/parallel.hpp"
+#include "engine/validate.hpp"
 
 namespace rockcut {
 namespace {
@@ -33,6 +34,9 @@ void Engine::rebuild() {
   const double t0 = omp_get_wtime();
   rebuild_neighbours(m_, s_);
   plan_pairs(m_, plan_, mt_, s_);
+#ifdef ROCKCUT_VALIDATE
+  validate_lists(m_, s_);
+#endif
   packed_at_ = -1;
   rebuilt_ = true;
   ++times_.rebuilds;
@@ -90,7 +94,7 @@ void Engine::views() {
   u.hot = s_.hot.data();
   u.force = s_.force.data();
   view_.disc_variant = simd::DiscVariant{plan_.walls, u.alpha > 0.0, plan_.gravity, plan_.energy};
-  view_.sink = simd::DiscSink{p.x.data(),  p.y.data(),  p.theta.data(), p.vx.data(), p.vy.data(),
+  view_.sink = simd::DiscSink{p.x.data(), p.y.data(),  p.theta.data(), p.vx.data(), p.vy.data(),
                               p.w.data(), p.fx.data(), p.fy.data(),    p.t.data()};
 }
 
@@ -179,47 +183,48 @@ int64_t Engine::batch(int64_t steps) {
   size_t broken_of[kMaxThreads] = {};
   double maxd2_of[kMaxThreads] = {};
   double t_pairs = 0, t_discs = 0;
+  // A serial stage: an exception is kept for the caller and ends the batch (no exception
+  // may leave an OpenMP region).
+  const auto serial = [&](auto&& stage) {
+    try {
+      stage();
+    } catch (...) {
+      error = std::current_exception();
+      stop = true;
+    }
+  };
 #pragma omp parallel num_threads(nt)
   {
     const int t = omp_get_thread_num();
     while (true) {
 #pragma omp single
-      try {
+      serial([&] {
         begin_step();
         t_pairs = omp_get_wtime();
-      } catch (...) {
-        error = std::current_exception();
-        stop = true;
-      }
+      });
       if (stop) break;
       broken_of[t] = pair_share(t, nt);
 #pragma omp barrier
 #pragma omp single
-      try {
+      serial([&] {
         size_t broken = 0;
         for (int u = 0; u < nt; ++u) broken += broken_of[u];
         times_.contacts += omp_get_wtime() - t_pairs;
         serial_forces(broken);
         t_discs = omp_get_wtime();
-      } catch (...) {
-        error = std::current_exception();
-        stop = true;
-      }
+      });
       if (stop) break;
       maxd2_of[t] = disc_share(t, nt);
 #pragma omp barrier
 #pragma omp single
-      try {
+      serial([&] {
         double maxd2 = 0.0;
         for (int u = 0; u < nt; ++u) maxd2 = std::max(maxd2, maxd2_of[u]);
         times_.integrate += omp_get_wtime() - t_discs;
         end_step(maxd2);
         ++done;
         stop = done >= steps || m_.need_rebuild;
-      } catch (...) {
-        error = std::current_exception();
-        stop = true;
-      }
+      });
       if (stop) break;
     }
   }

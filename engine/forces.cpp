@@ -134,6 +134,16 @@ void record_breaks(Model& m, Scratch& s, const StepPlan& plan, const MaterialTab
   if (plan.energy) m.energy.bond_break += released;
 }
 
+// Dashpots on a disc-wall contact as between two discs, the wall of infinite mass (m_eff
+// the disc's): adds them to the normal and shear force; returns the energy they take [J].
+static double wall_dashpot(double meff, double beta, double kn, double ks, double vn, double vs,
+                           double dt, double& ftn, double& fts) {
+  const double cn = 2.0 * beta * std::sqrt(meff * kn), cs = 2.0 * beta * std::sqrt(meff * ks);
+  ftn -= cn * vn;
+  fts -= cs * vs;
+  return (cn * vn * vn + cs * vs * vs) * dt;
+}
+
 void wall_forces(Model& m, Scratch& s, const StepPlan& plan, const MaterialTable& mt) {
   const ParticleState& p = m.p;
   WallSet& ws = m.walls;
@@ -141,7 +151,7 @@ void wall_forces(Model& m, Scratch& s, const StepPlan& plan, const MaterialTable
   std::fill(ws.group_fx.begin(), ws.group_fx.end(), 0.0);
   std::fill(ws.group_fy.begin(), ws.group_fy.end(), 0.0);
   std::fill(ws.group_m.begin(), ws.group_m.end(), 0.0);
-  double work = 0.0, friction = 0.0;
+  double work = 0.0, friction = 0.0, viscous = 0.0;
   // Serial and in (disc id, wall) order: few contacts, and a fixed summation order.
   for (size_t q = 0; q < wc.size(); ++q) {
     const uint32_t k = wc.p[q];
@@ -171,10 +181,16 @@ void wall_forces(Model& m, Scratch& s, const StepPlan& plan, const MaterialTable
     kernels::linear_contact(kn, ks, mu, overlap, vs * m.dt, fn, fs);
     wc.fn[q] = fn;
     wc.fs[q] = fs;
-    const double fx = fn * nx + fs * tx, fy = fn * ny + fs * ty;
+    double ftn = fn, fts = fs;
+    if (plan.viscous && p.inv_m[k] > 0.0) {
+      const double vn = (p.vx[k] - wvx) * nx + (p.vy[k] - wvy) * ny;
+      viscous +=
+          wall_dashpot(1.0 / p.inv_m[k], m.params.sim.viscous_beta, kn, ks, vn, vs, m.dt, ftn, fts);
+    }
+    const double fx = ftn * nx + fts * tx, fy = ftn * ny + fts * ty;
     s.wfx[k] += fx;
     s.wfy[k] += fy;
-    s.wt[k] += -a * fs;
+    s.wt[k] += -a * fts;
     const int g = wl.group;
     ws.group_fx[g] -= fx;
     ws.group_fy[g] -= fy;
@@ -189,6 +205,7 @@ void wall_forces(Model& m, Scratch& s, const StepPlan& plan, const MaterialTable
   if (plan.energy) {
     m.energy.boundary_work += work;
     m.energy.friction += friction;
+    m.energy.viscous += viscous;
   }
 }
 

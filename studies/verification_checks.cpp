@@ -83,7 +83,7 @@ std::vector<VerificationRow> check_collision(const CaseParams& p, const CaseRun&
     k = series(mt[m.p.mat[d[0]]].kn, mt[m.p.mat[d[1]]].kn);
     meff = m.p.m[d[0]] * m.p.m[d[1]] / (m.p.m[d[0]] + m.p.m[d[1]]);
   }
-  const double beta = wall ? 0.0 : viscous_beta(m);
+  const double beta = viscous_beta(m);  // disc-wall contacts carry dashpots too
   const double wd = std::sqrt(k / meff) * std::sqrt(1 - beta * beta);
   const Track a = track_of(run, uint32_t(p.ids[0]));
   double nx, ny;
