@@ -120,7 +120,8 @@ double Engine::estimate_critical_dt() {
   ks_of.resize(np);
   for (size_t k = 0; k < np; ++k) {
     kn_of[k] = pair_stiffness(k);
-    ks_of[k] = mt_.count == 1 ? mt_.ks_pair[0] : mt_.ks_pair[mt_.pair(p.mat[c.i[k]], p.mat[c.j[k]])];
+    ks_of[k] =
+        mt_.count == 1 ? mt_.ks_pair[0] : mt_.ks_pair[mt_.pair(p.mat[c.i[k]], p.mat[c.j[k]])];
   }
   double v2max = 0.0;
 #pragma omp parallel for schedule(static) reduction(min   \
@@ -151,17 +152,13 @@ double Engine::estimate_critical_dt() {
   return dt < 1e300 ? dt : 1.0;
 }
 
-
-
-
 size_t Engine::memory_bytes() const {
   size_t b = fields::bytes(m_.p) + fields::bytes(m_.bonds) + fields::bytes(m_.contacts) +
              fields::bytes(m_.wall_contacts);
   auto cap = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   b += cap(m_.x_ref) + cap(m_.y_ref);
   const Scratch& s = s_;
-  for (const auto* v :
-       {&s.cell_start, &s.cell_items, &s.cell_of, &s.plan.start, &s.plan.adj})
+  for (const auto* v : {&s.cell_start, &s.cell_items, &s.cell_of, &s.plan.start, &s.plan.adj})
     b += cap(*v);
   for (const auto* v :
        {&s.law.kn,      &s.law.ks,      &s.law.mu,         &s.law.cn,    &s.law.cs,
@@ -175,6 +172,5 @@ size_t Engine::memory_bytes() const {
   for (const auto& v : s.pairs) b += cap(v);
   return b;
 }
-
 
 }  // namespace rockcut

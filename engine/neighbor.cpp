@@ -100,7 +100,6 @@ void candidate_pairs(const ParticleState& p, double skin, Scratch& s, std::vecto
 
 uint64_t key_of(const ContactList& c, size_t k) { return pair_key(c.i[k], c.j[k]); }
 
-
 // The new list from the old one: the intact bonds (carried whole), then the candidates
 // that are not bonded, with the old forces of those the old list had.
 void merge_contacts(const std::vector<uint64_t>& cand, const BondState& b, ContactList& c) {

@@ -51,10 +51,12 @@ std::vector<uint32_t> spatial_order(const ParticleState& p) {
   const double cell = rmax > 0.0 ? 2.0 * rmax : 1.0;
   std::vector<uint64_t> key(n);
   for (size_t k = 0; k < n; ++k) {
-    const double fx = std::min((p.x[k] - x0) / cell, 4.0e9), fy = std::min((p.y[k] - y0) / cell, 4.0e9);
+    const double fx = std::min((p.x[k] - x0) / cell, 4.0e9),
+                 fy = std::min((p.y[k] - y0) / cell, 4.0e9);
     key[k] = morton(uint32_t(fx), uint32_t(fy));
   }
-  std::stable_sort(from.begin(), from.end(), [&key](uint32_t a, uint32_t b) { return key[a] < key[b]; });
+  std::stable_sort(from.begin(), from.end(),
+                   [&key](uint32_t a, uint32_t b) { return key[a] < key[b]; });
   return from;
 }
 

@@ -133,9 +133,8 @@ simd::DiscSource disc_source(const Model& m) {
 simd::PairArrays pair_arrays(Model& m, Scratch& s) {
   ContactList& c = m.contacts;
   s.ends.resize(2 * c.size());
-  return {c.i.data(),  c.j.data(),  c.fn.data(), c.fs.data(),    c.pb_fn.data(),
-          c.pb_fs.data(), c.pb_m.data(), c.fx.data(), c.fy.data(), s.ends.data(),
-          c.state.data(), s.broke.data()};
+  return {c.i.data(),    c.j.data(),  c.fn.data(), c.fs.data(),   c.pb_fn.data(), c.pb_fs.data(),
+          c.pb_m.data(), c.fx.data(), c.fy.data(), s.ends.data(), c.state.data(), s.broke.data()};
 }
 
 simd::PairLaw pair_law(const Model& m, const MaterialTable& mt, const Scratch& s) {

@@ -106,7 +106,8 @@ ROCKCUT_LANE void store_kind(uint8_t* p, bool tensile, bool shear) {
 ROCKCUT_LANE void store_kind(uint8_t* p, Mask4 tensile, Mask4 shear) {
   const int t = mask_bits(tensile), s = mask_bits(shear);
   for (int l = 0; l < 4; ++l)
-    p[l] = uint8_t((t >> l) & 1 ? kernels::kTensileBreak : ((s >> l) & 1 ? kernels::kShearBreak : 0));
+    p[l] =
+        uint8_t((t >> l) & 1 ? kernels::kTensileBreak : ((s >> l) & 1 ? kernels::kShearBreak : 0));
 }
 template <class T>
 ROCKCUT_LANE void store_same(uint8_t* p, uint8_t v) {
@@ -125,8 +126,8 @@ ROCKCUT_LANE void discs(const DiscHot* h, const uint32_t* idx, double& x, double
   const DiscHot& d = h[*idx];
   x = d.x, y = d.y, r = d.r, vx = d.vx, vy = d.vy, w = d.w;
 }
-ROCKCUT_LANE void discs(const DiscHot* h, const uint32_t* idx, Vec4& x, Vec4& y, Vec4& vx,
-                        Vec4& vy, Vec4& w, Vec4& r) {
+ROCKCUT_LANE void discs(const DiscHot* h, const uint32_t* idx, Vec4& x, Vec4& y, Vec4& vx, Vec4& vy,
+                        Vec4& w, Vec4& r) {
   // Two aligned loads a disc (the records are 64-byte aligned): (x, y, theta, r) and
   // (vx, vy, w, 0), then a transpose of each four.
   const Vec4* a0 = reinterpret_cast<const Vec4*>(&h[idx[0]]);
@@ -278,10 +279,7 @@ size_t contact_loop(const DiscArrays& d_in, const PairArrays& p_in, const PairLa
         unbonded<T, kViscous, kEnergy>(g, kn, ks, mu, load<T>(p.fs + k), cn, cs, law.dt);
     store(p.fn + k, u.fn);
     store(p.fs + k, u.fs);
-    store_ends(p, k, u.fx,
-               u.fy,
-               u.ti,
-               u.tj);
+    store_ends(p, k, u.fx, u.fy, u.ti, u.tj);
     store_byte(p.state + k, u.touch, kPairTouching, kPairIdle);
     if (kEnergy) {
       store(en.friction + k, u.friction);
@@ -330,8 +328,7 @@ size_t contact_bond_loop(const DiscArrays& d_in, const PairArrays& p_in, const P
     store(p.fn + k, select(dead, u.fn, select(broke, fnb, fn)));
     store(p.fs + k, select(dead, u.fs, select(broke, fsb, fs)));
     store_ends(p, k, select(dead, u.fx, ftn * g.nx + fts * -g.ny),
-               select(dead, u.fy, ftn * g.ny + fts * g.nx),
-               select(dead, u.ti, -g.ai * fts),
+               select(dead, u.fy, ftn * g.ny + fts * g.nx), select(dead, u.ti, -g.ai * fts),
                select(dead, u.tj, -g.aj * fts + 0.0));
     store_byte(p.state + k, kernels::either(u.touch, kernels::negate(dead)), kPairTouching,
                kPairIdle);
@@ -342,7 +339,8 @@ size_t contact_bond_loop(const DiscArrays& d_in, const PairArrays& p_in, const P
     }
     if (kEnergy) {
       store(en.friction + k, select(dead, u.friction, T{}));
-      if (kViscous) store(en.viscous + k, select(dead, u.viscous, (cn * vn * vn + cs * g.vs * g.vs) * dt));
+      if (kViscous)
+        store(en.viscous + k, select(dead, u.viscous, (cn * vn * vn + cs * g.vs * g.vs) * dt));
     }
   });
   return size_t(broken);
@@ -374,14 +372,14 @@ size_t parallel_bond_loop(const DiscArrays& d_in, const PairArrays& p_in, const 
     kernels::linear_contact(kn, ks, mu, g.overlap, dus, fn, fs);
     fn = select(touch, fn, T{});
     fs = select(touch, fs, T{});
-    const kernels::ParallelBondConstsOf<T> c{
-        load<T>(law.rbar + k),    load<T>(law.area + k),    load<T>(law.inertia + k),
-        load<T>(law.kn_area + k), load<T>(law.ks_area + k), load<T>(law.kn_inertia + k)};
+    const kernels::ParallelBondConstsOf<T> c{load<T>(law.rbar + k),    load<T>(law.area + k),
+                                             load<T>(law.inertia + k), load<T>(law.kn_area + k),
+                                             load<T>(law.ks_area + k), load<T>(law.kn_inertia + k)};
     T fbn = load<T>(p.pb_fn + k), fbs = load<T>(p.pb_fs + k), mb = load<T>(p.pb_m + k);
     const T vn = g.dvx * g.nx + g.dvy * g.ny;
     Mask<T> tensile, shear;
-    kernels::parallel_bond(c, tn, load<T>(law.ts + k), -vn * dt, dus, (g.wj - g.wi) * dt, fbn,
-                           fbs, mb, tensile, shear);
+    kernels::parallel_bond(c, tn, load<T>(law.ts + k), -vn * dt, dus, (g.wj - g.wi) * dt, fbn, fbs,
+                           mb, tensile, shear);
     const Mask<T> broke = kernels::either(tensile, shear);
     store(p.pb_fn + k, select(dead, T{}, fbn));
     store(p.pb_fs + k, select(dead, T{}, fbs));
@@ -398,8 +396,7 @@ size_t parallel_bond_loop(const DiscArrays& d_in, const PairArrays& p_in, const 
     store(p.fn + k, select(dead, u.fn, fn));
     store(p.fs + k, select(dead, u.fs, fs));
     store_ends(p, k, select(dead, u.fx, ftn * g.nx + fts * -g.ny),
-               select(dead, u.fy, ftn * g.ny + fts * g.nx),
-               select(dead, u.ti, -g.ai * fts - bm),
+               select(dead, u.fy, ftn * g.ny + fts * g.nx), select(dead, u.ti, -g.ai * fts - bm),
                select(dead, u.tj, -g.aj * fts + bm));
     const Mask<T> touching = select_mask(dead, u.touch, touch);
     uint8_t st[4];
@@ -411,8 +408,10 @@ size_t parallel_bond_loop(const DiscArrays& d_in, const PairArrays& p_in, const 
       broken += n;
     }
     if (kEnergy) {
-      store(en.friction + k, select(dead, u.friction, friction_work(fs_old, fs, ks, mu * fn, dus, touch)));
-      if (kViscous) store(en.viscous + k, select(dead, u.viscous, (cn * vn * vn + cs * g.vs * g.vs) * dt));
+      store(en.friction + k,
+            select(dead, u.friction, friction_work(fs_old, fs, ks, mu * fn, dus, touch)));
+      if (kViscous)
+        store(en.viscous + k, select(dead, u.viscous, (cn * vn * vn + cs * g.vs * g.vs) * dt));
     }
   });
   return size_t(broken);
@@ -446,7 +445,8 @@ double disc_loop(const DiscUpdate& u, size_t begin, size_t end) {
   const double dt = u.dt, alpha = u.alpha, gx = u.gx, gy = u.gy;
   // Lanes free to move, by Fixity flags (the fourth lane never moves).
   Mask4 free_of[8];
-  for (int f = 0; f < 8; ++f) free_of[f] = Mask4{f & kFixX ? 0 : -1, f & kFixY ? 0 : -1, f & kFixRot ? 0 : -1, 0};
+  for (int f = 0; f < 8; ++f)
+    free_of[f] = Mask4{f & kFixX ? 0 : -1, f & kFixY ? 0 : -1, f & kFixRot ? 0 : -1, 0};
   double maxd2 = 0.0;
   for (size_t q = begin; q < end; ++q) {
     Vec4 f{};
@@ -510,9 +510,10 @@ size_t contact_bonds(const DiscArrays& d, const PairArrays& p, const PairLaw& l,
 }
 
 double discs_pass(const DiscUpdate& u, size_t b, size_t n, DiscVariant v) {
-#define ROCKCUT_DISC(W, D)                                                            \
-  if (v.energy)                                                                       \
-    return v.gravity ? disc_loop<W, D, true, true>(u, b, n) : disc_loop<W, D, false, true>(u, b, n); \
+#define ROCKCUT_DISC(W, D)                                    \
+  if (v.energy)                                               \
+    return v.gravity ? disc_loop<W, D, true, true>(u, b, n)   \
+                     : disc_loop<W, D, false, true>(u, b, n); \
   return v.gravity ? disc_loop<W, D, true, false>(u, b, n) : disc_loop<W, D, false, false>(u, b, n);
   if (v.walls) {
     if (v.damping) ROCKCUT_DISC(true, true)
@@ -571,14 +572,20 @@ void pack(const DiscSource& s, DiscHot* out, size_t begin, size_t end) {
   const double* __restrict w = s.w;
   const double* __restrict r = s.r;
   DiscHot* __restrict h = out;
-  for (size_t q = begin; q < end; ++q) h[q] = DiscHot{x[q], y[q], th[q], r[q], vx[q], vy[q], w[q], 0.0};
+  for (size_t q = begin; q < end; ++q)
+    h[q] = DiscHot{x[q], y[q], th[q], r[q], vx[q], vy[q], w[q], 0.0};
 }
 
 }  // namespace
 
 #define ROCKCUT_STR2(x) #x
 #define ROCKCUT_STR(x) ROCKCUT_STR2(x)
-extern const KernelSet kSet = {
-    ROCKCUT_STR(ROCKCUT_SIMD_NS), pack, contacts, contact_bonds, parallel_bonds, discs_pass, unpack};
+extern const KernelSet kSet = {ROCKCUT_STR(ROCKCUT_SIMD_NS),
+                               pack,
+                               contacts,
+                               contact_bonds,
+                               parallel_bonds,
+                               discs_pass,
+                               unpack};
 
 }  // namespace rockcut::simd::ROCKCUT_SIMD_NS

@@ -82,8 +82,8 @@ struct DiscUpdate {
   // (those where q is j first, then those where q is i): every sum has one order
   // whatever the disc order, 12f891a's.
   const uint32_t *start, *adj;
-  const EndForce* ends;                 // pair outputs
-  double *wfx, *wfy, *wt;               // wall forces of the step, cleared here
+  const EndForce* ends;    // pair outputs
+  double *wfx, *wfy, *wt;  // wall forces of the step, cleared here
   const double *m, *inv_m, *inv_i;
   const uint8_t* fix;
   const double *x_ref, *y_ref;  // positions at the last rebuild

@@ -119,7 +119,6 @@ bool split_list(const std::string& text, std::vector<std::string>& items) {
   return true;
 }
 
-
 // Parses a value given as text (defaults and --set overrides).
 Value value_from_text(const std::string& file, const KeySpec& ks, const std::string& text) {
   Value v;

@@ -84,7 +84,8 @@ std::string ResultsWriter::xdmf_text() const {
       o << "   <Grid Name=\"cracks\" GridType=\"Uniform\">\n"
         << "    <Topology TopologyType=\"Polyline\" NumberOfElements=\"" << mk
         << "\" NodesPerElement=\"2\">\n"
-        << row_slab(h5, "/lines/cracks/connectivity", 0, mk, cracks, 2, "Int", 8) << "    </Topology>\n"
+        << row_slab(h5, "/lines/cracks/connectivity", 0, mk, cracks, 2, "Int", 8)
+        << "    </Topology>\n"
         << "    <Geometry GeometryType=\"XY\">\n"
         << hdf_item(h5, "/lines/cracks/nodes", std::to_string(2 * cracks) + " 2", "Float", 8)
         << "    </Geometry>\n"

@@ -12,7 +12,9 @@
 namespace rockcut::kernels {
 
 // Two particle stiffnesses in series (K = k_A k_B / (k_A + k_B)).
-static inline __attribute__((always_inline)) double series(double ka, double kb) { return ka * kb / (ka + kb); }
+static inline __attribute__((always_inline)) double series(double ka, double kb) {
+  return ka * kb / (ka + kb);
+}
 
 // Outcome of a bond check.
 enum BreakKind : int { kIntact = 0, kTensileBreak = 1, kShearBreak = 2 };
@@ -21,7 +23,8 @@ enum BreakKind : int { kIntact = 0, kTensileBreak = 1, kShearBreak = 2 };
 // Coulomb slip. overlap > 0 in contact; dus the shear displacement increment of B
 // relative to A along t over the step. (FLOPS: ~6)
 template <class T>
-static inline __attribute__((always_inline)) void linear_contact(T kn, T ks, T mu, T overlap, T dus, T& fn, T& fs) {
+static inline __attribute__((always_inline)) void linear_contact(T kn, T ks, T mu, T overlap, T dus,
+                                                                 T& fn, T& fs) {
   fn = kn * overlap;
   fs -= ks * dus;
   const T lim = mu * fn;
@@ -35,8 +38,10 @@ static inline __attribute__((always_inline)) void linear_contact(T kn, T ks, T m
 // fn_break/fs_break are the forces at the break (for the released energy); tensile and
 // shear say which break happened. (FLOPS: ~10)
 template <class T>
-static inline __attribute__((always_inline)) void contact_bond(T kn, T ks, T mu, T tn, T ts, T overlap, T dus, T& fn, T& fs,
-                         T& fn_break, T& fs_break, Mask<T>& tensile, Mask<T>& shear) {
+static inline __attribute__((always_inline)) void contact_bond(T kn, T ks, T mu, T tn, T ts,
+                                                               T overlap, T dus, T& fn, T& fs,
+                                                               T& fn_break, T& fs_break,
+                                                               Mask<T>& tensile, Mask<T>& shear) {
   fn = kn * overlap;
   fs -= ks * dus;
   fn_break = fn;
@@ -65,7 +70,10 @@ static inline __attribute__((always_inline)) T spring_energy(T kn, T ks, T fn, T
 struct ParallelBondGeom {
   double rbar, area, inertia;  // half-width [m], 2 rbar t [m^2], 2 rbar^3 t / 3 [m^4]
 };
-static inline __attribute__((always_inline)) ParallelBondGeom parallel_bond_geom(double lambda, double ra, double rb, double t) {
+static inline __attribute__((always_inline)) ParallelBondGeom parallel_bond_geom(double lambda,
+                                                                                 double ra,
+                                                                                 double rb,
+                                                                                 double t) {
   const double rbar = lambda * (ra < rb ? ra : rb);
   return {rbar, 2.0 * rbar * t, 2.0 * rbar * rbar * rbar * t / 3.0};
 }
@@ -80,8 +88,8 @@ struct ParallelBondConstsOf {
 };
 using ParallelBondConsts = ParallelBondConstsOf<double>;
 
-static inline __attribute__((always_inline)) ParallelBondConsts parallel_bond_consts(double lambda, double ra, double rb, double t,
-                                               double kbn, double kbs) {
+static inline __attribute__((always_inline)) ParallelBondConsts parallel_bond_consts(
+    double lambda, double ra, double rb, double t, double kbn, double kbs) {
   const ParallelBondGeom g = parallel_bond_geom(lambda, ra, rb, t);
   return {g.rbar, g.area, g.inertia, kbn * g.area, kbs * g.area, kbn * g.inertia};
 }
@@ -92,8 +100,10 @@ static inline __attribute__((always_inline)) ParallelBondConsts parallel_bond_co
 // stress = |fbs| / A (P&C 2004 eq. 9); tensile and shear say which limit was reached.
 // (FLOPS: ~14)
 template <class T>
-static inline __attribute__((always_inline)) void parallel_bond(const ParallelBondConstsOf<T>& c, T sigma_c, T tau_c, T dun, T dus,
-                          T dtheta, T& fbn, T& fbs, T& mb, Mask<T>& tensile, Mask<T>& shear) {
+static inline __attribute__((always_inline)) void parallel_bond(const ParallelBondConstsOf<T>& c,
+                                                                T sigma_c, T tau_c, T dun, T dus,
+                                                                T dtheta, T& fbn, T& fbs, T& mb,
+                                                                Mask<T>& tensile, Mask<T>& shear) {
   fbn += c.kn_area * dun;
   fbs -= c.ks_area * dus;
   mb -= c.kn_inertia * dtheta;
@@ -105,9 +115,9 @@ static inline __attribute__((always_inline)) void parallel_bond(const ParallelBo
 
 // Energy stored in a parallel bond [J].
 template <class T>
-static inline __attribute__((always_inline)) T parallel_bond_energy(const ParallelBondConstsOf<T>& c, T fbn, T fbs, T mb) {
-  return 0.5 * fbn * fbn / c.kn_area + 0.5 * fbs * fbs / c.ks_area +
-         0.5 * mb * mb / c.kn_inertia;
+static inline __attribute__((always_inline)) T parallel_bond_energy(
+    const ParallelBondConstsOf<T>& c, T fbn, T fbs, T mb) {
+  return 0.5 * fbn * fbn / c.kn_area + 0.5 * fbs * fbs / c.ks_area + 0.5 * mb * mb / c.kn_inertia;
 }
 
 }  // namespace rockcut::kernels

@@ -35,8 +35,12 @@ struct MaskOf<Vec4> {
 template <class T>
 using Mask = typename MaskOf<T>::type;
 
-static inline __attribute__((always_inline)) double select(bool m, double a, double b) { return m ? a : b; }
-static inline __attribute__((always_inline)) Vec4 select(Mask4 m, Vec4 a, Vec4 b) { return m ? a : b; }
+static inline __attribute__((always_inline)) double select(bool m, double a, double b) {
+  return m ? a : b;
+}
+static inline __attribute__((always_inline)) Vec4 select(Mask4 m, Vec4 a, Vec4 b) {
+  return m ? a : b;
+}
 
 // |x| as std::fabs: the sign bit cleared (so -0.0 gives +0.0).
 static inline __attribute__((always_inline)) double abs_of(double x) { return std::fabs(x); }

@@ -15,7 +15,7 @@ struct Closest {
 
 // Closest point on the segment a-b to p.
 static inline Closest closest_on_segment(double px, double py, double ax, double ay, double bx,
-                                  double by) {
+                                         double by) {
   const double ex = bx - ax, ey = by - ay;
   const double len2 = ex * ex + ey * ey;
   double s = len2 > 0.0 ? ((px - ax) * ex + (py - ay) * ey) / len2 : 0.0;
@@ -41,8 +41,8 @@ static inline double wrap_from(double a, double a0) {
 }
 
 // Closest point on the arc centred at c, radius rho, counter-clockwise from a0 to a1.
-static inline Closest closest_on_arc(double px, double py, double cx, double cy, double rho, double a0,
-                              double a1) {
+static inline Closest closest_on_arc(double px, double py, double cx, double cy, double rho,
+                                     double a0, double a1) {
   const double dx = px - cx, dy = py - cy;
   const double ang = wrap_from(std::atan2(dy, dx), a0);
   if (ang <= a1) {

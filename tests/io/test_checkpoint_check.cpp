@@ -71,7 +71,8 @@ TEST(CheckpointCheck, IndicesPastTheirArraysAreRefused) {
   expect_refused([](Model& m) { m.wall_contacts.p[0] = 9; }, {"section run", "wall_contacts.p[0]"});
   expect_refused([](Model& m) { m.walls.walls[0].group = 2; }, {"section walls", "walls[0].group"});
   expect_refused([](Model& m) { m.cracks[0].j = 3; }, {"section run", "cracks[0]"});
-  expect_refused([](Model& m) { m.contacts.bonded = 3; }, {"section contacts", "bond list of 3 pairs"});
+  expect_refused([](Model& m) { m.contacts.bonded = 3; },
+                 {"section contacts", "bond list of 3 pairs"});
   expect_refused([](Model& m) { m.contacts.state[1] = 7; }, {"section contacts", "state[1] = 7"});
 }
 
@@ -95,7 +96,8 @@ TEST(CheckpointCheck, ValuesThatNoRunWritesAreRefused) {
   expect_refused([](Model& m) { m.p.id[2] = m.p.id[0]; }, {"section particles", "id[2]"});
   expect_refused([](Model& m) { m.p.fix[0] = 9; }, {"section particles", "fix[0] = 9"});
   expect_refused([](Model& m) { m.bonds.intact[0] = 2; }, {"section bonds", "intact[0] = 2"});
-  expect_refused([&](Model& m) { m.contacts.fn[0] = HUGE_VAL; }, {"section contacts", "fn[0] = inf"});
+  expect_refused([&](Model& m) { m.contacts.fn[0] = HUGE_VAL; },
+                 {"section contacts", "fn[0] = inf"});
   expect_refused([](Model& m) { m.params.sim.thickness = 0; }, {"section params", "sim.thickness"});
   expect_refused([](Model& m) { m.params.materials[0].density = -5; },
                  {"section params", "density"});
