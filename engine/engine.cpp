@@ -38,6 +38,7 @@ Engine::Engine(Model& m) : m_(m), kernels_(simd::kernels()) {
   // A model restored from a checkpoint keeps its lists as they were, so that a resumed
   // run rebuilds (and re-estimates dt) at exactly the same steps.
   if (!partitioned(m_.contacts, m_.bonds)) partition_bonds(m_);
+  [[maybe_unused]] const bool rebuilt = m_.need_rebuild;  // read by ROCKCUT_VALIDATE
   if (m_.need_rebuild) {
     rebuild_neighbours(m_, s_);
   } else if (!m_.walls.empty()) {
@@ -45,7 +46,7 @@ Engine::Engine(Model& m) : m_(m), kernels_(simd::kernels()) {
   }
   plan_pairs(m_, plan_, mt_, s_);
 #ifdef ROCKCUT_VALIDATE
-  validate_lists(m_, s_);
+  validate_lists(m_, s_, rebuilt);
 #endif
   if (m_.dt <= 0.0) update_timestep();
 }

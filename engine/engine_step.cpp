@@ -35,7 +35,7 @@ void Engine::rebuild() {
   rebuild_neighbours(m_, s_);
   plan_pairs(m_, plan_, mt_, s_);
 #ifdef ROCKCUT_VALIDATE
-  validate_lists(m_, s_);
+  validate_lists(m_, s_, true);
 #endif
   packed_at_ = -1;
   rebuilt_ = true;

@@ -16,9 +16,10 @@ namespace {
 
 uint64_t key(const ContactList& c, size_t k) { return (uint64_t(c.i[k]) << 32) | c.j[k]; }
 
-// Both lists sorted by (i, j) without repeats, i the disc of the lower id; the bond list
-// holds exactly the intact bonds.
-void check_pairs_of(const Model& m) {
+// Both lists sorted by (i, j) without repeats, i the disc of the lower id; every intact
+// bond in the bond list and none outside it. Between rebuilds the bond list may also hold
+// bonds broken since the last one (dead lanes); right after a rebuild it holds none.
+void check_pairs_of(const Model& m, bool rebuilt) {
   const ContactList& c = m.contacts;
   size_t intact_listed = 0;
   for (size_t k = 0; k < c.size(); ++k) {
@@ -26,16 +27,17 @@ void check_pairs_of(const Model& m) {
     if (m.p.id[c.i[k]] >= m.p.id[c.j[k]]) broken("i is not the disc of the lower id", k);
     if (k > 0 && k != c.bonded && key(c, k - 1) >= key(c, k)) broken("a list out of order", k);
     const bool bond = holds_bond(c, m.bonds, k);
-    if (bond != (k < c.bonded))
-      broken(bond ? "an intact bond outside the bond list"
-                  : "a pair without an intact bond in the bond list",
+    if (bond && k >= c.bonded) broken("an intact bond outside the bond list", k);
+    if (k < c.bonded && (rebuilt ? !bond : c.bond[k] < 0))
+      broken(rebuilt ? "a pair without an intact bond in the bond list after a rebuild"
+                     : "a pair without a bond in the bond list",
              k);
-    if (bond) {
+    if (c.bond[k] >= 0 && size_t(c.bond[k]) < m.bonds.size()) {
       const BondState& b = m.bonds;
       const size_t q = size_t(c.bond[k]);
       if (b.i[q] != c.i[k] || b.j[q] != c.j[k]) broken("a bond of other discs than its pair", k);
-      ++intact_listed;
     }
+    if (bond) ++intact_listed;
   }
   if (intact_listed != m.bonds.intact_count()) broken("an intact bond missing from the lists", 0);
 }
@@ -59,10 +61,10 @@ void check_plan(const Model& m, const Scratch& s) {
 
 }  // namespace
 
-void validate_pairs(const Model& m) { check_pairs_of(m); }
+void validate_pairs(const Model& m, bool rebuilt) { check_pairs_of(m, rebuilt); }
 
-void validate_lists(const Model& m, const Scratch& s) {
-  check_pairs_of(m);
+void validate_lists(const Model& m, const Scratch& s, bool rebuilt) {
+  check_pairs_of(m, rebuilt);
   check_plan(m, s);
 }
 

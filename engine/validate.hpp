@@ -8,9 +8,10 @@
 
 namespace rockcut {
 
-// The pair lists and the bonds alone.
-void validate_pairs(const Model& m);
+// The pair lists and the bonds alone; rebuilt: right after a rebuild (no dead bonds left
+// in the bond list).
+void validate_pairs(const Model& m, bool rebuilt);
 // ... and the gather plan of s.
-void validate_lists(const Model& m, const Scratch& s);
+void validate_lists(const Model& m, const Scratch& s, bool rebuilt);
 
 }  // namespace rockcut

@@ -43,7 +43,7 @@ TEST(EngineValidate, ListsHoldAfterARebuild) {
   e.run(20);
   m.need_rebuild = true;
   e.run(1);
-  EXPECT_NO_THROW(validate_pairs(m));
+  EXPECT_NO_THROW(validate_pairs(m, true));
   EXPECT_EQ(m.contacts.bonded, 22u);                // 11 in each row
   EXPECT_GT(m.contacts.size(), m.contacts.bonded);  // unbonded pairs between the rows
 }
@@ -53,14 +53,18 @@ TEST(EngineValidate, TamperedListsAreFound) {
   Engine e(m);
   Model swapped = m;  // i, j exchanged: i is no longer the disc of the lower id
   std::swap(swapped.contacts.i[0], swapped.contacts.j[0]);
-  EXPECT_THROW(validate_pairs(swapped), std::logic_error);
+  EXPECT_THROW(validate_pairs(swapped, false), std::logic_error);
   Model unlisted = m;  // the bond list declared empty: its intact bonds stand outside it
   unlisted.contacts.bonded = 0;
-  EXPECT_THROW(validate_pairs(unlisted), std::logic_error);
+  EXPECT_THROW(validate_pairs(unlisted, false), std::logic_error);
+  Model dead = m;  // a bond broken since the rebuild: in the bond list until the next one
+  dead.bonds.intact[size_t(dead.contacts.bond[0])] = 0;
+  EXPECT_NO_THROW(validate_pairs(dead, false));
+  EXPECT_THROW(validate_pairs(dead, true), std::logic_error);
   Model unsorted = m;  // two unbonded pairs out of order
   const size_t a = unsorted.contacts.bonded, b = a + 1;
   ASSERT_LT(b, unsorted.contacts.size());
   std::swap(unsorted.contacts.i[a], unsorted.contacts.i[b]);
   std::swap(unsorted.contacts.j[a], unsorted.contacts.j[b]);
-  EXPECT_THROW(validate_pairs(unsorted), std::logic_error);
+  EXPECT_THROW(validate_pairs(unsorted, false), std::logic_error);
 }
