@@ -49,6 +49,7 @@ Engine::Engine(Model& m) : m_(m), kernels_(simd::kernels()) {
   validate_lists(m_, s_, rebuilt);
 #endif
   if (m_.dt <= 0.0) update_timestep();
+  dt_last_ = m_.dt;
 }
 
 void Engine::update_timestep() {

@@ -68,6 +68,10 @@ class Engine {
   double disc_share(int t, int nt);
   void end_step(double maxd2);
   int threads() const;
+  // The step before's dt. Velocities live at half steps, so the kick between two of
+  // them spans the mean of the two steps around the force; a re-estimate inside a
+  // contact then keeps the scheme second order.
+  double dt_last_ = 0.0;
 
   // The kernels' views of the model, refreshed at each step's start.
   struct View {

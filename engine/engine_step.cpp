@@ -86,6 +86,7 @@ void Engine::views() {
   u.x_ref = m_.x_ref.data();
   u.y_ref = m_.y_ref.data();
   u.dt = m_.dt;
+  u.dt_kick = 0.5 * (dt_last_ + m_.dt);  // equal steps: exactly dt
   u.gx = m_.params.sim.gx;
   u.gy = m_.params.sim.gy;
   u.alpha = plan_.damping == DampingKind::kLocal ? m_.params.sim.local_damping : 0.0;
@@ -153,6 +154,7 @@ void Engine::end_step(double maxd2) {
     m_.wall_travel += vmax * m_.dt;
   }
   m_.time += m_.dt;
+  dt_last_ = m_.dt;
   ++m_.step;
   packed_at_ = m_.step;
   if (sp.guard_every > 0 && m_.step % sp.guard_every == 0) check_stability();

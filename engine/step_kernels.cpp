@@ -442,7 +442,7 @@ double disc_loop(const DiscUpdate& u, size_t begin, size_t end) {
   const double* __restrict yr = u.y_ref;
   double* __restrict dw = u.damping_work;
   double* __restrict bw = u.body_work;
-  const double dt = u.dt, alpha = u.alpha, gx = u.gx, gy = u.gy;
+  const double dt = u.dt, dk = u.dt_kick, alpha = u.alpha, gx = u.gx, gy = u.gy;
   // Lanes free to move, by Fixity flags (the fourth lane never moves).
   Mask4 free_of[8];
   for (int f = 0; f < 8; ++f)
@@ -461,7 +461,7 @@ double disc_loop(const DiscUpdate& u, size_t begin, size_t end) {
     const Vec4 fd = kDamp ? kernels::local_damping(f, v0, alpha) : f;
     const Mask4 free = free_of[fixity[q]];
     const Vec4 inv{inv_m[q], inv_m[q], inv_i[q], 0.0};
-    const Vec4 v1 = select(free, kernels::advance_velocity(v0, fd, inv, dt), v0);
+    const Vec4 v1 = select(free, kernels::advance_velocity(v0, fd, inv, dk), v0);
     const Vec4 p1 = pos + v1 * dt;  // r + 0 dt = r in the fourth lane
     hot[2 * q] = p1;
     hot[2 * q + 1] = v1;
@@ -472,10 +472,10 @@ double disc_loop(const DiscUpdate& u, size_t begin, size_t end) {
       // Work of the damping force and of gravity at the step's mean velocity.
       const Vec4 mean = 0.5 * (v0 + v1);
       const Vec4 e = select(free, (f - fd) * mean, Vec4{});
-      dw[q] = (e[0] + e[1] + e[2]) * dt;
+      dw[q] = (e[0] + e[1] + e[2]) * dk;
       if (kGravity) {
         const Vec4 g = select(free, Vec4{mass[q] * gx, mass[q] * gy, 0.0, 0.0} * mean, Vec4{});
-        bw[q] = (g[0] + g[1]) * dt;
+        bw[q] = (g[0] + g[1]) * dk;
       }
     }
   }

@@ -88,6 +88,7 @@ struct DiscUpdate {
   const uint8_t* fix;
   const double *x_ref, *y_ref;  // positions at the last rebuild
   double dt, gx, gy, alpha;
+  double dt_kick;  // the velocities' step: the mean of this step's dt and the last one's
   double* damping_work = nullptr;  // per disc, when accounting is on [J]
   double* body_work = nullptr;     // per disc, when accounting is on [J]
   DiscHot* hot = nullptr;          // the packed records: read and updated

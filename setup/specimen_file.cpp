@@ -29,8 +29,9 @@ namespace rockcut {
 namespace {
 
 // Bumped whenever make_specimen's algorithm changes, so that caches made by the old
-// one no longer match any recipe and are rebuilt.
-constexpr int kGeneratorVersion = 1;
+// one no longer match any recipe and are rebuilt (2: the kick averaged over a changed
+// step, under the packing's relaxation).
+constexpr int kGeneratorVersion = 2;
 constexpr const char* kHeader2 = "rockcut-specimen 2";
 constexpr const char* kHeader1 = "rockcut-specimen 1";
 // A disc line is at least "0 0 1\n".

@@ -149,17 +149,18 @@ TEST(SettledBlock, SupportsHoldNoLockedInStress) {
     ++carried[b];
   }
   for (int c : carried) EXPECT_EQ(c, 1);
-  const double f_raw = support_force(raw), f_settled = support_force(settled);
-  // The generation walls hold the packing's residual stress (~2 MPa over the faces).
-  EXPECT_GT(f_raw, 1e4);
-  EXPECT_LT(f_settled, 1e-3 * f_raw) << f_raw;
-  // The supports touch the settled block and the pick starts its gap ahead of it.
+  // The supports touch the settled block and the pick starts its gap ahead of it (the
+  // extents as built: the step below moves the discs).
   double xmax = -1, ymin = 1, xmin = 1;
   for (size_t k = 0; k < settled.p.size(); ++k) {
     xmax = std::max(xmax, settled.p.x[k] + settled.p.r[k]);
     ymin = std::min(ymin, settled.p.y[k] - settled.p.r[k]);
     xmin = std::min(xmin, settled.p.x[k] - settled.p.r[k]);
   }
+  const double f_raw = support_force(raw), f_settled = support_force(settled);
+  // The generation walls hold the packing's residual stress (~2 MPa over the faces).
+  EXPECT_GT(f_raw, 1e4);
+  EXPECT_LT(f_settled, 1e-3 * f_raw) << f_raw;
   EXPECT_NEAR(s1.x_entry, xmin, 1e-15);
   const int fixed = settled.walls.group("fixed");
   bool far = false, bottom = false;
@@ -171,15 +172,16 @@ TEST(SettledBlock, SupportsHoldNoLockedInStress) {
   EXPECT_TRUE(far && bottom);
 }
 
-// At seed 3 the 60 x 35 mm block's settling frees a disc with ~0.6 J and throws it ~1.7 mm
-// off the back face; the far support, placed at the extents, stood off the rock by that
-// much and the pick pushed the whole block for 1.6 mm with no crack. Thrown discs are
+// At seed 7 the 60 x 35 mm block's settling frees a disc and throws it off the block (at
+// seed 3 before the kick was averaged over a changed step: ~0.6 J, ~1.7 mm off the back
+// face); the far support, placed at the extents, stood off the rock by that much and the
+// pick pushed the whole block for 1.6 mm with no crack. Thrown discs are
 // removed, so every support touches the bonded rock.
 TEST(SettledBlock, DiscsThrownOffTheBlockAreRemoved) {
   register_builtin_scenes();
   const std::string scene = std::string(ROCKCUT_TEST_DATA) + "/../../scenes/cut.toml";
   CutSetup s;
-  Model m = build(load_config(scene, {"seed=3", "block.width_mm=60", "block.height_mm=35"}), s);
+  Model m = build(load_config(scene, {"seed=7", "block.width_mm=60", "block.height_mm=35"}), s);
   EXPECT_GE(s.settle_thrown, 1);
   EXPECT_GE(s.settle_loose, s.settle_thrown);
   // Extents of the discs that kept a bond, against every disc's and the supports'.

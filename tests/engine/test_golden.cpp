@@ -63,8 +63,9 @@ std::vector<Variant> variants() {
       {"undamped_contact_bond", with({"box.bond=contact", "sim.damping=none"})},
       {"two_materials", with({"box.bond=contact"}), 300, true},
       {"gravity", with({"box.bond=none", "box.top_speed_m_s=0", "sim.gravity_m_s2=[0, -1e4]"})},
+      // A gas: 0-5 pairs touch at a time; at 350 steps 4 do, so the sample has forces.
       {"free_discs",
-       with({"box.bond=none", "box.walls=false", "box.speed_m_s=5", "sim.damping=none"})},
+       with({"box.bond=none", "box.walls=false", "box.speed_m_s=5", "sim.damping=none"}), 350},
       {"cut",
        {"block.width_mm=20", "block.height_mm=10", "pick.cut_depth_mm=4", "pick.speed_m_s=5",
         "cut.settle_steps=200"},

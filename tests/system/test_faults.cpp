@@ -364,9 +364,11 @@ TEST(Faults, FailedRunsLeaveAFolderThatSaysSo) {
   EXPECT_EQ(r.err.find("started anew"), std::string::npos) << r.err;
   EXPECT_EQ(rockcut::ResultsReader(ck + "/results.h5").frames(), 2u);
   EXPECT_EQ(slurp(ref + "/cracks.csv"), slurp(ck + "/cracks.csv"));
-  // Unstable at about 0.16 mm: the guard's overlap limit is set below what the cut reaches.
-  const std::string un = w + "/unstable";
-  r = sh(tiny_cut(un, "--set sim.guard_overlap=0.02"));
+  // Unstable at about 0.15 mm: the guard's overlap limit is set below what the cut of
+  // seed 2 reaches (the default seed's stays under the key's lowest limit, 1 %).
+  const std::string ref2 = w + "/ref2", un = w + "/unstable";
+  ASSERT_EQ(sh(tiny_cut(ref2, "--set seed=2")).rc, 0);
+  r = sh(tiny_cut(un, "--set seed=2 --set sim.guard_overlap=0.02"));
   EXPECT_EQ(r.rc, 3) << r.err;
   ASSERT_TRUE(fs::exists(un + "/summary.json"));
   const nlohmann::json j = summary(un);
@@ -377,7 +379,7 @@ TEST(Faults, FailedRunsLeaveAFolderThatSaysSo) {
   EXPECT_GT(std::count(hist.begin(), hist.end(), '\n'), 5);
   EXPECT_GT(std::count(cracks.begin(), cracks.end(), '\n'), 2);
   // Its cracks are the uninterrupted run's up to the stop.
-  EXPECT_EQ(slurp(ref + "/cracks.csv").substr(0, cracks.size()), cracks);
+  EXPECT_EQ(slurp(ref2 + "/cracks.csv").substr(0, cracks.size()), cracks);
   EXPECT_EQ(rockcut::ResultsReader(un + "/results.h5").frames(), 1u);
   EXPECT_NE(sh("'" + kBin + "' info '" + un + "'").out.find("status unstable"), std::string::npos);
 }
