@@ -256,8 +256,9 @@ StudyStats study_stats(const StudySpec& s, const SweepTable& t, const SweepOptio
       // A run with no chip adds its cracks and no area, as it would to one long cut.
       if (!std::isnan(n) && !std::isnan(a)) cracks.push_back(n), areas.push_back(a);
     }
-    for (const auto& v : vals) cs.m.push_back(mean_sd(v));
+    for (const auto& v : vals) cs.m.push_back(mean_sd(v)), cs.seeds.push_back({v, {}});
     cs.m[metric_index(kPooledCrackProxy)] = pooled_ratio(cracks, areas);
+    cs.seeds[metric_index(kPooledCrackProxy)] = {cracks, areas};
     st.cases.push_back(cs);
   }
   return st;
@@ -271,6 +272,12 @@ size_t metric_index(const std::string& key) {
 }
 
 const MeanSd& stat(const CaseStats& c, const std::string& key) { return c.m.at(metric_index(key)); }
+
+const SeedSample& seed_values(const CaseStats& c, const std::string& key) {
+  static const SeedSample none;
+  const size_t k = metric_index(key);
+  return k < c.seeds.size() ? c.seeds[k] : none;
+}
 
 std::string format_g(double v, int prec) {
   char b[64];

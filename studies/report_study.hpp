@@ -1,11 +1,13 @@
 // rockcut: the paper's two studies (Sections 5 and 6) as sweeps over cases and seeds,
-// their ensemble statistics (mean and standard deviation over seeds) and the trend
-// checks against the paper, as tables (CSV, JSON, Markdown).
+// their ensemble statistics (mean and standard deviation over seeds, and the seeds' own
+// values for the bootstrap) and the trend checks against the paper, as tables (CSV, JSON,
+// Markdown).
 #pragma once
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "analysis/ensemble_stats.hpp"
 #include "studies/sweep.hpp"
 
 namespace rockcut {
@@ -64,6 +66,9 @@ const std::vector<StudyMetric>& study_metrics();
 struct CaseStats {
   StudyCase c;
   std::vector<MeanSd> m;  // per study_metrics()
+  // Per study_metrics(), the seeds' values behind m, so that the trends can resample seeds;
+  // kPooledCrackProxy's holds each seed's (cracks, cut area) pair.
+  std::vector<SeedSample> seeds;
   std::string seed1_dir;  // the first seed's run folder (panels)
 };
 struct StudyStats {
@@ -79,7 +84,9 @@ StudyStats study_stats(const StudySpec& s, const SweepTable& t, const SweepOptio
 // standard error to first order; n = 0 when the denominators sum to zero.
 MeanSd pooled_ratio(const std::vector<double>& num, const std::vector<double>& den);
 const MeanSd& stat(const CaseStats& c, const std::string& key);  // throws on an unknown key
-size_t metric_index(const std::string& key);                     // in study_metrics(); throws
+// The seeds' values of a metric; an empty sample where the case holds none (made by hand).
+const SeedSample& seed_values(const CaseStats& c, const std::string& key);
+size_t metric_index(const std::string& key);  // in study_metrics(); throws
 // The metric no summary holds: a case's cracks over its cut area, pooled (pooled_ratio).
 inline constexpr const char* kPooledCrackProxy = "specific_energy.pooled_crack_proxy_per_mm2";
 

@@ -1,7 +1,8 @@
 // rockcut: trend checks of the studies against the paper, and their tables.
-// A trend "grows with r" is reproduced when the Spearman rank correlation of the case
-// means with r is at least 0.8 (at most one adjacent swap among four radii) and the
-// r = 3 mean exceeds the r = 0 mean by more than their combined standard errors.
+// A trend "grows with r" is reproduced when the 95 % bootstrap interval of the r = 0 ->
+// r = 3 change lies above 0 and the Spearman rank correlation of the case means with r is
+// at least 0.8 (at most one adjacent swap among four radii): the interval answers "is there
+// a change, and how large", the ranks "does it run the paper's way in between".
 #include "studies/report_trends.hpp"
 
 #include <algorithm>
@@ -53,11 +54,38 @@ double spearman(const std::vector<double>& x, const std::vector<double>& y) {
 
 double se(const MeanSd& s) { return s.n > 1 ? s.sd / std::sqrt(double(s.n)) : 0.0; }
 
-// sign = +1: grows with r; -1: shrinks.
+std::string signed_num(double v, int prec = 3) {
+  if (!std::isfinite(v)) return "n/a";
+  return (v > 0 ? "+" : "") + num(v, prec);
+}
+
+std::string interval(const Interval& i, double scale = 1, int prec = 2) {
+  if (!std::isfinite(i.lo) || !std::isfinite(i.hi)) return "n/a";
+  return "[" + signed_num(scale * i.lo, prec) + ", " + signed_num(scale * i.hi, prec) + "]";
+}
+
+std::string seeds_needed(const Effect& e) {
+  if (std::isnan(e.seeds_needed)) return "n/a";
+  return std::isinf(e.seeds_needed) ? "∞" : num(e.seeds_needed, 6);
+}
+
+// The bootstrap part of a check: the effect, its direction against the paper's.
+void bootstrap(TrendCheck& t, const StudyStats& s, const SeedGroup& ref, const SeedGroup& other,
+               const BootstrapOptions& o) {
+  t.effect = compare_groups(ref, other, o);
+  t.seeds = s.spec.seeds;
+  const Verdict want = t.expected > 0 ? Verdict::kGrows : Verdict::kFalls;
+  t.reproduced = t.effect.verdict == want && t.rank_ok;
+}
+
+// sign = +1: grows with r; -1: shrinks. The effect is r = 0 -> r = 3; beside it the rank
+// check of the four case means, which the interval of the ends cannot see.
 TrendCheck monotone(const StudyStats& s, const std::string& key, const std::string& statement,
-                    int sign) {
+                    int sign, const BootstrapOptions& o) {
   TrendCheck t;
   t.statement = statement;
+  t.key = key;
+  t.expected = sign;
   std::vector<double> r, m;
   std::string vals;
   for (const CaseStats& c : s.cases) {
@@ -66,91 +94,120 @@ TrendCheck monotone(const StudyStats& s, const std::string& key, const std::stri
     m.push_back(sign * v.mean);
     vals += (vals.empty() ? "" : ", ") + ("r=" + num(c.c.corner_radius_mm) + ": " + pm(v));
   }
-  const MeanSd& a = stat(s.cases.front(), key);
-  const MeanSd& b = stat(s.cases.back(), key);
+  const CaseStats& first = s.cases.front();
+  const CaseStats& last = s.cases.back();
   const double rho = spearman(r, m);
-  const bool ends = sign * (b.mean - a.mean) > se(a) + se(b);
-  t.reproduced = rho >= 0.8 && ends && a.n > 0 && b.n > 0;
-  t.evidence = key + ": " + vals + "; Spearman rho = " + num(sign * rho, 2) + " (needs " +
-               (sign > 0 ? ">= 0.8" : "<= -0.8") + "), end-to-end change " + num(b.mean - a.mean) +
-               " against standard errors " + num(se(a) + se(b), 2);
+  t.rank_ok = rho >= 0.8;
+  t.rank =
+      "Spearman rho = " + num(sign * rho, 2) + " (needs " + (sign > 0 ? ">= 0.8" : "<= -0.8") + ")";
+  t.contrast = "r=" + num(first.c.corner_radius_mm) + " -> r=" + num(last.c.corner_radius_mm);
+  bootstrap(t, s, {seed_values(first, key)}, {seed_values(last, key)}, o);
+  const MeanSd& a = stat(first, key);
+  const MeanSd& b = stat(last, key);
+  t.evidence = key + ": " + vals + "; before the intervals: end-to-end change " +
+               num(b.mean - a.mean) + " against standard errors " + num(se(a) + se(b), 2);
   return t;
 }
 
-// Mean over cases of a key, for rocks in [lo, hi], and its standard error from the
-// cases' own standard errors.
-struct GroupMean {
-  double mean = 0, se = 0;
-  int n = 0;
-};
-GroupMean group(const StudyStats& s, const std::string& key, int lo, int hi) {
-  GroupMean g;
-  double var = 0;
-  for (const CaseStats& c : s.cases) {
-    const MeanSd& v = stat(c, key);
-    if (c.c.rock < lo || c.c.rock > hi || v.n == 0) continue;
-    ++g.n;
-    g.mean += v.mean;
-    var += se(v) * se(v);
-  }
-  if (g.n > 0) {
-    g.mean /= g.n;
-    g.se = std::sqrt(var) / g.n;
-  }
+// The seeds of a key for the rocks in [lo, hi], one sample per rock.
+SeedGroup rocks(const StudyStats& s, const std::string& key, int lo, int hi) {
+  SeedGroup g;
+  for (const CaseStats& c : s.cases)
+    if (c.c.rock >= lo && c.c.rock <= hi && stat(c, key).n > 0) g.push_back(seed_values(c, key));
   return g;
 }
 
-// Reproduced when the soft rocks' mean differs from the harder rocks' in the paper's
-// direction by more than the two standard errors together (as the corner-radius ends).
+// The soft rocks' mean (over rocks 1-2 of each rock's mean) against the harder rocks'
+// (3-5): reproduced when the interval of soft - hard excludes 0 on the paper's side.
 TrendCheck soft_vs_hard(const StudyStats& s, const std::string& key, const std::string& statement,
-                        bool soft_larger) {
+                        bool soft_larger, const BootstrapOptions& o) {
   TrendCheck t;
   t.statement = statement;
-  const GroupMean soft = group(s, key, 1, 2), hard = group(s, key, 3, 5);
-  const double diff = soft_larger ? soft.mean - hard.mean : hard.mean - soft.mean;
-  t.reproduced = soft.n > 0 && hard.n > 0 && diff > soft.se + hard.se;
+  t.key = key;
+  t.expected = soft_larger ? +1 : -1;
+  t.contrast = "hard (rocks 3-5) -> soft (rocks 1-2)";
+  bootstrap(t, s, rocks(s, key, 3, 5), rocks(s, key, 1, 2), o);
   std::string per;
   for (const CaseStats& c : s.cases)
     per +=
         (per.empty() ? "" : ", ") + ("rock " + std::to_string(c.c.rock) + ": " + pm(stat(c, key)));
-  t.evidence = key + ": soft (rocks 1-2) mean " + num(soft.mean) + " ± " + num(soft.se, 2) +
-               " vs medium-hard/hard (3-5) mean " + num(hard.mean) + " ± " + num(hard.se, 2) +
-               " (standard errors; needs a difference above their sum) (" + per + ")";
+  t.evidence = key + ": soft (rocks 1-2) mean " + num(t.effect.other) + " vs medium-hard/hard " +
+               "(3-5) mean " + num(t.effect.ref) + " (" + per + ")";
   return t;
 }
 
 }  // namespace
 
-std::vector<TrendCheck> corner_radius_trends(const StudyStats& s) {
-  return {
-      monotone(s, "crushing_zone_area_mm2", paper::kTrendCrushingGrowsWithR, +1),
-      monotone(s, "radial_cracks", paper::kTrendRadialGrowsWithR, +1),
-      monotone(s, "radial_branches",
-               std::string(paper::kTrendRadialGrowsWithR) +
-                   " (branches beyond the ring next to the zone)",
-               +1),
-      monotone(s, "fragments.count", paper::kTrendFragmentsGrowWithR, +1),
-      monotone(s, "main_chip_length_mm", paper::kTrendChipShrinksWithR, -1),
-      monotone(s, "outlined_chip_length_mm",
-               std::string(paper::kTrendChipShrinksWithR) + " (chip outlined by the cracks)", -1),
-      monotone(s, "specific_energy.crack_proxy_per_mm2", paper::kTrendEnergyGrowsWithR, +1),
-      monotone(
-          s, kPooledCrackProxy,
-          std::string(paper::kTrendEnergyGrowsWithR) + " (pooled over the seeds: sum n / sum S)",
-          +1)};
+std::vector<TrendCheck> corner_radius_trends(const StudyStats& s, const BootstrapOptions& o) {
+  return {monotone(s, "crushing_zone_area_mm2", paper::kTrendCrushingGrowsWithR, +1, o),
+          monotone(s, "radial_cracks", paper::kTrendRadialGrowsWithR, +1, o),
+          monotone(s, "radial_branches",
+                   std::string(paper::kTrendRadialGrowsWithR) +
+                       " (branches beyond the ring next to the zone)",
+                   +1, o),
+          monotone(s, "fragments.count", paper::kTrendFragmentsGrowWithR, +1, o),
+          monotone(s, "main_chip_length_mm", paper::kTrendChipShrinksWithR, -1, o),
+          monotone(s, "outlined_chip_length_mm",
+                   std::string(paper::kTrendChipShrinksWithR) + " (chip outlined by the cracks)",
+                   -1, o),
+          monotone(s, "specific_energy.crack_proxy_per_mm2", paper::kTrendEnergyGrowsWithR, +1, o),
+          monotone(s, kPooledCrackProxy,
+                   std::string(paper::kTrendEnergyGrowsWithR) +
+                       " (pooled over the seeds: sum n / sum S)",
+                   +1, o)};
 }
 
-std::vector<TrendCheck> rock_strength_trends(const StudyStats& s) {
-  return {soft_vs_hard(s, "cracks.total", paper::kTrendSoftLessDamage, false),
-          soft_vs_hard(s, "crushing_zone_area_mm2", paper::kTrendSoftLargerCrushing, true)};
+std::vector<TrendCheck> rock_strength_trends(const StudyStats& s, const BootstrapOptions& o) {
+  return {soft_vs_hard(s, "cracks.total", paper::kTrendSoftLessDamage, false, o),
+          soft_vs_hard(s, "crushing_zone_area_mm2", paper::kTrendSoftLargerCrushing, true, o)};
+}
+
+nlohmann::json trend_json(const TrendCheck& t) {
+  const Effect& e = t.effect;
+  auto finite = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); };
+  return {{"statement", t.statement},
+          {"reproduced", t.reproduced},
+          {"evidence", t.evidence},
+          {"metric", t.key},
+          {"contrast", t.contrast},
+          {"paper_direction", t.expected > 0 ? "grows" : "falls"},
+          {"effect",
+           {{"reference", finite(e.ref)},
+            {"other", finite(e.other)},
+            {"diff", finite(e.diff)},
+            {"diff_ci95", {finite(e.diff_ci.lo), finite(e.diff_ci.hi)}},
+            {"relative", finite(e.rel)},
+            {"relative_ci95", {finite(e.rel_ci.lo), finite(e.rel_ci.hi)}},
+            {"resamples", e.resamples}}},
+          {"seeds_run_per_case", t.seeds},
+          {"seeds_with_value", {e.n_ref, e.n_other}},
+          {"sigma_per_seed", finite(e.sigma_pooled)},
+          {"seeds_needed_80pct_power", finite(e.seeds_needed)},  // null: infinite or unknown
+          {"verdict", verdict_text(e)},
+          {"rank_check", t.rank.empty() ? nlohmann::json() : nlohmann::json(t.rank)},
+          {"rank_check_passes", t.rank_ok}};
 }
 
 std::string trends_markdown(const std::vector<TrendCheck>& trends) {
   std::ostringstream o;
-  o << "| paper's trend | result | numbers |\n|---|---|---|\n";
-  for (const TrendCheck& t : trends)
+  o << "Effect: the change between the two groups named, with its 95 % percentile bootstrap "
+       "interval over the seeds (seeds redrawn within each case, a pooled ratio pooled again); "
+       "seeds: run per case / needed per case to detect the observed change with 80 % power at "
+       "alpha 0.05; reproduced: the interval excludes 0 on the paper's side"
+    << (trends.empty() || trends.front().rank.empty() ? "" : " and the rank check passes")
+    << ".\n\n"
+    << "| paper's trend | result | effect | change (95 % CI) | relative (95 % CI) | seeds run / "
+       "needed | verdict | rank check | numbers |\n|---|---|---|---|---|---|---|---|---|\n";
+  for (const TrendCheck& t : trends) {
+    const Effect& e = t.effect;
     o << "| " << t.statement << " | **" << (t.reproduced ? "reproduced" : "not reproduced")
-      << "** | " << t.evidence << " |\n";
+      << "** | " << t.contrast << " | " << signed_num(e.diff) << " " << interval(e.diff_ci) << " | "
+      << signed_num(100 * e.rel, 2) << " % " << interval(e.rel_ci, 100) << " % | " << t.seeds
+      << " / " << seeds_needed(e) << " | " << verdict_text(e)
+      << " (paper: " << (t.expected > 0 ? "grows" : "falls") << ") | "
+      << (t.rank.empty() ? "-" : t.rank + (t.rank_ok ? ": passes" : ": fails")) << " | "
+      << t.evidence << " |\n";
+  }
   return o.str();
 }
 
@@ -260,14 +317,18 @@ void write_study_tables(const StudyStats& s, const std::vector<TrendCheck>& tren
                          {"seed1_dir", c.seed1_dir}};
     for (size_t k = 0; k < metrics.size(); ++k) {
       csv << "," << c.m[k].mean << "," << c.m[k].sd;
-      cj["metrics"][metrics[k].key] = {{"mean", c.m[k].mean}, {"sd", c.m[k].sd}, {"n", c.m[k].n}};
+      nlohmann::json& mj = cj["metrics"][metrics[k].key];
+      mj = {{"mean", c.m[k].mean}, {"sd", c.m[k].sd}, {"n", c.m[k].n}};
+      // The seeds' own values, for intervals of other statistics than the report's.
+      if (k < c.seeds.size()) {
+        mj["per_seed"] = c.seeds[k].num;
+        if (c.seeds[k].pooled()) mj["per_seed_den"] = c.seeds[k].den;
+      }
     }
     csv << "\n";
     j["cases"].push_back(cj);
   }
-  for (const TrendCheck& t : trends)
-    j["trends"].push_back(
-        {{"statement", t.statement}, {"reproduced", t.reproduced}, {"evidence", t.evidence}});
+  for (const TrendCheck& t : trends) j["trends"].push_back(trend_json(t));
   std::filesystem::create_directories(dir);
   write_file_atomic(dir + "/table.csv", csv.str());
   write_file_atomic(dir + "/table.json", j.dump(2) + "\n");

@@ -78,14 +78,29 @@ TEST(StudyTable, SetOfATableColumnReplacesItAndTheVariedOnesAreRefused) {
 
 namespace {
 
-// Five rock cases (or four radii) whose every metric has the given means, one sd, n seeds.
+// n values with exactly the given mean and sample standard deviation (n >= 2).
+std::vector<double> seeds_with(double mean, double sd, int n) {
+  std::vector<double> v;
+  const double scale = std::sqrt(double(n) * (n + 1) / 12.0);  // sd of 0, 1, .., n-1
+  for (int k = 0; k < n; ++k) v.push_back(mean + sd * (k - 0.5 * (n - 1)) / scale);
+  return v;
+}
+
+// Five rock cases (or four radii) whose every metric has the given means, one sd, n seeds;
+// the pooled metric's seeds cut 1 mm2 each, so that it pools to the same mean.
 StudyStats cases_with(const std::vector<double>& means, double sd, int n, bool radii) {
   StudyStats s;
+  s.spec.seeds = n;
   for (size_t k = 0; k < means.size(); ++k) {
     CaseStats c;
     c.c.rock = radii ? 5 : int(k) + 1;
     c.c.corner_radius_mm = radii ? double(k) : 2.0;
-    for (size_t q = 0; q < study_metrics().size(); ++q) c.m.push_back(MeanSd{means[k], sd, n});
+    for (size_t q = 0; q < study_metrics().size(); ++q) {
+      c.m.push_back(MeanSd{means[k], sd, n});
+      const bool pooled = q == metric_index(kPooledCrackProxy);
+      c.seeds.push_back({seeds_with(means[k], sd, n),
+                         pooled ? std::vector<double>(n, 1.0) : std::vector<double>{}});
+    }
     s.cases.push_back(c);
   }
   return s;
@@ -93,7 +108,7 @@ StudyStats cases_with(const std::vector<double>& means, double sd, int n, bool r
 
 }  // namespace
 
-TEST(StudyTrends, SoftAgainstHardNeedsMoreThanTheStandardErrors) {
+TEST(StudyTrends, SoftAgainstHardNeedsAnIntervalClearOfZero) {
   // Soft rocks (1, 2) with fewer cracks and a larger crushing zone... by a hair:
   // cracks 172 against 174 with per-case sd 80 over 5 seeds is noise.
   const auto noisy = rock_strength_trends(cases_with({171, 173, 174, 174, 174}, 80, 5, false));
@@ -104,9 +119,19 @@ TEST(StudyTrends, SoftAgainstHardNeedsMoreThanTheStandardErrors) {
   const auto clear = rock_strength_trends(cases_with({171, 173, 174, 174, 174}, 0.1, 5, false));
   EXPECT_TRUE(clear[0].reproduced) << clear[0].evidence;
   EXPECT_FALSE(clear[1].reproduced) << clear[1].evidence;
+  // soft - hard: 172 - 174 relative to the hard rocks' 174.
+  const Effect& e = clear[0].effect;
+  EXPECT_DOUBLE_EQ(e.ref, 174.0);
+  EXPECT_DOUBLE_EQ(e.other, 172.0);
+  EXPECT_NEAR(e.rel, -2.0 / 174.0, 1e-12);
+  EXPECT_EQ(e.verdict, Verdict::kFalls);
+  EXPECT_LT(e.diff_ci.hi, 0);
+  EXPECT_EQ(e.n_ref, 5);
+  EXPECT_EQ(noisy[0].effect.verdict, Verdict::kUnresolved);
+  EXPECT_GT(noisy[0].effect.seeds_needed, 1000);  // sd 80 against a difference of 2
 }
 
-TEST(StudyTrends, GrowthWithRadiusNeedsRankOrderAndEnds) {
+TEST(StudyTrends, GrowthWithRadiusNeedsRankOrderAndAnInterval) {
   const auto grows = corner_radius_trends(cases_with({10, 12, 14, 16}, 1, 5, true));
   ASSERT_EQ(grows.size(), 8u);
   EXPECT_TRUE(grows[0].reproduced) << grows[0].evidence;   // crushing zone grows
@@ -116,6 +141,56 @@ TEST(StudyTrends, GrowthWithRadiusNeedsRankOrderAndEnds) {
   EXPECT_FALSE(noisy[0].reproduced) << noisy[0].evidence;
   const auto unordered = corner_radius_trends(cases_with({10, 16, 12, 14}, 0.1, 5, true));
   EXPECT_FALSE(unordered[0].reproduced) << unordered[0].evidence;  // rho = 0.4
+  EXPECT_EQ(unordered[0].effect.verdict, Verdict::kGrows);         // though the ends differ
+  EXPECT_FALSE(unordered[0].rank_ok);
+  const auto flat = corner_radius_trends(cases_with({10, 10, 10, 10}, 0.1, 5, true));
+  EXPECT_FALSE(flat[0].reproduced);
+  EXPECT_EQ(flat[0].effect.verdict, Verdict::kNoEffect);
+}
+
+// Every line gives the r = 0 -> 3 change with its interval, absolute and relative, the seeds
+// run and needed, the verdict and the rank check; table.json the same as numbers.
+TEST(StudyTrends, TrendLinesGiveTheEffectItsIntervalSeedsAndVerdict) {
+  const auto grows = corner_radius_trends(cases_with({10, 12, 14, 16}, 1, 5, true));
+  const Effect& e = grows[0].effect;
+  EXPECT_DOUBLE_EQ(e.diff, 6.0);
+  EXPECT_DOUBLE_EQ(e.rel, 0.6);
+  EXPECT_GT(e.diff_ci.lo, 0);
+  EXPECT_TRUE(e.diff_ci.contains(6.0));
+  EXPECT_TRUE(e.rel_ci.contains(0.6));
+  EXPECT_EQ(e.seeds_needed, seeds_for_power(1.0, 6.0));
+  EXPECT_EQ(grows[0].contrast, "r=0 -> r=3");
+  const std::string md = trends_markdown(grows);
+  EXPECT_NE(md.find("| r=0 -> r=3 | +6 ["), std::string::npos) << md;
+  EXPECT_NE(md.find("| +60 % ["), std::string::npos) << md;
+  EXPECT_NE(md.find("| 5 / 2 | grows (paper: grows) | Spearman rho = 1 (needs >= 0.8): passes"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| grows (paper: falls) |"), std::string::npos) << md;  // the chip
+  const nlohmann::json j = trend_json(grows[0]);
+  EXPECT_EQ(j["seeds_run_per_case"], 5);
+  EXPECT_EQ(j["verdict"], "grows");
+  EXPECT_EQ(j["seeds_needed_80pct_power"], 2.0);
+  EXPECT_DOUBLE_EQ(j["effect"]["diff_ci95"][0].get<double>(), e.diff_ci.lo);
+  EXPECT_DOUBLE_EQ(j["effect"]["relative"].get<double>(), 0.6);
+  EXPECT_TRUE(j["seeds_needed_80pct_power"].is_number());
+  const auto flat = corner_radius_trends(cases_with({10, 10, 10, 10}, 0.1, 5, true));
+  EXPECT_TRUE(trend_json(flat[0])["seeds_needed_80pct_power"].is_null());  // infinite
+  EXPECT_NE(trends_markdown(flat).find("| 5 / ∞ | no effect larger than"), std::string::npos);
+}
+
+// The pooled n/S is resampled as (cracks, area) pairs: its effect is between pooled ratios
+// (50 / 50 = 1 at r = 3), not between means of the cuts' ratios (8.04).
+TEST(StudyTrends, PooledTrendComparesPooledRatios) {
+  StudyStats s = cases_with({10, 10, 10, 10}, 0.1, 5, true);
+  const size_t k = metric_index(kPooledCrackProxy);
+  s.cases[0].seeds[k] = {{10, 10, 10, 10, 10}, {1, 1, 1, 1, 1}};
+  s.cases[3].seeds[k] = {{10, 10, 10, 10, 10}, {1, 1, 1, 1, 46}};
+  const TrendCheck t = corner_radius_trends(s).back();
+  ASSERT_EQ(t.key, kPooledCrackProxy);
+  EXPECT_DOUBLE_EQ(t.effect.ref, 10.0);
+  EXPECT_DOUBLE_EQ(t.effect.other, 1.0);
+  EXPECT_NEAR(t.effect.rel, -0.9, 1e-12);
 }
 
 // Sum over sum, where the mean of the cuts' ratios is ruled by the smallest area: two cuts
@@ -162,6 +237,11 @@ TEST(StudyStats, PoolsTheRunsSummaries) {
   EXPECT_EQ(mean.n, 2);
   EXPECT_DOUBLE_EQ(mean.mean, 7.0);
   EXPECT_EQ(stat(st.cases[1], kPooledCrackProxy).n, 0);  // r1: no summaries
+  // The seeds behind them, kept for the bootstrap: the pool's as pairs.
+  EXPECT_EQ(seed_values(st.cases[0], kPooledCrackProxy).num, std::vector<double>({10, 40, 20}));
+  EXPECT_EQ(seed_values(st.cases[0], kPooledCrackProxy).den, std::vector<double>({1, 10, 0}));
+  EXPECT_EQ(seed_values(st.cases[0], "cracks.total").num, std::vector<double>({10, 40, 20}));
+  EXPECT_FALSE(seed_values(st.cases[0], "cracks.total").pooled());
   fs::remove_all(dir);
 }
 
