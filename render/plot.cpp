@@ -98,6 +98,30 @@ void draw_legend(Image& img, const Axes& a, const std::vector<std::string>& name
   }
 }
 
+// A vertical bar with caps at x from y_lo to y_hi, clipped to the data area; none where the
+// two are equal, so that a series can mix points with and without an interval.
+void draw_error_bar(Image& img, const Axes& a, double x, double lo, double hi, float lw,
+                    uint32_t c) {
+  const float px = float(a.px(x)), cap = 1.5f * lw + 2;
+  const float top = std::isfinite(hi) ? float(std::max(double(a.y0), a.py(hi))) : float(a.y0);
+  const float bottom = std::isfinite(lo) ? float(std::min(double(a.y1), a.py(lo))) : float(a.y1);
+  if (!std::isfinite(px) || bottom < top || lo == hi) return;  // lo == hi: no interval
+  draw_line(img, px, top, px, bottom, lw, c);
+  if (std::isfinite(hi) && a.py(hi) >= a.y0) draw_line(img, px - cap, top, px + cap, top, lw, c);
+  if (std::isfinite(lo) && a.py(lo) <= a.y1)
+    draw_line(img, px - cap, bottom, px + cap, bottom, lw, c);
+}
+
+void check_lengths(const Series& ser) {
+  const bool bars_ok = (ser.y_lo.empty() && ser.y_hi.empty()) ||
+                       (ser.y_lo.size() == ser.x.size() && ser.y_hi.size() == ser.x.size());
+  if (ser.x.size() != ser.y.size() || !bars_ok)
+    throw std::runtime_error("plot_lines: series '" + ser.name + "' has " +
+                             std::to_string(ser.x.size()) + " x, " + std::to_string(ser.y.size()) +
+                             " y and " + std::to_string(ser.y_lo.size()) + "/" +
+                             std::to_string(ser.y_hi.size()) + " error-bar values");
+}
+
 }  // namespace
 
 Image plot_lines(const PlotSpec& s) {
@@ -105,14 +129,14 @@ Image plot_lines(const PlotSpec& s) {
          yhi = s.y_from_zero ? 0 : -1e300;
   size_t points = 0;
   for (const Series& ser : s.series) {
-    if (ser.x.size() != ser.y.size())
-      throw std::runtime_error("plot_lines: series '" + ser.name + "' has " +
-                               std::to_string(ser.x.size()) + " x and " +
-                               std::to_string(ser.y.size()) + " y values");
+    check_lengths(ser);
     for (size_t i = 0; i < ser.x.size(); ++i) {
       if (!std::isfinite(ser.x[i]) || !std::isfinite(ser.y[i])) continue;
       xlo = std::min(xlo, ser.x[i]), xhi = std::max(xhi, ser.x[i]);
       ylo = std::min(ylo, ser.y[i]), yhi = std::max(yhi, ser.y[i]);
+      for (const auto* bar : {&ser.y_lo, &ser.y_hi})
+        if (!bar->empty() && std::isfinite((*bar)[i]))
+          ylo = std::min(ylo, (*bar)[i]), yhi = std::max(yhi, (*bar)[i]);
       ++points;
     }
   }
@@ -136,6 +160,8 @@ Image plot_lines(const PlotSpec& s) {
       const bool ok = std::isfinite(ser.x[i]) && std::isfinite(ser.y[i]);
       if (ok && ser.markers)
         fill_circle(img, float(a.px(ser.x[i])), float(a.py(ser.y[i])), lw * 1.5f, c);
+      if (ok && !ser.y_lo.empty())
+        draw_error_bar(img, a, ser.x[i], ser.y_lo[i], ser.y_hi[i], lw, c);
       if (!ok || i == 0 || !std::isfinite(ser.x[i - 1]) || !std::isfinite(ser.y[i - 1])) continue;
       draw_line(img, float(a.px(ser.x[i - 1])), float(a.py(ser.y[i - 1])), float(a.px(ser.x[i])),
                 float(a.py(ser.y[i])), lw, c);

@@ -15,6 +15,10 @@ struct Series {
   std::vector<double> x, y;  // same length; non-finite points break the line
   uint32_t colour = 0;       // 0xRRGGBB; 0 picks from the palette
   bool markers = false;      // draw a dot at each point too
+  // Empty, or one per point: a vertical error bar from y_lo to y_hi (a non-finite end
+  // runs to the edge of the plot, e.g. a log scale's interval that reaches 0; equal ends:
+  // no bar).
+  std::vector<double> y_lo, y_hi;
 };
 
 struct PlotSpec {
@@ -25,7 +29,7 @@ struct PlotSpec {
   bool y_from_zero = true;                            // include 0 in an automatic y range
 };
 
-// Throws if a series' x and y differ in length or there is nothing to plot.
+// Throws if a series' x and y (or its error bars) differ in length or there is nothing to plot.
 Image plot_lines(const PlotSpec& spec);
 
 struct BarGroup {

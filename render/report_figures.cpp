@@ -88,6 +88,22 @@ void draw_energy_bars(const StudyStats& s, const std::string& png_path) {
 
 // Largest relative error of each run against its wall time; log10 on both axes
 // (the plot API has linear axes only). The references (error 0) are left out.
+namespace {
+
+// log10 of the interval of |relative change| behind a point's error: from 0 (-inf, so the
+// bar runs to the plot's bottom) when the change's interval holds 0. Both ends y when the
+// setting has no interval.
+std::pair<double, double> log_error_bar(const AccuracyResult& r, const std::string& key, double y) {
+  const auto d = r.diff.find(key);
+  if (d == r.diff.end() || !std::isfinite(d->second.rel)) return {y, y};
+  const Interval& i = d->second.rel_ci;
+  const double hi = std::max(std::abs(i.lo), std::abs(i.hi));
+  const double lo = i.contains(0) ? 0 : std::min(std::abs(i.lo), std::abs(i.hi));
+  return {lo > 0 ? std::log10(lo) : -HUGE_VAL, std::log10(hi)};
+}
+
+}  // namespace
+
 void draw_accuracy_plot(const std::vector<AccuracyResult>& rs, const std::string& png_path) {
   PlotSpec ps;
   ps.title = "rockcut: error against wall time (largest relative error of the group's quantities)";
@@ -95,16 +111,23 @@ void draw_accuracy_plot(const std::vector<AccuracyResult>& rs, const std::string
   ps.ylabel = "log10(relative error)";
   ps.y_from_zero = false;
   std::map<std::string, Series> by_group;
+  bool bars = false;
   for (const AccuracyResult& r : rs) {
     if (!r.failure.empty() || r.err.empty()) continue;
     double e = 0;
-    for (const auto& [k, v] : r.err) e = std::max(e, v);
+    std::string key;
+    for (const auto& [k, v] : r.err)
+      if (v > e) e = v, key = k;
     if (e <= 0 || r.wall_s <= 0) continue;
     Series& s = by_group[r.c.group];
     s.name = r.c.group + " (" + r.c.knob + ")";
     s.markers = true;
     s.x.push_back(std::log10(r.wall_s));
     s.y.push_back(std::log10(e));
+    const auto [lo, hi] = log_error_bar(r, key, s.y.back());
+    s.y_lo.push_back(lo);
+    s.y_hi.push_back(hi);
+    bars = bars || lo != hi;
   }
   for (auto& [g, s] : by_group) {
     // Points in wall-time order, so the line runs from cheap to expensive.
@@ -113,11 +136,13 @@ void draw_accuracy_plot(const std::vector<AccuracyResult>& rs, const std::string
     std::sort(idx.begin(), idx.end(), [&s](size_t a, size_t b) { return s.x[a] < s.x[b]; });
     Series sorted = s;
     for (size_t k = 0; k < idx.size(); ++k) {
-      sorted.x[k] = s.x[idx[k]];
-      sorted.y[k] = s.y[idx[k]];
+      sorted.x[k] = s.x[idx[k]], sorted.y[k] = s.y[idx[k]];
+      sorted.y_lo[k] = s.y_lo[idx[k]], sorted.y_hi[k] = s.y_hi[idx[k]];
     }
+    if (!bars) sorted.y_lo.clear(), sorted.y_hi.clear();
     ps.series.push_back(sorted);
   }
+  if (bars) ps.ylabel += ", bars: 95 % intervals over the seeds";
   if (ps.series.empty()) return;
   write_png(plot_lines(ps), png_path);
 }

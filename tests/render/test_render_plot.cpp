@@ -88,3 +88,28 @@ TEST(RenderPlot, BadSeriesThrows) {
   s.series = {{"empty", {}, {}, 0, false}};
   EXPECT_THROW(plot_lines(s), std::runtime_error);
 }
+
+// Error bars: the series' colour above and below each point, the y range widened to hold
+// their ends; a non-finite end runs to the edge, and bars of the wrong length are refused.
+TEST(RenderPlot, ErrorBarsAreDrawnAndChecked) {
+  PlotSpec s;
+  s.width = 640;
+  s.height = 420;
+  s.y_min = -1, s.y_max = 6;  // one frame for both, so that only the bars differ
+  Series p{"p", {1, 2, 3}, {1, 1.5, 1}, 0xD55E00, true};
+  s.series = {p};
+  const size_t plain = count_colour(plot_lines(s), 0xD55E00, 40);
+  p.y_lo = {0, 1.0, std::nan("")};
+  p.y_hi = {5, 2.0, 2};
+  s.series = {p};
+  const Image img = plot_lines(s);
+  if (std::getenv("ROCKCUT_RENDER_KEEP"))
+    write_png(img, test::out_dir() + "/render_error_bars.png");
+  // Bars over 5 + 1 + 3 of the 7 units of the 420 px frame: a few hundred pixels.
+  EXPECT_GT(count_colour(img, 0xD55E00, 40), plain + 300) << plain;
+  s.y_min = s.y_max = 0;  // an automatic range holds the bars' finite ends
+  EXPECT_NO_THROW(plot_lines(s));
+  p.y_lo.pop_back();
+  s.series = {p};
+  EXPECT_THROW(plot_lines(s), std::runtime_error);
+}
