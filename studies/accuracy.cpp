@@ -118,6 +118,24 @@ AccuracyResult run_scene_case(const AccuracyCase& c, const AccuracyOptions& a,
 
 std::string set(const std::string& k, double v) { return k + "=" + fmt(v, 6); }
 
+std::vector<AccuracyCase> only_groups(const std::vector<AccuracyCase>& cs,
+                                      const std::vector<std::string>& groups) {
+  if (groups.empty()) return cs;
+  std::vector<AccuracyCase> out;
+  for (const std::string& g : groups) {
+    bool found = false;
+    for (const AccuracyCase& c : cs)
+      if (c.group == g) out.push_back(c), found = true;
+    if (found) continue;
+    std::string names;
+    for (const AccuracyCase& c : cs)
+      if (names.find("'" + c.group + "'") == std::string::npos)
+        names += (names.empty() ? "" : ", ") + ("'" + c.group + "'");
+    throw std::runtime_error("accuracy: --group '" + g + "' is none of " + names);
+  }
+  return out;
+}
+
 // Adds one case per value; the first value is the group's reference.
 void add_group(std::vector<AccuracyCase>& cs, const std::string& group, const std::string& knob,
                const std::string& scene, const std::vector<double>& values,
@@ -186,57 +204,184 @@ std::vector<AccuracyCase> accuracy_cases(const AccuracyOptions& a) {
             cut_cached, [](double v) { return std::vector<std::string>{set("sim.dt_safety", v)}; });
   if (!q)
     add_group(cs, "cut disc size", "radius scale", "cut", {0.75, 1.0, 1.33}, cut, radii("block"));
-  return cs;
+  return only_groups(cs, a.groups);
 }
 
-void compute_accuracy_errors(std::vector<AccuracyResult>& rs) {
+std::vector<std::string> accuracy_seed_sets(const AccuracyCase& c, int seed) {
+  if (seed == 1) return c.sets;
+  const std::string tag = "-s" + std::to_string(seed);
+  std::vector<std::string> out;
+  bool seeded = false;
+  for (const std::string& kv : c.sets) {
+    const std::string key = kv.substr(0, kv.find('='));
+    if (key == "seed") {
+      out.push_back("seed=" + std::to_string(seed)), seeded = true;
+    } else if ((key == "specimen.file" || key == "block.specimen_file") && kv.size() > 4 &&
+               kv.compare(kv.size() - 4, 4, ".txt") == 0) {
+      out.push_back(kv.substr(0, kv.size() - 4) + tag + ".txt");  // one cached specimen a seed
+    } else {
+      out.push_back(kv);
+    }
+  }
+  if (!seeded) out.push_back("seed=" + std::to_string(seed));
+  return out;
+}
+
+AccuracyResult combine_seeds(const std::vector<AccuracyResult>& runs,
+                             const std::vector<int>& seeds) {
+  AccuracyResult r;
+  if (runs.empty()) return r;
+  r.c = runs.front().c;
+  int ok = 0;
+  for (size_t k = 0; k < runs.size(); ++k) {
+    const AccuracyResult& x = runs[k];
+    const int seed = k < seeds.size() ? seeds[k] : int(k) + 1;
+    if (!x.failure.empty()) {
+      r.failure += (r.failure.empty() ? "" : "; ") +
+                   (runs.size() > 1 ? "seed " + std::to_string(seed) + ": " : "") + x.failure;
+      continue;
+    }
+    ++ok;
+    r.seed_ids.push_back(seed);
+    r.seed_wall_s.push_back(x.wall_s);
+    r.wall_s += x.wall_s, r.process_s += x.process_s;
+    for (const auto& [key, v] : x.q) r.per_seed[key].push_back(v);
+  }
+  if (ok == 0) {
+    r.wall_s = runs.front().wall_s, r.process_s = runs.front().process_s;
+    return r;
+  }
+  r.wall_s /= ok, r.process_s /= ok;
+  for (const auto& [key, v] : r.per_seed) {
+    double sum = 0;
+    for (double x : v) sum += x;
+    r.q[key] = sum / double(v.size());
+  }
+  // The collision's error is against the analytical value, not a reference run.
+  if (runs.size() == 1) r.err = runs.front().err;
+  return r;
+}
+
+namespace {
+
+// The mean's 95 % t interval of every quantity a setting has two seeds or more of.
+void mean_intervals(AccuracyResult& r) {
+  for (const auto& [k, v] : r.per_seed) {
+    if (v.size() < 2) continue;
+    const SeedSample s{v, {}};
+    const double half = student_t_975(int(v.size()) - 1) * sample_sd(s) / std::sqrt(v.size());
+    r.ci[k] = {r.q.at(k) - half, r.q.at(k) + half};
+  }
+}
+
+bool compared(const std::string& k) { return k != "steps" && k != "discs"; }
+
+std::string interval(const Interval& i, double scale = 1) {
+  return "[" + fmt(scale * i.lo, 3) + ", " + fmt(scale * i.hi, 3) + "]";
+}
+
+}  // namespace
+
+void compute_accuracy_errors(std::vector<AccuracyResult>& rs, const BootstrapOptions& o) {
   for (AccuracyResult& r : rs) {
+    mean_intervals(r);
     if (r.c.scene == "collision" || !r.failure.empty()) continue;
     const AccuracyResult* ref = nullptr;
-    for (const AccuracyResult& o : rs)
-      if (o.c.group == r.c.group && o.c.reference && o.failure.empty()) ref = &o;
+    for (const AccuracyResult& x : rs)
+      if (x.c.group == r.c.group && x.c.reference && x.failure.empty()) ref = &x;
     if (!ref) continue;
     for (const auto& [k, v] : r.q) {
-      if (k == "steps" || k == "discs" || !ref->q.count(k)) continue;
+      if (!compared(k) || !ref->q.count(k)) continue;
       const double rv = ref->q.at(k);
       r.err[k] = rv != 0 ? std::abs(v - rv) / std::abs(rv) : std::abs(v);
+      // Independent groups, though a group's settings share each seed's specimen: pairing
+      // would give narrower intervals, but the runs part ways chaotically within a cut.
+      if (&r != ref && r.per_seed.count(k) && ref->per_seed.count(k) &&
+          r.per_seed.at(k).size() > 1 && ref->per_seed.at(k).size() > 1)
+        r.diff[k] = compare_groups(SeedGroup{SeedSample{ref->per_seed.at(k), {}}},
+                                   SeedGroup{SeedSample{r.per_seed.at(k), {}}}, o);
     }
   }
 }
 
 std::string accuracy_csv(const std::vector<AccuracyResult>& rs) {
   std::ostringstream f;
-  f << "group,knob,value,reference,wall_s,process_s,quantity,measured,rel_error,failure\n";
+  f << "group,knob,value,reference,wall_s,process_s,quantity,measured,rel_error,seeds,"
+       "mean_ci95_lo,mean_ci95_hi,diff,diff_ci95_lo,diff_ci95_hi,rel_diff,rel_diff_ci95_lo,"
+       "rel_diff_ci95_hi,failure\n";
+  auto opt = [](bool have, double v) { return have && std::isfinite(v) ? fmt(v, 6) : ""; };
   for (const AccuracyResult& r : rs) {
-    if (!r.failure.empty()) {
-      f << r.c.group << "," << r.c.knob << "," << r.c.value << "," << r.c.reference << ","
-        << r.wall_s << "," << r.process_s << ",,,," << r.failure << "\n";
+    const std::string head = r.c.group + "," + r.c.knob + "," + fmt(r.c.value, 6) + "," +
+                             (r.c.reference ? "1" : "0") + "," + fmt(r.wall_s, 6) + "," +
+                             fmt(r.process_s, 6) + ",";
+    if (!r.failure.empty() && r.q.empty()) {
+      f << head << ",,,,,,,,,,,," << r.failure << "\n";
       continue;
     }
-    for (const auto& [k, v] : r.q)
-      f << r.c.group << "," << r.c.knob << "," << r.c.value << "," << r.c.reference << ","
-        << r.wall_s << "," << r.process_s << "," << k << "," << v << ","
-        << (r.err.count(k) ? fmt(r.err.at(k), 6) : "") << ",\n";
+    for (const auto& [k, v] : r.q) {
+      const bool ci = r.ci.count(k), d = r.diff.count(k);
+      const Interval m = ci ? r.ci.at(k) : Interval{};
+      const Effect e = d ? r.diff.at(k) : Effect{};
+      f << head << k << "," << fmt(v, 6) << "," << (r.err.count(k) ? fmt(r.err.at(k), 6) : "")
+        << "," << (r.per_seed.count(k) ? r.per_seed.at(k).size() : size_t(1)) << ","
+        << opt(ci, m.lo) << "," << opt(ci, m.hi) << "," << opt(d, e.diff) << ","
+        << opt(d, e.diff_ci.lo) << "," << opt(d, e.diff_ci.hi) << "," << opt(d, e.rel) << ","
+        << opt(d, e.rel_ci.lo) << "," << opt(d, e.rel_ci.hi) << "," << r.failure << "\n";
+    }
   }
   return f.str();
 }
 
+std::string accuracy_seeds_csv(const std::vector<AccuracyResult>& rs) {
+  std::ostringstream f;
+  f << "group,knob,value,reference,seed,wall_s,quantity,measured\n";
+  for (const AccuracyResult& r : rs)
+    for (size_t s = 0; s < r.seed_ids.size(); ++s)
+      for (const auto& [k, v] : r.per_seed)
+        if (s < v.size())
+          f << r.c.group << "," << r.c.knob << "," << fmt(r.c.value, 6) << "," << r.c.reference
+            << "," << r.seed_ids[s] << "," << fmt(r.seed_wall_s.at(s), 6) << "," << k << ","
+            << fmt(v[s], 6) << "\n";
+  return f.str();
+}
+
+// "cracks 150 (25%)"; with seeds "cracks 150 [140, 160] (25%; -25 % [-30, -20] %)".
+static std::string quantity_cell(const AccuracyResult& r, const std::string& k, double v) {
+  std::string s = k + " " + fmt(v) + (r.ci.count(k) ? " " + interval(r.ci.at(k)) : "");
+  if (r.err.count(k)) {
+    s += " (" + fmt(100 * r.err.at(k), 3) + "%";
+    if (r.diff.count(k)) {
+      const Effect& e = r.diff.at(k);
+      s += "; " + (std::isfinite(e.rel)
+                       ? fmt(100 * e.rel, 3) + " % " + interval(e.rel_ci, 100) + " %"
+                       : fmt(e.diff, 3) + " " + interval(e.diff_ci));
+    }
+    s += ")";
+  }
+  return s + "; ";
+}
+
 std::string accuracy_markdown(const std::vector<AccuracyResult>& rs, bool quick) {
   std::ostringstream f;
+  bool seeded = false;
+  for (const AccuracyResult& r : rs) seeded = seeded || r.seed_ids.size() > 1;
   f << "# rockcut accuracy " << (quick ? "(--quick)" : "(full)") << "\n\n"
     << "Relative error of each quantity against the reference run of its group (marked *: the\n"
     << "slowest/finest), or against the analytical contact time for the collision. Wall time of\n"
-    << "the scene's own loop (one thread).\n\n"
-    << "| group | knob | value | loop s | process s | quantities (measured / rel. error) "
-       "|\n|---|---|---|---|---|---|\n";
+    << "the scene's own loop (one thread).\n\n";
+  if (seeded)
+    f << "Several seeds a setting: each quantity is the mean over the seeds with its 95 % t\n"
+      << "interval [lo, hi]; in brackets after the error, the change against the reference's\n"
+      << "mean relative to it, with its 95 % percentile bootstrap interval over the seeds.\n"
+      << "Times are the seeds' means.\n\n";
+  f << "| group | knob | value | seeds | loop s | process s | quantities (measured / rel. error) "
+       "|\n|---|---|---|---|---|---|---|\n";
   for (const AccuracyResult& r : rs) {
     f << "| " << r.c.group << " | " << r.c.knob << " | " << fmt(r.c.value)
-      << (r.c.reference ? " *" : "") << " | " << fmt(r.wall_s, 3) << " | " << fmt(r.process_s, 3)
-      << " | ";
-    if (!r.failure.empty()) f << "failed: " << r.failure;
-    for (const auto& [k, v] : r.q)
-      f << k << " " << fmt(v) << (r.err.count(k) ? " (" + fmt(100 * r.err.at(k), 3) + "%)" : "")
-        << "; ";
+      << (r.c.reference ? " *" : "") << " | " << std::max<size_t>(1, r.seed_ids.size()) << " | "
+      << fmt(r.wall_s, 3) << " | " << fmt(r.process_s, 3) << " | ";
+    if (!r.failure.empty()) f << "failed: " << r.failure << "; ";
+    for (const auto& [k, v] : r.q) f << quantity_cell(r, k, v);
     f << "|\n";
   }
   return f.str();
@@ -246,25 +391,39 @@ AccuracyRun run_accuracy(const AccuracyOptions& a, std::FILE* log) {
   fs::create_directories(a.out);
   if (!fs::exists(a.scenes + "/ucs.toml") || !fs::exists(a.scenes + "/cut.toml"))
     throw std::runtime_error("accuracy: --scenes " + a.scenes + " has no ucs.toml and cut.toml");
+  if (a.seeds < 1) throw std::runtime_error("accuracy: --seeds must be 1 or more");
   AccuracyRun run;
   std::vector<AccuracyResult>& rs = run.results;
   const auto t0 = std::chrono::steady_clock::now();
   for (const AccuracyCase& c : accuracy_cases(a)) {
     const std::string dir = a.out + "/case" + std::to_string(rs.size());
-    rs.push_back(c.scene == "collision" ? run_collision(c, c.value) : run_scene_case(c, a, dir));
-    const AccuracyResult& r = rs.back();
-    if (log)
-      std::fprintf(log, "%-17s %-22s %-8s loop %8.2f s  process %8.2f s %s\n", c.group.c_str(),
-                   c.knob.c_str(), fmt(c.value).c_str(), r.wall_s, r.process_s,
-                   r.failure.empty() ? "" : ("failed: " + r.failure).c_str());
-    if (log) std::fflush(log);
-    if (stop_requested()) {
-      run.stop_signal = stop_signal();
-      break;
+    // The collision has no specimen: one run whatever --seeds says.
+    const int seeds = c.scene == "collision" ? 1 : a.seeds;
+    std::vector<AccuracyResult> runs;
+    std::vector<int> ids;
+    for (int seed = 1; seed <= seeds && !run.stop_signal; ++seed) {
+      AccuracyCase cs = c;
+      cs.sets = accuracy_seed_sets(c, seed);
+      const std::string d = seed == 1 ? dir : dir + "-s" + std::to_string(seed);
+      runs.push_back(c.scene == "collision" ? run_collision(c, c.value) : run_scene_case(cs, a, d));
+      ids.push_back(seed);
+      ++run.runs;
+      const AccuracyResult& r = runs.back();
+      if (log)
+        std::fprintf(log, "%-17s %-22s %-8s %s loop %8.2f s  process %8.2f s %s\n", c.group.c_str(),
+                     c.knob.c_str(), fmt(c.value).c_str(),
+                     seeds > 1 ? ("seed " + std::to_string(seed)).c_str() : "", r.wall_s,
+                     r.process_s, r.failure.empty() ? "" : ("failed: " + r.failure).c_str());
+      if (log) std::fflush(log);
+      if (stop_requested()) run.stop_signal = stop_signal();
     }
+    rs.push_back(combine_seeds(runs, ids));
+    rs.back().c = c;
+    if (run.stop_signal) break;
   }
   compute_accuracy_errors(rs);
   write_file_atomic(a.out + "/accuracy.csv", accuracy_csv(rs));
+  write_file_atomic(a.out + "/accuracy_seeds.csv", accuracy_seeds_csv(rs));
   write_file_atomic(a.out + "/accuracy.md", accuracy_markdown(rs, a.quick));
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return run;

@@ -1,6 +1,8 @@
-// rockcut accuracy --out DIR [--quick] [--material NAME] [--scenes DIR]
+// rockcut accuracy --out DIR [--quick] [--material NAME] [--scenes DIR] [--seeds N]
+//                  [--group NAME]...
 // The error of reference quantities against the wall time they cost (studies/accuracy.*):
-// writes DIR/accuracy.csv, DIR/accuracy.md and, with render/, DIR/accuracy.png.
+// writes DIR/accuracy.csv, DIR/accuracy_seeds.csv, DIR/accuracy.md and, with render/,
+// DIR/accuracy.png.
 #include <cstdio>
 #include <memory>
 
@@ -18,8 +20,8 @@ int accuracy(const AccuracyOptions& a) {
 #ifdef ROCKCUT_HAVE_RENDER
   render::draw_accuracy_plot(run.results, a.out + "/accuracy.png");
 #endif
-  std::printf("accuracy: %zu runs in %.0f s; %s/accuracy.md\n", run.results.size(), run.seconds,
-              a.out.c_str());
+  std::printf("accuracy: %zu settings, %d runs in %.0f s; %s/accuracy.md\n", run.results.size(),
+              run.runs, run.seconds, a.out.c_str());
   if (run.stop_signal) return 128 + run.stop_signal;
   for (const AccuracyResult& r : run.results)
     if (!r.failure.empty()) return 1;
@@ -33,6 +35,11 @@ const RegisterCommand reg("accuracy", [](CLI::App& app) -> std::function<int()> 
   app.add_flag("--quick", a->quick, "small specimens and fewer cases (< 2 minutes)");
   app.add_option("--material", a->material, "material name or file (default rock5)");
   app.add_option("--scenes", a->scenes, "folder with ucs.toml and cut.toml (default scenes)");
+  app.add_option("--seeds", a->seeds,
+                 "specimen seeds per UCS and cut setting: means with 95 % intervals (default 1)")
+      ->check(CLI::Range(1, 1000));
+  app.add_option("--group", a->groups,
+                 "run only this group, e.g. \"cut dt\" (repeatable; default all)");
   return [a] { return accuracy(*a); };
 });
 

@@ -3,10 +3,13 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
 #include "studies/accuracy.hpp"
+#include "studies/report_study.hpp"
 #include "studies/reproduce.hpp"
 
 using namespace rockcut;
@@ -59,6 +62,88 @@ TEST(Accuracy, EveryGroupStartsWithItsReference) {
     }
     EXPECT_EQ(cs.front().scene, "collision");
   }
+}
+
+// --seeds N: seed 1 runs as today; seed 2 sets its seed and caches its own specimen, in
+// every group the quick cases have (the ucs specimen, the cut's block, the disc-size groups
+// that make their own specimen).
+TEST(Accuracy, OtherSeedsSetTheSeedAndTheirOwnSpecimenFile) {
+  AccuracyOptions o;
+  o.out = "/tmp/acc";
+  o.quick = true;
+  for (const AccuracyCase& c : accuracy_cases(o)) {
+    EXPECT_EQ(accuracy_seed_sets(c, 1), c.sets);
+    if (c.scene == "collision") continue;
+    const std::vector<std::string> s2 = accuracy_seed_sets(c, 2);
+    EXPECT_EQ(std::count(s2.begin(), s2.end(), "seed=2"), 1) << c.group;
+    EXPECT_EQ(std::count(s2.begin(), s2.end(), "seed=1"), 0) << c.group;
+    for (const std::string& kv : s2) {
+      if (kv.find("specimen") != std::string::npos && kv.find(".txt") != std::string::npos) {
+        EXPECT_NE(kv.find("-s2.txt"), std::string::npos) << kv;
+      }
+    }
+  }
+  o.groups = {"cut dt"};
+  const std::vector<AccuracyCase> only = accuracy_cases(o);
+  ASSERT_EQ(only.size(), 3u);
+  EXPECT_TRUE(only.front().reference);
+  o.groups = {"no such group"};
+  EXPECT_THROW(accuracy_cases(o), std::runtime_error);
+}
+
+namespace {
+
+std::vector<AccuracyResult> seeds_of(const std::string& group, bool reference,
+                                     const std::vector<double>& cracks) {
+  std::vector<AccuracyResult> runs;
+  for (double q : cracks) {
+    runs.push_back(result(group, reference, q));
+    runs.back().wall_s = q / 100;
+  }
+  return runs;
+}
+
+}  // namespace
+
+// Two seeds a setting: the means, their t intervals (t_0.975,1 = 12.7 for two seeds), the
+// difference of means against the reference with a bootstrap interval, the seeds' own rows.
+TEST(Accuracy, SeveralSeedsGiveMeansIntervalsAndDifferences) {
+  std::vector<AccuracyResult> rs = {combine_seeds(seeds_of("a", true, {190, 210}), {1, 2}),
+                                    combine_seeds(seeds_of("a", false, {140, 160}), {1, 2})};
+  std::vector<AccuracyResult> bad = seeds_of("a", false, {100, 0});
+  bad[1].failure = "exit code 1";
+  rs.push_back(combine_seeds(bad, {1, 2}));
+  compute_accuracy_errors(rs);
+  const AccuracyResult& r = rs[1];
+  EXPECT_EQ(r.seed_ids, std::vector<int>({1, 2}));
+  EXPECT_DOUBLE_EQ(r.q.at("cracks"), 150.0);
+  EXPECT_DOUBLE_EQ(r.wall_s, 1.5);  // the seeds' mean
+  const double half = 12.706205 * std::sqrt(200.0) / std::sqrt(2.0);
+  EXPECT_NEAR(r.ci.at("cracks").lo, 150 - half, 1e-3);
+  EXPECT_NEAR(r.ci.at("cracks").hi, 150 + half, 1e-3);
+  EXPECT_DOUBLE_EQ(r.err.at("cracks"), 0.25);
+  const Effect& d = r.diff.at("cracks");
+  EXPECT_DOUBLE_EQ(d.diff, -50.0);
+  EXPECT_DOUBLE_EQ(d.rel, -0.25);
+  EXPECT_TRUE(d.diff_ci.contains(-50.0));
+  EXPECT_LT(d.diff_ci.hi, 0);  // the seeds' scatter (+-10) is far smaller than the change
+  EXPECT_EQ(rs[0].diff.count("cracks"), 0u);         // the reference against itself: nothing
+  EXPECT_EQ(rs[2].seed_ids, std::vector<int>({1}));  // the failed seed is left out...
+  EXPECT_EQ(rs[2].failure, "seed 2: exit code 1");   // ...and named
+  EXPECT_EQ(rs[2].diff.count("cracks"), 0u);
+  const std::string md = accuracy_markdown(rs, true);
+  EXPECT_NE(md.find("| 2 | 1.5 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("cracks 150 [" + format_g(150 - half, 3) + ", " + format_g(150 + half, 3) +
+                    "] (25%; -25 % ["),
+            std::string::npos)
+      << md;
+  const std::string csv = accuracy_csv(rs);
+  EXPECT_NE(csv.find("a,,0,0,1.5,0,cracks,150,0.25,2," + format_g(150 - half, 6) + "," +
+                     format_g(150 + half, 6) + ",-50,"),
+            std::string::npos)
+      << csv;
+  const std::string seeds = accuracy_seeds_csv(rs);
+  EXPECT_NE(seeds.find("a,,0,0,2,1.6,cracks,160\n"), std::string::npos) << seeds;
 }
 
 TEST(ReproduceReport, HtmlHasTablesHeadingsAndEmbeddedImages) {
