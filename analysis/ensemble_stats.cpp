@@ -62,7 +62,9 @@ double group_sd(const SeedGroup& g) {
 }
 
 Verdict decide(const Effect& e, double tight) {
-  if (!e.ok || e.n_ref < 2 || e.n_other < 2 || e.resamples == 0) return Verdict::kUnresolved;
+  const int fewest = std::max(2, e.min_seeds);
+  if (!e.ok || e.n_ref < fewest || e.n_other < fewest || e.resamples == 0)
+    return Verdict::kUnresolved;
   if (e.diff_ci.lo > 0) return Verdict::kGrows;
   if (e.diff_ci.hi < 0) return Verdict::kFalls;
   if (e.ref != 0 && e.diff_ci.half_width() < tight * std::abs(e.ref)) return Verdict::kNoEffect;
@@ -127,6 +129,7 @@ Effect compare_groups(const SeedGroup& ref, const SeedGroup& other, const Bootst
   e.rel = e.ref != 0 ? e.diff / e.ref : kNaN;
   e.n_ref = fewest_seeds(ref);
   e.n_other = fewest_seeds(other);
+  e.min_seeds = o.min_seeds;
   const int dof = e.n_ref + e.n_other - 2;
   const double s_ref = group_sd(ref), s_other = group_sd(other);
   e.sigma_pooled =
@@ -220,7 +223,11 @@ std::string verdict_text(const Effect& e) {
       break;
   }
   if (!e.ok) return "unresolved (no value)";
-  if (e.n_ref < 2 || e.n_other < 2) return "unresolved (one seed)";
+  const int n = std::min(e.n_ref, e.n_other);
+  if (n < 2) return "unresolved (one seed)";
+  if (n < e.min_seeds)
+    return "unresolved (" + std::to_string(n) + " seeds a case, a verdict needs " +
+           std::to_string(e.min_seeds) + ")";
   return "unresolved";
 }
 

@@ -202,7 +202,7 @@ std::string trends_markdown(const std::vector<TrendCheck>& trends) {
     const Effect& e = t.effect;
     o << "| " << t.statement << " | **" << (t.reproduced ? "reproduced" : "not reproduced")
       << "** | " << t.contrast << " | " << signed_num(e.diff) << " " << interval(e.diff_ci) << " | "
-      << signed_num(100 * e.rel, 2) << " % " << interval(e.rel_ci, 100) << " % | " << t.seeds
+      << signed_num(100 * e.rel) << " % " << interval(e.rel_ci, 100, 3) << " % | " << t.seeds
       << " / " << seeds_needed(e) << " | " << verdict_text(e)
       << " (paper: " << (t.expected > 0 ? "grows" : "falls") << ") | "
       << (t.rank.empty() ? "-" : t.rank + (t.rank_ok ? ": passes" : ": fails")) << " | "

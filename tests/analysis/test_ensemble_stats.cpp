@@ -156,5 +156,14 @@ TEST(EnsembleStats, Verdicts) {
   const Effect one = compare_groups({SeedSample{{10}, {}}}, {SeedSample{{20}, {}}});
   EXPECT_EQ(one.verdict, Verdict::kUnresolved);
   EXPECT_EQ(verdict_text(one), "unresolved (one seed)");
+  // Two seeds resample to three values; the interval runs far too short for a verdict.
+  const Effect two = compare_groups({exact_sample(10, 0.1, 2)}, {exact_sample(11, 0.1, 2)});
+  EXPECT_GT(two.diff_ci.lo, 0);
+  EXPECT_EQ(two.verdict, Verdict::kUnresolved);
+  EXPECT_EQ(verdict_text(two), "unresolved (2 seeds a case, a verdict needs 3)");
+  BootstrapOptions lenient;
+  lenient.min_seeds = 2;
+  EXPECT_EQ(compare_groups({exact_sample(10, 0.1, 2)}, {exact_sample(11, 0.1, 2)}, lenient).verdict,
+            Verdict::kGrows);
   EXPECT_FALSE(compare_groups({SeedSample{}}, ref).ok);
 }
