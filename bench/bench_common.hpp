@@ -16,6 +16,7 @@ struct SpecimenSpec {
   long discs = 20000;  // approximate number of discs
   double rmin_mm = 0.25, rmax_mm = 0.375;
   std::string bond = "contact";  // "contact", "parallel" or "none"
+  double tn_N = 2e3, ts_N = 4e3;  // bond strengths (box.tn_N, box.ts_N)
   double top_speed = 0.5;        // [m/s] downward, slow against the ~2 km/s wave speed
   std::string damping = "local";
   double dt_s = 0.0;  // 0: automatic
@@ -47,8 +48,8 @@ inline Model make_specimen(const SpecimenSpec& s) {
                                 "box.bond=" + s.bond,
                                 "box.top_speed_m_s=" + num(s.top_speed),
                                 "box.relax_steps=" + std::to_string(s.relax_steps),
-                                "box.tn_N=2e3",
-                                "box.ts_N=4e3",
+                                "box.tn_N=" + num(s.tn_N),
+                                "box.ts_N=" + num(s.ts_N),
                                 "sim.damping=" + s.damping,
                                 "sim.dt_s=" + num(s.dt_s)};
   Config cfg = load_config_text("scene = \"box\"\n", "bench-specimen", o);

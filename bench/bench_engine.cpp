@@ -5,8 +5,11 @@
 // state; the median particle-steps/s and the per-stage seconds are reported.
 //
 //   bench_engine [--discs N] [--steps S] [--repeats R] [--threads 1,2]
-//                [--scenes bonded,unbonded] [--csv FILE] [--rmin MM] [--rmax MM]
+//                [--scenes bonded,unbonded,parallel] [--csv FILE] [--rmin MM] [--rmax MM]
 //                [--damping local|viscous|none] [--dt S] [--skin FRACTION of r_max]
+//                [--energy on|off]
+// "parallel" is the bonded box with parallel bonds (the strengths of the golden
+// references' parallel variant); --energy on runs the energy ledger (sim.energy).
 #include <omp.h>
 
 #include <algorithm>
@@ -33,6 +36,7 @@ struct Options {
   std::string csv, damping = "local";
   double rmin = 0.25, rmax = 0.375, dt = 0.0;
   double skin = 0.0;  // sim.skin_fraction for the timed run; 0 keeps the scene's
+  bool energy = false;
 };
 
 std::vector<std::string> split(const std::string& s) {
@@ -67,6 +71,8 @@ Options parse(int argc, char** argv) {
       o.dt = std::stod(v);
     else if (k == "--skin")
       o.skin = std::stod(v);
+    else if (k == "--energy" && (v == "on" || v == "off"))
+      o.energy = v == "on";
     else if (k == "--scenes")
       o.scenes = split(v);
     else if (k == "--threads") {
@@ -90,9 +96,10 @@ struct Row {
 };
 
 Row run_once(const Model& start, const std::string& scene, int threads, int rep, long steps,
-             double skin) {
+             double skin, bool energy) {
   omp_set_num_threads(threads);
   Model m = start;
+  m.params.sim.energy = energy;
   if (skin > 0) {  // a new skin: the engine derives it from the fraction and rebuilds
     m.params.sim.skin_fraction = skin;
     m.skin = 0;
@@ -143,13 +150,15 @@ int main(int argc, char** argv) try {
                "bytes_per_disc,cracks,rebuilds\n");
   std::vector<std::string> summary;
   for (const std::string& scene : o.scenes) {
-    if (scene != "bonded" && scene != "unbonded")
-      throw std::runtime_error("bench_engine: scene must be bonded or unbonded, not " + scene);
+    if (scene != "bonded" && scene != "unbonded" && scene != "parallel")
+      throw std::runtime_error("bench_engine: scene must be bonded, unbonded or parallel, not " +
+                               scene);
     bench::SpecimenSpec spec;
     spec.discs = o.discs;
     spec.rmin_mm = o.rmin;
     spec.rmax_mm = o.rmax;
-    spec.bond = scene == "bonded" ? "contact" : "none";
+    spec.bond = scene == "bonded" ? "contact" : scene == "parallel" ? "parallel" : "none";
+    if (scene == "parallel") spec.tn_N = 2e6, spec.ts_N = 4e6;
     spec.damping = o.damping;
     spec.dt_s = o.dt;
     omp_set_num_threads(o.threads.back());
@@ -158,7 +167,7 @@ int main(int argc, char** argv) try {
       std::vector<double> rates;
       Row last{};
       for (int rep = 0; rep < o.repeats; ++rep) {
-        last = run_once(start, scene, t, rep, o.steps, o.skin);
+        last = run_once(start, scene, t, rep, o.steps, o.skin, o.energy);
         write_row(csv, last, o.steps);
         std::fflush(csv);
         rates.push_back(last.psps);

@@ -120,6 +120,7 @@ double Engine::estimate_critical_dt() {
   std::vector<double>& ks_of = s_.pair_ks;
   kn_of.resize(np);
   ks_of.resize(np);
+#pragma omp parallel for schedule(static) if (np > size_t(4 * kParallelMinDiscs))
   for (size_t k = 0; k < np; ++k) {
     kn_of[k] = pair_stiffness(k);
     ks_of[k] =
@@ -169,6 +170,7 @@ size_t Engine::memory_bytes() const {
         &s.wfy,         &s.wt,          &s.e_friction,     &s.e_viscous, &s.e_damping,
         &s.e_body})
     b += cap(*v);
+  b += fields::bytes(s.next_contacts);
   b += cap(s.candidates) + cap(s.broke) + cap(s.own_a) + cap(s.own_b) + cap(s.breaks) + cap(s.hot) +
        cap(s.ends);
   for (const auto& v : s.pairs) b += cap(v);

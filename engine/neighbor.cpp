@@ -101,8 +101,11 @@ void candidate_pairs(const ParticleState& p, double skin, Scratch& s, std::vecto
 uint64_t key_of(const ContactList& c, size_t k) { return pair_key(c.i[k], c.j[k]); }
 
 // The new list from the old one: the intact bonds (carried whole), then the candidates
-// that are not bonded, with the old forces of those the old list had.
-void merge_contacts(const std::vector<uint64_t>& cand, const BondState& b, ContactList& c) {
+// that are not bonded, with the old forces of those the old list had. Written into
+// `next` (kept from rebuild to rebuild, so no allocation or zero fill once warm), then
+// swapped in.
+void merge_contacts(const std::vector<uint64_t>& cand, const BondState& b, ContactList& c,
+                    ContactList& next) {
   // Old entries holding an intact bond: the bond list, and any pair bonded since (in
   // the unbonded list until now). Both runs are sorted; merge them.
   std::vector<uint32_t> bonded, fresh;
@@ -126,38 +129,37 @@ void merge_contacts(const std::vector<uint64_t>& cand, const BondState& b, Conta
   // Candidates minus the bonded keys, each carried from an old loose pair if there.
   constexpr uint32_t kNone = UINT32_MAX;
   std::vector<uint32_t> from(keep);
-  std::vector<uint64_t> fresh_keys;
+  std::vector<uint64_t> key(keep.size(), 0);  // a fresh pair's key, by its new index
   from.reserve(keep.size() + cand.size());
+  key.reserve(keep.size() + cand.size());
   size_t kb = 0, ko = 0;
-  for (uint64_t key : cand) {
-    while (kb < keep.size() && key_of(c, keep[kb]) < key) ++kb;
-    if (kb < keep.size() && key_of(c, keep[kb]) == key) continue;
-    while (ko < loose.size() && key_of(c, loose[ko]) < key) ++ko;
-    const bool carried = ko < loose.size() && key_of(c, loose[ko]) == key;
+  for (uint64_t k : cand) {
+    while (kb < keep.size() && key_of(c, keep[kb]) < k) ++kb;
+    if (kb < keep.size() && key_of(c, keep[kb]) == k) continue;
+    while (ko < loose.size() && key_of(c, loose[ko]) < k) ++ko;
+    const bool carried = ko < loose.size() && key_of(c, loose[ko]) == k;
     from.push_back(carried ? loose[ko] : kNone);
-    if (!carried) fresh_keys.push_back(key);
+    key.push_back(k);
   }
-  ContactList out;
-  out.resize(from.size());
-  size_t f = 0;
-  for (size_t k = 0; k < from.size(); ++k) {
-    if (from[k] == kNone) {
-      out.i[k] = uint32_t(fresh_keys[f] >> 32);
-      out.j[k] = uint32_t(fresh_keys[f++] & 0xffffffffu);
-      continue;
-    }
-    const size_t o = from[k];
-    out.i[k] = c.i[o];
-    out.j[k] = c.j[o];
-    out.fn[k] = c.fn[o];
-    out.fs[k] = c.fs[o];
-    out.bond[k] = c.bond[o];
-    out.pb_fn[k] = c.pb_fn[o];
-    out.pb_fs[k] = c.pb_fs[o];
-    out.pb_m[k] = c.pb_m[o];
+  const long n = static_cast<long>(from.size());
+  next.resize(from.size());
+#pragma omp parallel for schedule(static) if (n > 4 * kParallelMinDiscs)
+  for (long k = 0; k < n; ++k) {
+    const uint32_t o = from[k];
+    const bool old = o != kNone;
+    next.i[k] = old ? c.i[o] : uint32_t(key[k] >> 32);
+    next.j[k] = old ? c.j[o] : uint32_t(key[k] & 0xffffffffu);
+    next.fn[k] = old ? c.fn[o] : 0.0;
+    next.fs[k] = old ? c.fs[o] : 0.0;
+    next.bond[k] = old ? c.bond[o] : -1;
+    next.pb_fn[k] = old ? c.pb_fn[o] : 0.0;
+    next.pb_fs[k] = old ? c.pb_fs[o] : 0.0;
+    next.pb_m[k] = old ? c.pb_m[o] : 0.0;
+    next.fx[k] = next.fy[k] = 0.0;  // outputs of the next evaluation
+    next.state[k] = 0;
   }
-  out.bonded = keep.size();
-  c = std::move(out);
+  next.bonded = keep.size();
+  std::swap(c, next);
 }
 
 // The box around wall w within which a disc centre can be closer than r_max + skin.
@@ -280,7 +282,7 @@ void rebuild_neighbours(Model& m, Scratch& s) {
     build_cells(m.p, m.skin, s);
     candidate_pairs(m.p, m.skin, s, cand);
   }
-  merge_contacts(cand, m.bonds, m.contacts);
+  merge_contacts(cand, m.bonds, m.contacts, s.next_contacts);
   if (!m.walls.empty()) {
     link_wall_ends(m.walls, s);
     rebuild_wall_contacts(m, s);

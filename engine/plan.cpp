@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "engine/forces.hpp"
+#include "engine/parallel.hpp"
 #include "kernels/contact_laws.hpp"
 
 namespace rockcut {
@@ -30,6 +31,8 @@ void law_constants(const Model& m, const StepPlan& plan, const MaterialTable& mt
   L.cn.resize(plan.viscous ? n : 0);
   L.cs.resize(plan.viscous ? n : 0);
   const double beta = m.params.sim.viscous_beta;
+  const bool threads = n > size_t(4 * kParallelMinDiscs);  // independent entries: any order
+#pragma omp parallel for schedule(static) if (threads)
   for (size_t k = 0; k < n; ++k) {
     const size_t pm = mt.pair(m.p.mat[c.i[k]], m.p.mat[c.j[k]]);
     if (many) {
@@ -51,6 +54,7 @@ void law_constants(const Model& m, const StepPlan& plan, const MaterialTable& mt
   for (auto* v : {&L.rbar, &L.area, &L.inertia, &L.kn_area, &L.ks_area, &L.kn_inertia})
     v->resize(pb ? nb : 0);
   const double dead = std::numeric_limits<double>::quiet_NaN();
+#pragma omp parallel for schedule(static) if (threads)
   for (size_t k = 0; k < nb; ++k) {
     // A bond broken since the last rebuild: NaN strengths make its lane unbonded.
     const bool intact = m.bonds.intact[c.bond[k]];
@@ -101,6 +105,7 @@ void gather_plan(const Model& m, Scratch& s) {
     g.adj[fill_j[c.j[k]]++] = uint32_t(2 * k + 1);
     g.adj[fill_i[c.i[k]]++] = uint32_t(2 * k);
   }
+#pragma omp parallel for schedule(static) if (n > size_t(kParallelMinDiscs))
   for (size_t q = 0; q < n; ++q) {
     sort_run(g.adj, g.start[q], mid[q], c, m.p.id);
     sort_run(g.adj, mid[q], g.start[q + 1], c, m.p.id);

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/contacts.hpp"
 #include "engine/step_kernels.hpp"
 
 namespace rockcut {
@@ -40,6 +41,7 @@ struct Scratch {
   // concatenating in thread order keeps the global order fixed).
   std::vector<std::vector<uint64_t>> pairs;
   std::vector<uint64_t> candidates, wall_keys;
+  ContactList next_contacts;  // the rebuild's new pair list, swapped in (its buffers reused)
   std::vector<uint32_t> index_of_id;
   PairConstants law;
   GatherPlan plan;
