@@ -13,6 +13,7 @@
 #include <cstdio>
 
 #include "engine/engine.hpp"
+#include "tests/engine/disc_on_floor.hpp"
 
 using namespace rockcut;
 
@@ -21,20 +22,9 @@ namespace {
 constexpr double kV = 1.0;  // impact speed [m/s]
 
 Model drop() {
-  Model m;
-  Material mat;
-  mat.kn = 1e9;
-  mat.ks = 4e8;
-  mat.mu = 0.0;
-  m.params.materials = {mat};
+  Model m = test::disc_above_floor(kV);
   m.params.sim.damping = DampingKind::kNone;
   m.params.sim.dt_every = 1;  // the step is read from dt_user every step
-  m.p.add(0.0, 1.1e-3, 1e-3, 2700.0, 1.0, 0);
-  m.p.vy[0] = -kV;
-  Wall w;
-  w.ax = -0.01, w.ay = 0.0, w.bx = 0.01, w.by = 0.0, w.kn = w.ks = 1e9, w.mu = 0.0;
-  w.group = m.walls.group("floor");
-  m.walls.walls.push_back(w);
   return m;
 }
 

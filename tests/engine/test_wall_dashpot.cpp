@@ -9,29 +9,19 @@
 
 #include "engine/energy.hpp"
 #include "engine/engine.hpp"
+#include "tests/engine/disc_on_floor.hpp"
 
 using namespace rockcut;
 
 namespace {
 
-// One disc 0.1 mm above a frictionless floor, moving down at v.
+// The disc 0.1 mm above the floor, moving down at v.
 Model drop(double beta, double v) {
-  Model m;
-  Material mat;
-  mat.kn = 1e9;
-  mat.ks = 4e8;
-  mat.mu = 0.0;
-  m.params.materials = {mat};
+  Model m = test::disc_above_floor(v);
   m.params.sim.damping = DampingKind::kViscous;
   m.params.sim.viscous_beta = beta;
   m.params.sim.energy = true;
   m.params.sim.dt_safety = 0.02;  // ~150 steps in contact: the scheme's error is small
-  m.p.add(0.0, 1.1e-3, 1e-3, 2700.0, 1.0, 0);
-  m.p.vy[0] = -v;
-  Wall w;
-  w.ax = -0.01, w.ay = 0.0, w.bx = 0.01, w.by = 0.0, w.kn = w.ks = 1e9, w.mu = 0.0;
-  w.group = m.walls.group("floor");
-  m.walls.walls.push_back(w);
   return m;
 }
 
