@@ -15,9 +15,9 @@ namespace rockcut::bench {
 struct SpecimenSpec {
   long discs = 20000;  // approximate number of discs
   double rmin_mm = 0.25, rmax_mm = 0.375;
-  std::string bond = "contact";  // "contact", "parallel" or "none"
+  std::string bond = "contact";   // "contact", "parallel" or "none"
   double tn_N = 2e3, ts_N = 4e3;  // bond strengths (box.tn_N, box.ts_N)
-  double top_speed = 0.5;        // [m/s] downward, slow against the ~2 km/s wave speed
+  double top_speed = 0.5;         // [m/s] downward, slow against the ~2 km/s wave speed
   std::string damping = "local";
   double dt_s = 0.0;  // 0: automatic
   int relax_steps = 500;
