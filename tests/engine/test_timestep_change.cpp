@@ -49,8 +49,8 @@ double restitution(double steps_in_contact, double at) {
 // The reference: a constant step, the scheme's own error at 40 steps a contact.
 TEST(TimestepChange, ConstantStepRestitution) { EXPECT_NEAR(restitution(40.0, 2.0), 1.0, 2e-3); }
 
-// Cut to a quarter at 70 % of the peak overlap: with the new step's kick the rebound
-// gained about 1.5 % of the speed; with the mean of the two, the error stays at the
+// Cut to a quarter at 30-90 % of the peak overlap: with the new step's kick the rebound
+// was off by 1.0-1.5 % of the speed; with the mean of the two, the error stays at the
 // constant step's size.
 TEST(TimestepChange, StepCutInsideAContact) {
   for (double at : {0.3, 0.5, 0.7, 0.9}) {
