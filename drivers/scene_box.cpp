@@ -104,8 +104,10 @@ void build_box(const Config& cfg, Model& m, double max_discs) {
   int row = 0;
   for (double y = rmax; y <= H - rmax; y += s * 0.8660254037844386, ++row)
     for (double x = rmax + (row % 2) * 0.5 * s; x <= W - rmax; x += s) {
-      const size_t k =
-          m.p.add(x + uj(m.rng), y + uj(m.rng), ur(m.rng), mat.density, m.params.sim.thickness, 0);
+      // The draws in a fixed order (a call's arguments have none, and GCC and clang differ),
+      // the order GCC gave them, so that a seed's packing is what it was.
+      const double r = ur(m.rng), dy = uj(m.rng), dx = uj(m.rng);
+      const size_t k = m.p.add(x + dx, y + dy, r, mat.density, m.params.sim.thickness, 0);
       const double a = ua(m.rng);
       m.p.vx[k] = speed * std::cos(a);
       m.p.vy[k] = speed * std::sin(a);

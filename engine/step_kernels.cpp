@@ -81,22 +81,22 @@ ROCKCUT_LANE void store_ends(const PairArrays& p, size_t k, Vec4 fx, Vec4 fy, Ve
   // Two 4 x 4 transposes: lanes (fx, fy, t, 0) become one record a pair end.
   const Vec4 z{}, nx = -fx, ny = -fy;
   Vec4* e = reinterpret_cast<Vec4*>(p.ends + 2 * k);
-  const Vec4 a0 = __builtin_shuffle(nx, ny, Mask4{0, 4, 2, 6});  // -fx0 -fy0 -fx2 -fy2
-  const Vec4 a1 = __builtin_shuffle(nx, ny, Mask4{1, 5, 3, 7});
-  const Vec4 a2 = __builtin_shuffle(ti, z, Mask4{0, 4, 2, 6});  // ti0 0 ti2 0
-  const Vec4 a3 = __builtin_shuffle(ti, z, Mask4{1, 5, 3, 7});
-  const Vec4 b0 = __builtin_shuffle(fx, fy, Mask4{0, 4, 2, 6});
-  const Vec4 b1 = __builtin_shuffle(fx, fy, Mask4{1, 5, 3, 7});
-  const Vec4 b2 = __builtin_shuffle(tj, z, Mask4{0, 4, 2, 6});
-  const Vec4 b3 = __builtin_shuffle(tj, z, Mask4{1, 5, 3, 7});
-  e[0] = __builtin_shuffle(a0, a2, Mask4{0, 1, 4, 5});
-  e[1] = __builtin_shuffle(b0, b2, Mask4{0, 1, 4, 5});
-  e[2] = __builtin_shuffle(a1, a3, Mask4{0, 1, 4, 5});
-  e[3] = __builtin_shuffle(b1, b3, Mask4{0, 1, 4, 5});
-  e[4] = __builtin_shuffle(a0, a2, Mask4{2, 3, 6, 7});
-  e[5] = __builtin_shuffle(b0, b2, Mask4{2, 3, 6, 7});
-  e[6] = __builtin_shuffle(a1, a3, Mask4{2, 3, 6, 7});
-  e[7] = __builtin_shuffle(b1, b3, Mask4{2, 3, 6, 7});
+  const Vec4 a0 = __builtin_shufflevector(nx, ny, 0, 4, 2, 6);  // -fx0 -fy0 -fx2 -fy2
+  const Vec4 a1 = __builtin_shufflevector(nx, ny, 1, 5, 3, 7);
+  const Vec4 a2 = __builtin_shufflevector(ti, z, 0, 4, 2, 6);  // ti0 0 ti2 0
+  const Vec4 a3 = __builtin_shufflevector(ti, z, 1, 5, 3, 7);
+  const Vec4 b0 = __builtin_shufflevector(fx, fy, 0, 4, 2, 6);
+  const Vec4 b1 = __builtin_shufflevector(fx, fy, 1, 5, 3, 7);
+  const Vec4 b2 = __builtin_shufflevector(tj, z, 0, 4, 2, 6);
+  const Vec4 b3 = __builtin_shufflevector(tj, z, 1, 5, 3, 7);
+  e[0] = __builtin_shufflevector(a0, a2, 0, 1, 4, 5);
+  e[1] = __builtin_shufflevector(b0, b2, 0, 1, 4, 5);
+  e[2] = __builtin_shufflevector(a1, a3, 0, 1, 4, 5);
+  e[3] = __builtin_shufflevector(b1, b3, 0, 1, 4, 5);
+  e[4] = __builtin_shufflevector(a0, a2, 2, 3, 6, 7);
+  e[5] = __builtin_shufflevector(b0, b2, 2, 3, 6, 7);
+  e[6] = __builtin_shufflevector(a1, a3, 2, 3, 6, 7);
+  e[7] = __builtin_shufflevector(b1, b3, 2, 3, 6, 7);
 }
 
 // The break kind of each lane (kernels::BreakKind; tensile and shear never both).
@@ -134,20 +134,20 @@ ROCKCUT_LANE void discs(const DiscHot* h, const uint32_t* idx, Vec4& x, Vec4& y,
   const Vec4* a1 = reinterpret_cast<const Vec4*>(&h[idx[1]]);
   const Vec4* a2 = reinterpret_cast<const Vec4*>(&h[idx[2]]);
   const Vec4* a3 = reinterpret_cast<const Vec4*>(&h[idx[3]]);
-  const Vec4 t0 = __builtin_shuffle(a0[0], a1[0], Mask4{0, 4, 2, 6});  // x0 x1 th0 th1
-  const Vec4 t1 = __builtin_shuffle(a0[0], a1[0], Mask4{1, 5, 3, 7});  // y0 y1 r0 r1
-  const Vec4 t2 = __builtin_shuffle(a2[0], a3[0], Mask4{0, 4, 2, 6});
-  const Vec4 t3 = __builtin_shuffle(a2[0], a3[0], Mask4{1, 5, 3, 7});
-  x = __builtin_shuffle(t0, t2, Mask4{0, 1, 4, 5});
-  y = __builtin_shuffle(t1, t3, Mask4{0, 1, 4, 5});
-  r = __builtin_shuffle(t1, t3, Mask4{2, 3, 6, 7});
-  const Vec4 u0 = __builtin_shuffle(a0[1], a1[1], Mask4{0, 4, 2, 6});  // vx0 vx1 w0 w1
-  const Vec4 u1 = __builtin_shuffle(a0[1], a1[1], Mask4{1, 5, 3, 7});  // vy0 vy1 0 0
-  const Vec4 u2 = __builtin_shuffle(a2[1], a3[1], Mask4{0, 4, 2, 6});
-  const Vec4 u3 = __builtin_shuffle(a2[1], a3[1], Mask4{1, 5, 3, 7});
-  vx = __builtin_shuffle(u0, u2, Mask4{0, 1, 4, 5});
-  w = __builtin_shuffle(u0, u2, Mask4{2, 3, 6, 7});
-  vy = __builtin_shuffle(u1, u3, Mask4{0, 1, 4, 5});
+  const Vec4 t0 = __builtin_shufflevector(a0[0], a1[0], 0, 4, 2, 6);  // x0 x1 th0 th1
+  const Vec4 t1 = __builtin_shufflevector(a0[0], a1[0], 1, 5, 3, 7);  // y0 y1 r0 r1
+  const Vec4 t2 = __builtin_shufflevector(a2[0], a3[0], 0, 4, 2, 6);
+  const Vec4 t3 = __builtin_shufflevector(a2[0], a3[0], 1, 5, 3, 7);
+  x = __builtin_shufflevector(t0, t2, 0, 1, 4, 5);
+  y = __builtin_shufflevector(t1, t3, 0, 1, 4, 5);
+  r = __builtin_shufflevector(t1, t3, 2, 3, 6, 7);
+  const Vec4 u0 = __builtin_shufflevector(a0[1], a1[1], 0, 4, 2, 6);  // vx0 vx1 w0 w1
+  const Vec4 u1 = __builtin_shufflevector(a0[1], a1[1], 1, 5, 3, 7);  // vy0 vy1 0 0
+  const Vec4 u2 = __builtin_shufflevector(a2[1], a3[1], 0, 4, 2, 6);
+  const Vec4 u3 = __builtin_shufflevector(a2[1], a3[1], 1, 5, 3, 7);
+  vx = __builtin_shufflevector(u0, u2, 0, 1, 4, 5);
+  w = __builtin_shufflevector(u0, u2, 2, 3, 6, 7);
+  vy = __builtin_shufflevector(u1, u3, 0, 1, 4, 5);
 }
 
 // The geometry of the lanes' pairs shared by every law: normal, overlap, contact arms,
@@ -542,13 +542,13 @@ void unpack(const DiscHot* hot_in, const EndForce* force_in, const DiscSink& o, 
   size_t q = begin;
   // Transposes rows (a, b, c, -) of four discs into columns a, b, c.
   auto columns = [](Vec4 r0, Vec4 r1, Vec4 r2, Vec4 r3, double* a, double* b, double* c) {
-    const Vec4 t0 = __builtin_shuffle(r0, r1, Mask4{0, 4, 2, 6});
-    const Vec4 t1 = __builtin_shuffle(r0, r1, Mask4{1, 5, 3, 7});
-    const Vec4 t2 = __builtin_shuffle(r2, r3, Mask4{0, 4, 2, 6});
-    const Vec4 t3 = __builtin_shuffle(r2, r3, Mask4{1, 5, 3, 7});
-    store(a, __builtin_shuffle(t0, t2, Mask4{0, 1, 4, 5}));
-    store(b, __builtin_shuffle(t1, t3, Mask4{0, 1, 4, 5}));
-    store(c, __builtin_shuffle(t0, t2, Mask4{2, 3, 6, 7}));
+    const Vec4 t0 = __builtin_shufflevector(r0, r1, 0, 4, 2, 6);
+    const Vec4 t1 = __builtin_shufflevector(r0, r1, 1, 5, 3, 7);
+    const Vec4 t2 = __builtin_shufflevector(r2, r3, 0, 4, 2, 6);
+    const Vec4 t3 = __builtin_shufflevector(r2, r3, 1, 5, 3, 7);
+    store(a, __builtin_shufflevector(t0, t2, 0, 1, 4, 5));
+    store(b, __builtin_shufflevector(t1, t3, 0, 1, 4, 5));
+    store(c, __builtin_shufflevector(t0, t2, 2, 3, 6, 7));
   };
   for (; q + 4 <= end; q += 4) {
     columns(hot[2 * q], hot[2 * q + 2], hot[2 * q + 4], hot[2 * q + 6], x + q, y + q, th + q);

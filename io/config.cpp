@@ -198,7 +198,7 @@ Value value_from_node(const std::string& file, const KeySpec& ks, const toml::no
     const toml::array* arr = node.as_array();
     if (!arr) wrong();
     for (const toml::node& item : *arr) {
-      double d;
+      double d = 0;  // wrong() throws; clang cannot see it
       if (auto x = item.value_exact<double>())
         d = *x;
       else if (auto i = item.value_exact<int64_t>())

@@ -131,9 +131,10 @@ void draw_accuracy_plot(const std::vector<AccuracyResult>& rs, const std::string
   }
   for (auto& [g, s] : by_group) {
     // Points in wall-time order, so the line runs from cheap to expensive.
-    std::vector<size_t> idx(s.x.size());
+    const std::vector<double>& xs = s.x;  // a lambda cannot capture a binding in C++17
+    std::vector<size_t> idx(xs.size());
     for (size_t k = 0; k < idx.size(); ++k) idx[k] = k;
-    std::sort(idx.begin(), idx.end(), [&s](size_t a, size_t b) { return s.x[a] < s.x[b]; });
+    std::sort(idx.begin(), idx.end(), [&xs](size_t a, size_t b) { return xs[a] < xs[b]; });
     Series sorted = s;
     for (size_t k = 0; k < idx.size(); ++k) {
       sorted.x[k] = s.x[idx[k]], sorted.y[k] = s.y[idx[k]];

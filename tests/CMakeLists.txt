@@ -19,6 +19,11 @@ function(rockcut_test src label)
   add_executable(${name} ${src})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE rockcut_studies GTest::gtest_main)
+  if(ROCKCUT_SANITIZE)
+    # The sanitizers check the libraries, built with the preset's optimisation; a test's own
+    # code does little work, and unoptimised it compiles in 0.6 of the time.
+    target_compile_options(${name} PRIVATE -O0)
+  endif()
   if(ROCKCUT_RENDER)
     target_link_libraries(${name} PRIVATE rockcut_render)
   endif()

@@ -4,7 +4,8 @@ set -euo pipefail
 pkgs=(build-essential cmake pkg-config git libtomlplusplus-dev libcli11-dev
       nlohmann-json3-dev libhdf5-dev libosmesa6-dev libpng-dev libfreetype-dev
       fonts-dejavu-core libgtest-dev libbenchmark-dev ffmpeg python3-h5py parallel
-      clang-14 libclang-rt-14-dev  # tests/fuzz (libFuzzer)
+      clang-14 libclang-rt-14-dev  # tests/fuzz (libFuzzer), the asan preset
+      libomp-14-dev                # OpenMP for clang (the asan preset)
       clang-format-14)             # the format check of .ci/run
 missing=()
 for p in "${pkgs[@]}"; do

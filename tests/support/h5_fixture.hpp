@@ -42,7 +42,15 @@ inline Model random_model(uint64_t seed, size_t n = 50, size_t nb = 80, size_t n
   auto fill_all = [&](auto& container, size_t k) {
     container.for_each_field([&](const char*, auto& v) {
       v.resize(k);
-      for (auto& x : v) x = static_cast<std::decay_t<decltype(x)>>(u(g) * 1000.0);
+      for (auto& x : v) {
+        using T = std::decay_t<decltype(x)>;
+        const double d = u(g) * 1000.0;
+        // A negative double cast to an unsigned type is undefined; through int64_t it wraps.
+        if constexpr (std::is_integral_v<T>)
+          x = static_cast<T>(static_cast<int64_t>(d));
+        else
+          x = static_cast<T>(d);
+      }
     });
   };
   ParticleState& p = m.p;
