@@ -8,6 +8,7 @@
 #include "analysis/analytical.hpp"
 #include "analysis/cut_analysis.hpp"
 #include "analysis/cut_stages.hpp"
+#include "analysis/force_peaks.hpp"
 #include "analysis/fragments.hpp"
 #include "drivers/cut_scene.hpp"
 #include "io/checkpoint.hpp"
@@ -107,6 +108,9 @@ nlohmann::json cut_summary(const Config& cfg, const CutSetup& s, Model& m, const
        "penetration): the force curve of history.csv and force.png"},
       {"peak_cutting_force_per_step_N", "the largest F_c of any single step"}};
   j["mean_cutting_force_N"] = a.mean_force;
+  // The linear cutting test's observables; they mean most over a cut of several chips.
+  j["long_cut"] =
+      to_json(long_cut_result(fh.penetration, fh.fc, a.mean_force, a.fragments, s.pick.cut_depth));
   j["penetration_mm"] = cut_penetration(s, travel) * 1e3;
   j["travel_mm"] = travel * 1e3;
   j["thickness_m"] = m.params.sim.thickness;

@@ -1,10 +1,12 @@
-// rockcut study corner-radius|rock-strength --out DIR [--seeds N] [--jobs J] [--quick] [--set
-// k=v]...
+// rockcut study corner-radius|rock-strength|long-cut --out DIR [--seeds N] [--jobs J] [--quick]
+// [--set k=v]...
 #include <filesystem>
 #include <memory>
+#include <stdexcept>
 #include <thread>
 
 #include "io/signals.hpp"
+#include "studies/long_cut_study.hpp"
 #include "studies/named_study.hpp"
 #include "tools/commands.hpp"
 #ifdef ROCKCUT_HAVE_RENDER
@@ -45,10 +47,25 @@ struct StudyArgs {
   std::vector<std::string> sets;
 };
 
+int long_cut_study(const StudyArgs& a, const SweepOptions& o) {
+  if (a.quick || !a.suffix.empty())
+    throw std::runtime_error("the long-cut study takes neither --quick nor --material-suffix");
+  const LongCutStudy s = run_long_cut_study(
+      a.out, a.scene.empty() ? default_long_cut_scene() : a.scene, a.seeds, a.sets, o);
+  std::printf(
+      "long-cut study: %d runs, %d skipped, %d failed in %.1f s; wrote %s/long_cut.md, "
+      "long_cut.json\n\n%s",
+      s.sweep.done, s.sweep.skipped, s.sweep.failed, s.seconds, a.out.c_str(),
+      long_cut_markdown(s).c_str());
+  if (s.sweep.stopped) return 128 + (stop_signal() ? stop_signal() : 2);
+  return s.sweep.failed > 0 ? 1 : 0;
+}
+
 int study(const StudyArgs& a) {
   SweepOptions o;
   o.jobs = a.jobs > 0 ? a.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   o.threads_per_job = 1;
+  if (a.kind == "long-cut") return long_cut_study(a, o);
   const StudyRun run =
       run_named_study(a.kind, a.out, a.scene.empty() ? default_cut_scene() : a.scene, a.seeds,
                       a.quick, a.sets, o, a.suffix);
@@ -67,11 +84,12 @@ int study(const StudyArgs& a) {
 const RegisterCommand reg("study", [](CLI::App& app) -> std::function<int()> {
   auto a = std::make_shared<StudyArgs>();
   app.description(
-      "the paper's corner-radius (Sec. 5) or rock-strength (Sec. 6) study over seeds "
+      "the paper's corner-radius (Sec. 5) or rock-strength (Sec. 6) study, or the long cut, over "
+      "seeds "
       "(docs/user/studies.md)");
-  app.add_option("kind", a->kind, "corner-radius or rock-strength")
+  app.add_option("kind", a->kind, "corner-radius, rock-strength or long-cut")
       ->required()
-      ->check(CLI::IsMember({"corner-radius", "rock-strength"}));
+      ->check(CLI::IsMember({"corner-radius", "rock-strength", "long-cut"}));
   app.add_option("--out", a->out, "output folder")->required();
   app.add_option("--seeds", a->seeds, "seeds per case (default 5)")->check(CLI::Range(1, 1000));
   app.add_option("--jobs,-j", a->jobs, "runs at once (default: cores)")->check(CLI::Range(0, 4096));
@@ -79,7 +97,8 @@ const RegisterCommand reg("study", [](CLI::App& app) -> std::function<int()> {
                "small block, 6 mm cut depth, 1 mm penetration (tests, previews)");
   app.add_option("--material-suffix", a->suffix,
                  "use rock1SUFFIX ... rock5SUFFIX, e.g. -fine for the half-size-disc rocks");
-  app.add_option("--scene", a->scene, "cut scene file (default scenes/cut.toml)");
+  app.add_option("--scene", a->scene,
+                 "cut scene file (default scenes/cut.toml; long-cut: scenes/cut-long.toml)");
   app.add_option("--set", a->sets, "key=value for every run (e.g. block.width_mm=40)");
   return [a] { return study(*a); };
 });

@@ -69,6 +69,17 @@ TEST(CutScene, SummaryKeysPresentAndConsistent) {
   EXPECT_TRUE(fs::exists(out + "/force.png"));
   EXPECT_FALSE(s["provenance"]["git_hash"].get<std::string>().empty());
   EXPECT_EQ(s["cracks"]["total"].get<int>(), tensile + shear);
+  // The linear-cut observables are the history's and the fragments': every peak is a row
+  // of the force curve, so none exceeds its largest, and every chip is a fragment.
+  ASSERT_TRUE(s.contains("long_cut"));
+  const nlohmann::json& lc = s["long_cut"];
+  EXPECT_EQ(lc["mean_force_N"].get<double>(), s["mean_cutting_force_N"].get<double>());
+  ASSERT_EQ(lc["peak_force_N"].size(), lc["peaks"].get<size_t>());
+  for (const auto& f : lc["peak_force_N"])
+    EXPECT_LE(f.get<double>(), s["peak_cutting_force_N"].get<double>());
+  EXPECT_LE(lc["chips"].get<size_t>(), s["fragments"].size());
+  for (const auto& a : lc["chip_area_mm2"])
+    EXPECT_GE(a.get<double>(), lc["chip_min_area_mm2"].get<double>());
 }
 
 // The summary names both peaks (the largest 0.01 mm average, the force curve's, and the
