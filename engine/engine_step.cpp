@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <vector>
 
 #include "engine/engine.hpp"
 #include "engine/neighbor.hpp"
@@ -26,6 +27,19 @@ void share(size_t n, int t, int nt, size_t& begin, size_t& end) {
 }
 
 constexpr int kMaxThreads = 64;
+
+// The sum of v over four running sums (lane l takes every fourth entry from l), added as
+// (s0 + s1) + (s2 + s3), then the tail: four chains instead of one, so the serial energy
+// sums of every step no longer wait on each add. The order is fixed, whatever the threads.
+double sum_by_four(const std::vector<double>& v) {
+  double a0 = 0.0, a1 = 0.0, a2 = 0.0, a3 = 0.0;
+  const size_t n = v.size(), n4 = n - n % 4;
+  const double* x = v.data();
+  for (size_t k = 0; k < n4; k += 4) a0 += x[k], a1 += x[k + 1], a2 += x[k + 2], a3 += x[k + 3];
+  double s = (a0 + a1) + (a2 + a3);
+  for (size_t k = n4; k < n; ++k) s += x[k];
+  return s;
+}
 
 }  // namespace
 
@@ -116,11 +130,8 @@ size_t Engine::pair_share(int t, int nt) {
 void Engine::serial_forces(size_t broken) {
   const double t0 = omp_get_wtime();
   if (plan_.energy) {
-    double f = 0.0, vis = 0.0;
-    for (size_t k = 0; k < s_.e_friction.size(); ++k) f += s_.e_friction[k];
-    for (size_t k = 0; k < s_.e_viscous.size(); ++k) vis += s_.e_viscous[k];
-    m_.energy.friction += f;
-    m_.energy.viscous += vis;
+    m_.energy.friction += sum_by_four(s_.e_friction);
+    m_.energy.viscous += sum_by_four(s_.e_viscous);
   }
   if (broken > 0) record_breaks(m_, s_, plan_, mt_);
   const double t1 = omp_get_wtime();
@@ -141,11 +152,8 @@ void Engine::end_step(double maxd2) {
   const SimParams& sp = m_.params.sim;
   const double t0 = omp_get_wtime();
   if (plan_.energy) {
-    double dmp = 0.0, body = 0.0;
-    for (size_t q = 0; q < s_.e_damping.size(); ++q) dmp += s_.e_damping[q];
-    for (size_t q = 0; q < s_.e_body.size(); ++q) body += s_.e_body[q];
-    m_.energy.local_damping += dmp;
-    m_.energy.body_work += body;
+    m_.energy.local_damping += sum_by_four(s_.e_damping);
+    m_.energy.body_work += sum_by_four(s_.e_body);
   }
   if (plan_.walls) {
     m_.walls.advance(m_.dt);
