@@ -2,6 +2,7 @@
 // Nishimatsu.
 #include "studies/long_cut_study.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -115,9 +116,56 @@ LongCutStudy long_cut_stats(const std::vector<nlohmann::json>& summaries,
   return r;
 }
 
+std::vector<LongCutEffect> long_cut_effects(const LongCutStudy& ref, const LongCutStudy& s,
+                                            const BootstrapOptions& o) {
+  static const char* const compared[] = {
+      "long_cut.mean_force_N",          "long_cut.mean_peak_force_N",
+      "long_cut.peak_to_mean",          "long_cut.chips",
+      "specific_energy.work_MJ_per_m3", "cracks.total",
+      "long_cut.mean_peak_spacing_mm"};
+  std::vector<LongCutEffect> out;
+  for (const char* key : compared) {
+    const LongCutMetric *a = nullptr, *b = nullptr;
+    for (const auto& m : ref.metrics)
+      if (m.key == key) a = &m;
+    for (const auto& m : s.metrics)
+      if (m.key == key) b = &m;
+    if (!a || !b) continue;
+    SeedSample sa, sb;
+    sa.num = a->seeds, sb.num = b->seeds;
+    out.push_back({key, b->label, compare_groups({sa}, {sb}, o)});
+  }
+  return out;
+}
+
+LongCutStudy read_long_cut_json(const std::string& path) {
+  const nlohmann::json j = read_json_file(path, "a long-cut study's results");
+  LongCutStudy r;
+  try {
+    r.seeds = j.at("seeds_asked").get<int>();
+    r.seeds_done = j.at("seeds_done").get<std::vector<int>>();
+    for (const auto& [key, m] : j.at("metrics").items()) {
+      LongCutMetric x{
+          key, m.at("label").get<std::string>(), m.at("seeds").get<std::vector<double>>(), 0, 0,
+          {}};
+      for (double v : x.seeds)
+        if (!std::isfinite(v)) throw std::runtime_error("metric " + key + ": a seed is not finite");
+      finish(x, BootstrapOptions{});
+      r.metrics.push_back(x);
+    }
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path + ": not a long-cut study's results: " + json_error_text(e));
+  }
+  return r;
+}
+
 LongCutStudy run_long_cut_study(const std::string& out_dir, const std::string& scene, int seeds,
-                                const std::vector<std::string>& sets, SweepOptions o) {
+                                const std::vector<std::string>& sets, SweepOptions o,
+                                const std::string& against) {
   const auto t0 = std::chrono::steady_clock::now();
+  // Read first, so that a wrong folder fails before hours of runs.
+  const LongCutStudy ref =
+      against.empty() ? LongCutStudy{} : read_long_cut_json(against + "/long_cut.json");
   SweepTable t;
   t.file = "long-cut study";
   t.columns = {"seed"};
@@ -150,6 +198,7 @@ LongCutStudy run_long_cut_study(const std::string& out_dir, const std::string& s
   LongCutStudy r = long_cut_stats(sums, done);
   r.seeds = seeds;
   r.sweep = sw;
+  if (!against.empty()) r.against = against, r.effects = long_cut_effects(ref, r);
   write_sweep_csv(t, o);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   write_file_atomic((fs::path(out_dir) / "long_cut.json").string(), long_cut_json(r).dump(2));
@@ -164,7 +213,23 @@ nlohmann::json long_cut_json(const LongCutStudy& s) {
     m[x.key] = {{"label", x.label},    {"mean", num(x.mean)},
                 {"sd", num(x.sd)},     {"ci95", {num(x.ci.lo), num(x.ci.hi)}},
                 {"n", x.seeds.size()}, {"seeds", x.seeds}};
+  nlohmann::json eff = nlohmann::json::array();
+  for (const auto& x : s.effects) {
+    const Effect& e = x.effect;
+    eff.push_back({{"metric", x.key},
+                   {"reference", num(e.ref)},
+                   {"this", num(e.other)},
+                   {"diff", num(e.diff)},
+                   {"diff_ci95", {num(e.diff_ci.lo), num(e.diff_ci.hi)}},
+                   {"relative", num(e.rel)},
+                   {"relative_ci95", {num(e.rel_ci.lo), num(e.rel_ci.hi)}},
+                   {"seeds", {e.n_ref, e.n_other}},
+                   {"seeds_needed_80pct_power", num(e.seeds_needed)},
+                   {"verdict", verdict_text(e)}});
+  }
   return {{"seeds_asked", s.seeds},
+          {"against", s.against},
+          {"effects", eff},
           {"seeds_done", s.seeds_done},
           {"evans_N_per_m", num(s.evans_per_m)},
           {"nishimatsu_N_per_m", num(s.nishimatsu_per_m)},
@@ -185,6 +250,21 @@ std::string long_cut_markdown(const LongCutStudy& s) {
   for (const auto& m : s.metrics)
     md += "| " + m.label + " | " + fmt(m.mean) + " | [" + fmt(m.ci.lo) + ", " + fmt(m.ci.hi) +
           "] | " + fmt(m.sd) + " | " + std::to_string(m.seeds.size()) + " |\n";
+  if (!s.effects.empty()) {
+    md += "\n## Against " + s.against +
+          "\n\nThe change from that study (reference) to this one, with its 95 % percentile "
+          "bootstrap interval over the seeds, and the seeds a case that would resolve a change "
+          "of that size (80 % power, alpha 0.05).\n\n| quantity | reference | this | change | "
+          "relative (95 % CI) | seeds / needed | verdict |\n|---|---|---|---|---|---|---|\n";
+    for (const auto& x : s.effects) {
+      const Effect& e = x.effect;
+      md += "| " + x.label + " | " + fmt(e.ref) + " | " + fmt(e.other) + " | " + fmt(e.diff) +
+            " [" + fmt(e.diff_ci.lo) + ", " + fmt(e.diff_ci.hi) + "] | " + fmt(100 * e.rel) +
+            " % [" + fmt(100 * e.rel_ci.lo) + ", " + fmt(100 * e.rel_ci.hi) + "] | " +
+            std::to_string(std::min(e.n_ref, e.n_other)) + " / " + fmt(e.seeds_needed) + " | " +
+            verdict_text(e) + " |\n";
+    }
+  }
   if (s.seeds_done.size() < 3)
     md += "\nFewer than 3 seeds: the intervals are not to be trusted (docs/user/studies.md).\n";
   return md;

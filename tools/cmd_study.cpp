@@ -41,7 +41,7 @@ std::vector<std::string> study_figures(const StudyRun& run, const std::string& o
 namespace {
 
 struct StudyArgs {
-  std::string kind, out, scene, suffix;
+  std::string kind, out, scene, suffix, against;
   int seeds = 5, jobs = 0;
   bool quick = false;
   std::vector<std::string> sets;
@@ -51,7 +51,7 @@ int long_cut_study(const StudyArgs& a, const SweepOptions& o) {
   if (a.quick || !a.suffix.empty())
     throw std::runtime_error("the long-cut study takes neither --quick nor --material-suffix");
   const LongCutStudy s = run_long_cut_study(
-      a.out, a.scene.empty() ? default_long_cut_scene() : a.scene, a.seeds, a.sets, o);
+      a.out, a.scene.empty() ? default_long_cut_scene() : a.scene, a.seeds, a.sets, o, a.against);
   std::printf(
       "long-cut study: %d runs, %d skipped, %d failed in %.1f s; wrote %s/long_cut.md, "
       "long_cut.json\n\n%s",
@@ -66,6 +66,7 @@ int study(const StudyArgs& a) {
   o.jobs = a.jobs > 0 ? a.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   o.threads_per_job = 1;
   if (a.kind == "long-cut") return long_cut_study(a, o);
+  if (!a.against.empty()) throw std::runtime_error("--against is the long-cut study's option");
   const StudyRun run =
       run_named_study(a.kind, a.out, a.scene.empty() ? default_cut_scene() : a.scene, a.seeds,
                       a.quick, a.sets, o, a.suffix);
@@ -99,6 +100,9 @@ const RegisterCommand reg("study", [](CLI::App& app) -> std::function<int()> {
                  "use rock1SUFFIX ... rock5SUFFIX, e.g. -fine for the half-size-disc rocks");
   app.add_option("--scene", a->scene,
                  "cut scene file (default scenes/cut.toml; long-cut: scenes/cut-long.toml)");
+  app.add_option(
+      "--against", a->against,
+      "long-cut: an earlier long-cut study's folder; also the change from it to this one");
   app.add_option("--set", a->sets, "key=value for every run (e.g. block.width_mm=40)");
   return [a] { return study(*a); };
 });

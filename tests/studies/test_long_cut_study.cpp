@@ -2,6 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <stdexcept>
 
 #include "studies/long_cut_study.hpp"
@@ -52,4 +55,33 @@ TEST(LongCutStudy, MeansIntervalsAndRatiosToTheAnalyticalForces) {
 TEST(LongCutStudy, SummariesOfDifferentRocksAreRefused) {
   EXPECT_THROW(long_cut_stats({summary(1e5, 2e5, 3), summary(1e5, 2e5, 3, 3e5)}, {1, 2}),
                std::runtime_error);
+}
+
+TEST(LongCutStudy, EffectAgainstAReferenceStudyAndItsJsonRoundTrip) {
+  const LongCutStudy ref = long_cut_stats(
+      {summary(1.0e5, 3e5, 3), summary(1.1e5, 3e5, 4), summary(0.9e5, 3e5, 5)}, {1, 2, 3});
+  const LongCutStudy other = long_cut_stats(
+      {summary(2.0e5, 3e5, 3), summary(2.1e5, 3e5, 4), summary(1.9e5, 3e5, 5)}, {1, 2, 3});
+  // Through the file, as --against reads it: the seeds' values come back exactly.
+  const std::string path = ::testing::TempDir() + "rockcut_long_cut_ref.json";
+  std::ofstream(path) << long_cut_json(ref).dump(2);
+  const LongCutStudy back = read_long_cut_json(path);
+  EXPECT_EQ(metric(back, "long_cut.mean_force_N").seeds,
+            metric(ref, "long_cut.mean_force_N").seeds);
+  const auto eff = long_cut_effects(back, other);
+  const LongCutEffect* f = nullptr;
+  const LongCutEffect* chips = nullptr;
+  for (const auto& e : eff) {
+    if (e.key == "long_cut.mean_force_N") f = &e;
+    if (e.key == "long_cut.chips") chips = &e;
+  }
+  ASSERT_TRUE(f && chips);
+  // Every resample of "other" exceeds every resample of "ref": the force doubles, surely.
+  EXPECT_NEAR(f->effect.rel, 1.0, 1e-12);
+  EXPECT_GT(f->effect.diff_ci.lo, 0.0);
+  EXPECT_EQ(verdict_text(f->effect), "grows");
+  EXPECT_NEAR(chips->effect.diff, 0.0, 1e-12);  // the same chips: no change
+  std::ofstream(path) << "{\"seeds_asked\": 3}";
+  EXPECT_THROW(read_long_cut_json(path), std::runtime_error);
+  std::remove(path.c_str());
 }
