@@ -82,8 +82,10 @@ LongCutStudy long_cut_stats(const std::vector<nlohmann::json>& summaries,
     r.evans_per_m = value_at(flat[0], "analytical.evans_N_per_m");
     r.nishimatsu_per_m = value_at(flat[0], "analytical.nishimatsu_N_per_m");
   }
+  // A material without calibrated strengths has no estimate (NaN) in every summary.
+  const auto same = [](double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); };
   for (size_t k = 1; k < flat.size(); ++k)
-    if (value_at(flat[k], "analytical.evans_N_per_m") != r.evans_per_m)
+    if (!same(value_at(flat[k], "analytical.evans_N_per_m"), r.evans_per_m))
       throw std::runtime_error("long-cut study: seed " + std::to_string(seeds[k]) +
                                "'s Evans force differs from seed " + std::to_string(seeds[0]) +
                                "'s: the runs are not one rock and pick");

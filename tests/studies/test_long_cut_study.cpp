@@ -55,6 +55,13 @@ TEST(LongCutStudy, MeansIntervalsAndRatiosToTheAnalyticalForces) {
 TEST(LongCutStudy, SummariesOfDifferentRocksAreRefused) {
   EXPECT_THROW(long_cut_stats({summary(1e5, 2e5, 3), summary(1e5, 2e5, 3, 3e5)}, {1, 2}),
                std::runtime_error);
+  // A rock without calibrated strengths has no estimate in any summary: not a mismatch,
+  // and no ratio to it.
+  nlohmann::json a = summary(1e5, 2e5, 3), b = summary(2e5, 2e5, 3);
+  a.erase("analytical"), b.erase("analytical");
+  const LongCutStudy r = long_cut_stats({a, b}, {1, 2});
+  EXPECT_DOUBLE_EQ(metric(r, "long_cut.mean_force_N").mean, 1.5e5);
+  EXPECT_TRUE(metric(r, "mean_force_over_evans").seeds.empty());
 }
 
 TEST(LongCutStudy, EffectAgainstAReferenceStudyAndItsJsonRoundTrip) {
