@@ -24,7 +24,7 @@ std::vector<ForcePeak> force_peaks(const std::vector<double>& x, const std::vect
     throw std::invalid_argument("force_peaks: " + std::to_string(x.size()) + " positions for " +
                                 std::to_string(fc.size()) + " forces");
   if (!(o.drop > 0 && o.drop < 1) || !(o.min_fraction >= 0 && o.min_fraction < 1))
-    throw std::invalid_argument("force_peaks: drop and min_fraction must lie in (0, 1)");
+    throw std::invalid_argument("force_peaks: drop must lie in (0, 1), min_fraction in [0, 1)");
   double top = 0;
   for (double f : fc)
     if (std::isfinite(f)) top = std::max(top, f);
