@@ -75,7 +75,18 @@ TEST(AccuracyCli, TwoSeedsASettingGiveIntervals) {
   // Every setting's quantities: a mean with a 95 % interval; the others a difference too.
   const std::string md = slurp(out + "/accuracy.md");
   EXPECT_EQ(count(md, "| cut dt | sim.dt_safety |"), 3) << md;
-  EXPECT_EQ(count(md, " | 2 | "), 3) << md;
+  // The seeds column of each row; a wall time of 2 s reads " | 2 | " too.
+  std::istringstream table(md);
+  int rows_with_two_seeds = 0;
+  for (std::string line; std::getline(table, line);) {
+    if (line.rfind("| cut dt |", 0) != 0) continue;
+    std::vector<std::string> cells;
+    std::istringstream cs(line);
+    for (std::string c; std::getline(cs, c, '|');) cells.push_back(c);
+    ASSERT_GT(cells.size(), 4u) << line;
+    rows_with_two_seeds += cells[4] == " 2 ";
+  }
+  EXPECT_EQ(rows_with_two_seeds, 3) << md;
   EXPECT_EQ(count(md, "peak_cutting_force_N "), 3) << md;
   EXPECT_GE(count(md, "] ("), 2) << md;  // an interval, then the error and its change
   // accuracy.csv: ...,rel_error,seeds,mean_ci95_lo,mean_ci95_hi,diff,diff_ci95_lo,...
