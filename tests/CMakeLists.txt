@@ -23,6 +23,11 @@ function(rockcut_test src label)
     # The sanitizers check the libraries, built with the preset's optimisation; a test's own
     # code does little work, and unoptimised it compiles in 0.6 of the time.
     target_compile_options(${name} PRIVATE -O0)
+  elseif(CMAKE_BUILD_TYPE STREQUAL "Release")
+    # The same in Release: the tests time nothing, and at -O1 a test file compiles in 0.6
+    # of the time at -O3 (test_h5_results.cpp: 13.0 s against 21.1 s). The libraries and
+    # the rockcut program they test stay at -O3.
+    target_compile_options(${name} PRIVATE -O1)
   endif()
   if(ROCKCUT_RENDER)
     target_link_libraries(${name} PRIVATE rockcut_render)
@@ -34,7 +39,14 @@ function(rockcut_test src label)
     target_compile_definitions(${name} PRIVATE ROCKCUT_BINARY="$<TARGET_FILE:rockcut>")
     add_dependencies(${name} rockcut)
   endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${timeout} LABELS "${label}")
+  # The fuzz run is the longest test (it builds its targets first): a high cost makes
+  # `ctest -j` start it first rather than leave it alone at the end.
+  set(cost 1)
+  if(label STREQUAL "fuzz")
+    set(cost 1000)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+    PROPERTIES TIMEOUT ${timeout} LABELS "${label}" COST ${cost})
   if(label STREQUAL "unit")
     add_dependencies(unit_tests ${name})
   endif()
