@@ -100,38 +100,37 @@ void candidate_pairs(const ParticleState& p, double skin, Scratch& s, std::vecto
 
 uint64_t key_of(const ContactList& c, size_t k) { return pair_key(c.i[k], c.j[k]); }
 
+// The old entries in key order, split by whether they hold an intact bond: one merge of
+// the list's two sorted segments (the bond list, with bonds broken since the last rebuild
+// dead in it; the unbonded list, with pairs bonded since). Keys are unique in the list.
+void split_by_bond(const ContactList& c, const BondState& b, std::vector<uint32_t>& keep,
+                   std::vector<uint32_t>& loose) {
+  keep.clear();
+  loose.clear();
+  size_t u = 0, v = c.bonded;
+  const size_t n = c.size();
+  while (u < c.bonded || v < n) {
+    const bool first = v == n || (u < c.bonded && key_of(c, u) < key_of(c, v));
+    const uint32_t k = uint32_t(first ? u++ : v++);
+    (holds_bond(c, b, k) ? keep : loose).push_back(k);
+  }
+}
+
 // The new list from the old one: the intact bonds (carried whole), then the candidates
 // that are not bonded, with the old forces of those the old list had. Written into
 // `next` (kept from rebuild to rebuild, so no allocation or zero fill once warm), then
 // swapped in.
 void merge_contacts(const std::vector<uint64_t>& cand, const BondState& b, ContactList& c,
-                    ContactList& next) {
-  // Old entries holding an intact bond: the bond list, and any pair bonded since (in
-  // the unbonded list until now). Both runs are sorted; merge them.
-  std::vector<uint32_t> bonded, fresh;
-  for (size_t k = 0; k < c.size(); ++k)
-    if (holds_bond(c, b, k)) (k < c.bonded ? bonded : fresh).push_back(uint32_t(k));
-  std::vector<uint32_t> keep;
-  keep.reserve(bonded.size() + fresh.size());
-  std::merge(bonded.begin(), bonded.end(), fresh.begin(), fresh.end(), std::back_inserter(keep),
-             [&c](uint32_t u, uint32_t v) { return key_of(c, u) < key_of(c, v); });
-  // The old pairs without an intact bond: the unbonded list, and the bonds broken since
-  // the last rebuild (dead in the bond list). Both runs are sorted; merge them.
-  std::vector<uint32_t> loose, dead;
-  for (size_t k = 0; k < c.bonded; ++k)
-    if (!holds_bond(c, b, k)) dead.push_back(uint32_t(k));
-  loose.reserve(c.size() - c.bonded + dead.size());
-  std::vector<uint32_t> unbonded;
-  for (size_t k = c.bonded; k < c.size(); ++k)
-    if (!holds_bond(c, b, k)) unbonded.push_back(uint32_t(k));
-  std::merge(dead.begin(), dead.end(), unbonded.begin(), unbonded.end(), std::back_inserter(loose),
-             [&c](uint32_t u, uint32_t v) { return key_of(c, u) < key_of(c, v); });
+                    Scratch& s) {
+  std::vector<uint32_t>& keep = s.merge_keep;
+  std::vector<uint32_t>& loose = s.merge_loose;
+  split_by_bond(c, b, keep, loose);
   // Candidates minus the bonded keys, each carried from an old loose pair if there.
   constexpr uint32_t kNone = UINT32_MAX;
-  std::vector<uint32_t> from(keep);
-  std::vector<uint64_t> key(keep.size(), 0);  // a fresh pair's key, by its new index
-  from.reserve(keep.size() + cand.size());
-  key.reserve(keep.size() + cand.size());
+  std::vector<uint32_t>& from = s.merge_from;
+  std::vector<uint64_t>& key = s.merge_key;  // a fresh pair's key, by its new index
+  from.assign(keep.begin(), keep.end());
+  key.assign(keep.size(), 0);
   size_t kb = 0, ko = 0;
   for (uint64_t k : cand) {
     while (kb < keep.size() && key_of(c, keep[kb]) < k) ++kb;
@@ -141,6 +140,7 @@ void merge_contacts(const std::vector<uint64_t>& cand, const BondState& b, Conta
     from.push_back(carried ? loose[ko] : kNone);
     key.push_back(k);
   }
+  ContactList& next = s.next_contacts;
   const long n = static_cast<long>(from.size());
   next.resize(from.size());
 #pragma omp parallel for schedule(static) if (n > 4 * kParallelMinDiscs)
@@ -282,7 +282,7 @@ void rebuild_neighbours(Model& m, Scratch& s) {
     build_cells(m.p, m.skin, s);
     candidate_pairs(m.p, m.skin, s, cand);
   }
-  merge_contacts(cand, m.bonds, m.contacts, s.next_contacts);
+  merge_contacts(cand, m.bonds, m.contacts, s);
   if (!m.walls.empty()) {
     link_wall_ends(m.walls, s);
     rebuild_wall_contacts(m, s);

@@ -42,6 +42,10 @@ struct Scratch {
   std::vector<std::vector<uint64_t>> pairs;
   std::vector<uint64_t> candidates, wall_keys;
   ContactList next_contacts;  // the rebuild's new pair list, swapped in (its buffers reused)
+  // The rebuild's merge: old entries with and without an intact bond, the new list's
+  // source entries and fresh keys.
+  std::vector<uint32_t> merge_keep, merge_loose, merge_from;
+  std::vector<uint64_t> merge_key;
   std::vector<uint32_t> index_of_id;
   PairConstants law;
   GatherPlan plan;
