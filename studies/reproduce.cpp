@@ -182,10 +182,30 @@ double since(Clock::time_point t) {
 struct Parts {
   nlohmann::json ucs, cut;  // summaries; empty when the run failed
   std::vector<StudyRun> studies;
+  LongCutStudy long_cut;                              // seeds 0 when not run
   std::vector<std::pair<std::string, double>> times;  // part, seconds
 };
 
-// Runs the UCS test, the default cut and the two studies. Returns 0, or 128 + the
+// The linear cut over seeds (scenes/cut-long.toml); --quick shrinks it to a smoke run
+// that forms no chip train.
+int run_long_cut_part(const ReproduceOptions& a, const SweepOptions& so, Parts& p) {
+  const int seeds = a.long_cut_seeds >= 0 ? a.long_cut_seeds : (a.quick ? 1 : 3);
+  if (seeds == 0) return 0;
+  std::vector<std::string> sets;
+  if (a.quick)
+    sets = {"block.width_mm=40",         "block.height_mm=16",      "pick.cut_depth_mm=6",
+            "cut.stop_travel_mm=10",     "output.maps_at_mm=[8.0]", "output.image_width_px=800",
+            "output.image_height_px=500"};
+  const auto t = Clock::now();
+  p.long_cut = run_long_cut_study(a.out + "/long-cut",
+                                  std::string(ROCKCUT_SOURCE_DIR) + "/scenes/cut-long.toml", seeds,
+                                  sets, so);
+  if (stop_requested()) return 128 + stop_signal();
+  p.times.push_back({"long cut (" + std::to_string(seeds) + " seeds)", since(t)});
+  return 0;
+}
+
+// Runs the UCS test, the default cut, the two studies and the long cut. Returns 0, or 128 + the
 // signal when one stopped them.
 int run_parts(const ReproduceOptions& a, const StudyFigures& figures, Parts& p) {
   const std::string root = ROCKCUT_SOURCE_DIR;
@@ -226,7 +246,24 @@ int run_parts(const ReproduceOptions& a, const StudyFigures& figures, Parts& p) 
     p.times.push_back(
         {std::string(kind) + " study (" + std::to_string(seeds) + " seeds)", since(t)});
   }
-  return 0;
+  return run_long_cut_part(a, so, p);
+}
+
+// The linear cutting test beside Evans and Nishimatsu: the long-cut study's table, its
+// own title dropped.
+std::string long_cut_section(const LongCutStudy& s, const std::string& dir, bool quick) {
+  std::string md = "## Linear cut: mean force and specific energy over seeds\n\n";
+  if (s.seeds == 0)
+    return md + "Not run (`--long-cut-seeds 0`); `rockcut study long-cut` runs it alone.\n\n";
+  md += quick ? "QUICK mode: a 10 mm cut of a small block, too short for a train of chips.\n\n"
+              : "scenes/cut-long.toml: 50 mm of travel at 15 mm depth, 2 m/s, r = 2 mm, rock "
+                "5. The paper reports no long cut; Evans' and Nishimatsu's mean forces are its "
+                "analytical references (docs/dev/model.md).\n\n";
+  std::string t = long_cut_markdown(s);
+  t.erase(0, t.find("\n\n") + 2);
+  return md + t + "\n" + image(dir, "long-cut/runs/s1/force.png") +
+         image(dir, quick ? "long-cut/runs/s1/crackmap_8.00mm.png"
+                          : "long-cut/runs/s1/crackmap_48.00mm.png");
 }
 
 std::string report_markdown(const ReproduceOptions& a, const Parts& p, double total_s) {
@@ -261,6 +298,7 @@ std::string report_markdown(const ReproduceOptions& a, const Parts& p, double to
         "with the numbers and the criterion.\n\n";
   for (const auto& s : p.studies)
     if (!s.note.empty()) md << "Note: " << s.note << "\n\n";
+  md << long_cut_section(p.long_cut, a.out, a.quick);
   md << "## Run time\n\n| part | seconds |\n|---|---|\n";
   for (const auto& [part, sec] : p.times) md << "| " << part << " | " << fmt(sec, 4) << " |\n";
   md << "| total | " << fmt(total_s, 4) << " |\n";

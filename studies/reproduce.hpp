@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "studies/long_cut_study.hpp"
 #include "studies/named_study.hpp"
 
 namespace rockcut {
@@ -16,6 +17,7 @@ struct ReproduceOptions {
   std::string out;
   bool quick = false;
   int seeds = 0, jobs = 0;  // 0: 3 seeds (1 with quick), one job per core
+  int long_cut_seeds = -1;  // seeds of the long cut; -1: the default (see reproduce.cpp)
 };
 
 // Draws a finished study's figures into its folder (render/ does; tools/ passes it in).

@@ -1,4 +1,4 @@
-// rockcut reproduce --out DIR [--quick] [--seeds N] [--jobs J]
+// rockcut reproduce --out DIR [--quick] [--seeds N] [--long-cut-seeds N] [--jobs J]
 // The paper's study end to end (studies/reproduce.*): DIR/report.md and DIR/report.html.
 #include <memory>
 
@@ -16,6 +16,10 @@ const RegisterCommand reg("reproduce", [](CLI::App& app) -> std::function<int()>
   app.add_flag("--quick", a->quick,
                "small blocks, one seed, short cuts (a smoke run in under 2 minutes)");
   app.add_option("--seeds", a->seeds, "seeds per study case (default 3; 1 with --quick)")
+      ->check(CLI::Range(0, 100));
+  app.add_option("--long-cut-seeds", a->long_cut_seeds,
+                 "seeds of the long cut, scenes/cut-long.toml (default 3; 1 with --quick, "
+                 "a short cut; 0 skips it)")
       ->check(CLI::Range(0, 100));
   app.add_option("--jobs,-j", a->jobs, "runs at once (default: cores)")->check(CLI::Range(0, 4096));
   return [a] {

@@ -27,6 +27,12 @@ TEST(Reproduce, QuickReportHasEveryPart) {
                            "Fig. 11", "trends", "Specific energy", "Analytical", "Run time", "git"})
     EXPECT_NE(md.find(part), std::string::npos) << part;
   EXPECT_TRUE(md.find("reproduced") != std::string::npos);
+  // The long cut: one seed of a short one, its table beside the analytical forces.
+  for (const char* part : {"Linear cut", "QUICK mode: a 10 mm cut", "mean Fc / Evans",
+                           "mean Fc / Nishimatsu", "Fewer than 3 seeds", "long cut (1 seeds)"})
+    EXPECT_NE(md.find(part), std::string::npos) << part << "\n" << md;
+  EXPECT_TRUE(fs::exists(out / "long-cut" / "long_cut.json"));
+  EXPECT_TRUE(fs::exists(out / "long-cut" / "runs" / "s1" / "summary.json"));
   std::ifstream hin(out / "report.html");
   std::stringstream hs;
   hs << hin.rdbuf();
