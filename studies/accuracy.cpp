@@ -195,8 +195,9 @@ std::vector<AccuracyCase> accuracy_cases(const AccuracyOptions& a) {
     cut.insert(cut.end(), {"block.width_mm=60", "block.height_mm=35"});
   auto cut_cached = cut;
   cut_cached.push_back("block.specimen_file=" + a.out + "/cut_specimen.txt");
+  // Down to the paper's feed rate, 1 m/min (6x the steps of 0.1 m/s): the reference.
   add_group(cs, "cut pick speed", "pick.speed_m_s", "cut",
-            list({0.1, 0.25, 0.5, 1.0, 2.0}, {0.25, 0.5, 1.0}), cut_cached,
+            list({1.0 / 60.0, 0.1, 0.25, 0.5, 1.0, 2.0}, {0.25, 0.5, 1.0}), cut_cached,
             [](double v) { return std::vector<std::string>{set("pick.speed_m_s", v)}; });
   // dt 0.79 against 0.8: a change with no systematic effect, so its error is the
   // run-to-run (chaotic) noise floor of the cut's quantities.

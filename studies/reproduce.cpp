@@ -189,7 +189,9 @@ struct Parts {
 // The linear cut over seeds (scenes/cut-long.toml); --quick shrinks it to a smoke run
 // that forms no chip train.
 int run_long_cut_part(const ReproduceOptions& a, const SweepOptions& so, Parts& p) {
-  const int seeds = a.long_cut_seeds >= 0 ? a.long_cut_seeds : (a.quick ? 1 : 3);
+  // Two seeds by default, one round of a 2-core machine (~300 s): three would take a
+  // second round and the default past 15 minutes (1156 s measured with 3).
+  const int seeds = a.long_cut_seeds >= 0 ? a.long_cut_seeds : (a.quick ? 1 : 2);
   if (seeds == 0) return 0;
   std::vector<std::string> sets;
   if (a.quick)
@@ -258,7 +260,8 @@ std::string long_cut_section(const LongCutStudy& s, const std::string& dir, bool
   md += quick ? "QUICK mode: a 10 mm cut of a small block, too short for a train of chips.\n\n"
               : "scenes/cut-long.toml: 50 mm of travel at 15 mm depth, 2 m/s, r = 2 mm, rock "
                 "5. The paper reports no long cut; Evans' and Nishimatsu's mean forces are its "
-                "analytical references (docs/dev/model.md).\n\n";
+                "analytical references (docs/dev/model.md). `--long-cut-seeds 8` gives "
+                "intervals to trust, in about 20 more minutes on 2 cores.\n\n";
   std::string t = long_cut_markdown(s);
   t.erase(0, t.find("\n\n") + 2);
   return md + t + "\n" + image(dir, "long-cut/runs/s1/force.png") +

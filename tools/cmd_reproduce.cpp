@@ -18,7 +18,7 @@ const RegisterCommand reg("reproduce", [](CLI::App& app) -> std::function<int()>
   app.add_option("--seeds", a->seeds, "seeds per study case (default 3; 1 with --quick)")
       ->check(CLI::Range(0, 100));
   app.add_option("--long-cut-seeds", a->long_cut_seeds,
-                 "seeds of the long cut, scenes/cut-long.toml (default 3; 1 with --quick, "
+                 "seeds of the long cut, scenes/cut-long.toml (default 2; 1 with --quick, "
                  "a short cut; 0 skips it)")
       ->check(CLI::Range(0, 100));
   app.add_option("--jobs,-j", a->jobs, "runs at once (default: cores)")->check(CLI::Range(0, 4096));
