@@ -2,10 +2,15 @@
 //                   [--name NAME] [--out-dir DIR] [--seeds 1,2,3] [--friction MU]
 //                   [--ts-tn-max B] [--bond contact|parallel] [--pb-lambda L]
 //                   [--rmin-mm R --rmax-mm R] [--threads N] [--max-discs N]
+//                   [--held-out-seeds 11,12,...]
+// rockcut calibrate --check MATERIAL --held-out-seeds 11,12,... [--seeds 1,2,3] [--out-dir DIR]
 // Finds the micro parameters that reproduce a target with a bounded number of lab
 // runs; writes DIR/NAME.toml (loadable by scenes as material = "NAME") and
-// DIR/NAME-calibration.md. The arguments (NAME a plain file name, DIR a folder it can
-// write, --rock or the four targets, the specimens' size) are checked before any run.
+// DIR/NAME-calibration.md; with --held-out-seeds also DIR/NAME-heldout.md, the fitted
+// material's UCS and Brazilian tests on those seeds (--check: of a material file, with
+// no fit; --seeds then names the seeds it was fitted on). The arguments (NAME a plain file name,
+// DIR a folder it can write, --rock or the four targets, the specimens' size) are checked before
+// any run.
 #include <unistd.h>
 
 #include <algorithm>
@@ -17,6 +22,8 @@
 #include <memory>
 
 #include "drivers/calibrate.hpp"
+#include "drivers/heldout.hpp"
+#include "io/atomic_file.hpp"
 #include "io/config.hpp"
 #include "setup/material_io.hpp"
 #include "studies/paper_reference.hpp"
@@ -28,7 +35,8 @@ namespace {
 struct CalArgs {
   std::string rock, name, out_dir = "materials";
   double ucs = 0, tensile = 0, E = 0, nu = -1;
-  std::vector<uint64_t> seeds = {1, 2, 3};
+  std::vector<uint64_t> seeds = {1, 2, 3}, held_out;
+  std::string check;  // a material to check on held_out seeds, without fitting
   bool quiet = false;
   double friction = 0.5, ratio_max = 4.0, pb_lambda = 1.0, rmin_mm = 0, rmax_mm = 0;
   std::string bond = "contact";
@@ -61,7 +69,52 @@ void check_out_dir(const std::string& dir) {
     throw ConfigError("--out-dir '" + dir + "': cannot write into it: " + std::strerror(errno));
 }
 
+// Runs the held-out check and writes DIR/NAME-heldout.md; prints one line.
+void held_out_report(const Material& m, const CalibrationTarget& t, const CalibrationOptions& o,
+                     const CalArgs& a, const std::string& name) {
+  const HeldOutResult h = held_out_check(m, t, o, a.held_out, a.seeds);
+  const std::string path = a.out_dir + "/" + name + "-heldout.md";
+  write_file_atomic(path, held_out_markdown(h, name, a.seeds));
+  std::printf(
+      "held-out %s on %zu seeds: UCS %+.1f %%, tensile %+.1f %%, E %+.1f %%, nu %+.3f; %s (%s)\n",
+      name.c_str(), h.seeds.size(), 100 * h.props[0].error, 100 * h.props[1].error,
+      100 * h.props[2].error, h.props[3].error,
+      h.met ? "all within tolerance" : "NOT all within tolerance", path.c_str());
+}
+
+// --check: a material file's held-out means against the targets its [calibration] names.
+int check_cmd(const CalArgs& a) {
+  if (a.held_out.empty()) throw ConfigError("--check " + a.check + ": give --held-out-seeds");
+  if (!a.rock.empty() || a.ucs != 0 || a.tensile != 0 || a.E != 0 || a.nu != -1 || !a.name.empty())
+    throw ConfigError("--check " + a.check +
+                      ": checks a material as its file stands (targets from its [calibration]); "
+                      "--rock, --name and the targets are for a fit");
+  // A path (a '/' or a .toml name) as given; a bare name where materials are found.
+  const bool is_path = a.check.find('/') != std::string::npos ||
+                       (a.check.size() > 5 && a.check.compare(a.check.size() - 5, 5, ".toml") == 0);
+  const std::string path = is_path ? a.check : find_material(a.check);
+  SpecimenSpec spec;
+  CalibrationRecord rec;
+  const Material m = load_material(path, &spec, &rec);
+  if (!rec.present)
+    throw ConfigError("--check " + path + ": the file has no [calibration] table with targets");
+  const CalibrationTarget t{rec.target_ucs_MPa * 1e6, rec.target_tensile_MPa * 1e6,
+                            rec.target_E_GPa * 1e9, rec.target_poisson};
+  CalibrationOptions o = calibration_defaults();
+  o.ucs_spec = spec;
+  o.ucs_spec.shape = SpecimenShape::kRectangle;
+  o.brazilian_spec = spec;
+  o.brazilian_spec.shape = SpecimenShape::kCircle;
+  if (rec.platen_speed_m_per_s > 0) o.lab.platen_speed = rec.platen_speed_m_per_s;
+  if (a.threads > 0) o.threads = a.threads;
+  check_out_dir(a.out_dir);
+  std::string name = std::filesystem::path(path).stem().string();
+  held_out_report(m, t, o, a, name);
+  return 0;
+}
+
 int calibrate_cmd(CalArgs a) {
+  if (!a.check.empty()) return check_cmd(a);
   CalibrationTarget t;
   const bool explicit_targets = a.ucs != 0 || a.tensile != 0 || a.E != 0 || a.nu != -1;
   if (!a.rock.empty() && explicit_targets)
@@ -109,6 +162,7 @@ int calibrate_cmd(CalArgs a) {
       a.name.c_str(), r.ucs.mean * 1e-6, t.ucs * 1e-6, r.tensile.mean * 1e-6, t.tensile * 1e-6,
       r.E.mean * 1e-9, t.E * 1e-9, r.nu.mean, t.nu, r.lab_runs, r.seconds,
       r.met ? "all targets met" : "NOT all targets met (see the report)");
+  if (!a.held_out.empty()) held_out_report(r.material, t, opt, a, a.name);
   return 0;
 }
 
@@ -141,6 +195,13 @@ const RegisterCommand reg("calibrate", [](CLI::App& app) -> std::function<int()>
   app.add_option("--max-discs", a->max_discs,
                  "refuse specimens estimated above this many discs (default 1000000)")
       ->check(CLI::Range(1.0, 4e9));
+  app.add_option("--held-out-seeds", a->held_out,
+                 "also test the material on these seeds, none of --seeds, and write "
+                 "NAME-heldout.md")
+      ->delimiter(',');
+  app.add_option("--check", a->check,
+                 "no fit: test this material (a name or a .toml) on --held-out-seeds; "
+                 "--seeds names the seeds it was fitted on");
   app.add_flag("--quiet", a->quiet, "no progress lines");
   return [a] { return calibrate_cmd(*a); };
 });

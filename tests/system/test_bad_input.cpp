@@ -281,6 +281,22 @@ TEST(BadInput, CalibrateArgumentsAreCheckedBeforeWork) {
       "cal-rock");
   expect_refused(r, {"--rock", "not both"});
   EXPECT_LT(r.seconds, 5.0);
+  // The held-out check: its seeds are given, none is a fitted one, and it takes no targets.
+  r = run_bin({"calibrate", "--check", "rock5", "--out-dir", dir + "/m"}, "cal-check");
+  expect_refused(r, {"--check", "--held-out-seeds"});
+  r = run_bin({"calibrate", "--check", "rock5", "--held-out-seeds", "4,2", "--seeds", "1,2,3",
+               "--out-dir", dir + "/m"},
+              "cal-check-seed");
+  expect_refused(r, {"seed 2", "fitted"});
+  r = run_bin({"calibrate", "--check", "rock5", "--rock", "rock5", "--held-out-seeds", "4",
+               "--out-dir", dir + "/m"},
+              "cal-check-rock");
+  expect_refused(r, {"--check", "--rock"});
+  r = run_bin({"calibrate", "--check", dir + "/none.toml", "--held-out-seeds", "4", "--out-dir",
+               dir + "/m"},
+              "cal-check-missing");
+  expect_refused(r, {dir + "/none.toml"});
+  EXPECT_FALSE(fs::exists(dir + "/m/rock5-heldout.md"));
 }
 
 // Item 12: material = "/etc" reported "kn_N_per_m missing"; a NUL in the title truncated
