@@ -110,6 +110,8 @@ AccuracyResult run_scene_case(const AccuracyCase& c, const AccuracyOptions& a,
       throw std::runtime_error("accuracy: " + file + " has no 'cracks' object");
     r.q["cracks"] = json_num(j["cracks"], "tensile", file) + json_num(j["cracks"], "shear", file);
     r.q["main_chip_length_mm"] = json_num(j, "main_chip_length_mm", file);
+    r.q["mean_cutting_force_N"] = json_num(j, "mean_cutting_force_N", file);
+    r.q["outlined_chip_length_mm"] = json_num(j, "outlined_chip_length_mm", file);
   }
   if (j.contains("steps") && j["steps"].is_number()) r.q["steps"] = j["steps"].get<double>();
   if (j.contains("discs") && j["discs"].is_number()) r.q["discs"] = j["discs"].get<double>();

@@ -88,6 +88,8 @@ TEST(AccuracyCli, TwoSeedsASettingGiveIntervals) {
   }
   EXPECT_EQ(rows_with_two_seeds, 3) << md;
   EXPECT_EQ(count(md, "peak_cutting_force_N "), 3) << md;
+  EXPECT_EQ(count(md, "mean_cutting_force_N "), 3) << md;
+  EXPECT_EQ(count(md, "outlined_chip_length_mm "), 3) << md;
   EXPECT_GE(count(md, "] ("), 2) << md;  // an interval, then the error and its change
   // accuracy.csv: ...,rel_error,seeds,mean_ci95_lo,mean_ci95_hi,diff,diff_ci95_lo,...
   const std::string csv = slurp(out + "/accuracy.csv");
