@@ -85,10 +85,18 @@ void held_out_report(const Material& m, const CalibrationTarget& t, const Calibr
 // --check: a material file's held-out means against the targets its [calibration] names.
 int check_cmd(const CalArgs& a) {
   if (a.held_out.empty()) throw ConfigError("--check " + a.check + ": give --held-out-seeds");
-  if (!a.rock.empty() || a.ucs != 0 || a.tensile != 0 || a.E != 0 || a.nu != -1 || !a.name.empty())
+  // The fit's options would be ignored here: refused, so that none is taken as applied.
+  const CalArgs fit_defaults;
+  const bool fit_option = !a.rock.empty() || a.ucs != 0 || a.tensile != 0 || a.E != 0 ||
+                          a.nu != -1 || !a.name.empty() || a.friction != fit_defaults.friction ||
+                          a.ratio_max != fit_defaults.ratio_max || a.bond != fit_defaults.bond ||
+                          a.pb_lambda != fit_defaults.pb_lambda || a.rmin_mm != 0 ||
+                          a.rmax_mm != 0 || a.max_discs != fit_defaults.max_discs;
+  if (fit_option)
     throw ConfigError("--check " + a.check +
                       ": checks a material as its file stands (targets from its [calibration]); "
-                      "--rock, --name and the targets are for a fit");
+                      "--rock, --name, the targets and the fit's options (--friction, --ts-tn-max, "
+                      "--bond, --pb-lambda, --rmin-mm, --rmax-mm, --max-discs) are for a fit");
   // A path (a '/' or a .toml name) as given; a bare name where materials are found.
   const bool is_path = a.check.find('/') != std::string::npos ||
                        (a.check.size() > 5 && a.check.compare(a.check.size() - 5, 5, ".toml") == 0);

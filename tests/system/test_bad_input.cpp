@@ -292,6 +292,10 @@ TEST(BadInput, CalibrateArgumentsAreCheckedBeforeWork) {
                "--out-dir", dir + "/m"},
               "cal-check-rock");
   expect_refused(r, {"--check", "--rock"});
+  r = run_bin({"calibrate", "--check", "rock5", "--friction", "0.3", "--held-out-seeds", "4",
+               "--out-dir", dir + "/m"},
+              "cal-check-friction");
+  expect_refused(r, {"--check", "--friction"});
   r = run_bin({"calibrate", "--check", dir + "/none.toml", "--held-out-seeds", "4", "--out-dir",
                dir + "/m"},
               "cal-check-missing");
