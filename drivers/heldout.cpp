@@ -98,7 +98,8 @@ HeldOutResult held_out_check(const Material& m, const CalibrationTarget& t,
       else
         b[i] = run_brazilian(make_specimen(o.brazilian_spec, seeds[i]), m, o.lab, seeds[i]);
     } catch (const std::exception& e) {
-      err[k] = e.what();
+      err[k] = std::string(k % 2 == 0 ? "UCS" : "Brazilian") + " test of seed " +
+               std::to_string(seeds[i]) + ": " + e.what();
     }
   }
   for (const std::string& e : err)

@@ -261,7 +261,7 @@ std::string long_cut_section(const LongCutStudy& s, const std::string& dir, bool
               : "scenes/cut-long.toml: 50 mm of travel at 15 mm depth, 2 m/s, r = 2 mm, rock "
                 "5. The paper reports no long cut; Evans' and Nishimatsu's mean forces are its "
                 "analytical references (docs/dev/model.md). `--long-cut-seeds 8` gives "
-                "intervals to trust, in about 20 more minutes on 2 cores.\n\n";
+                "intervals to trust: four rounds of ~300 s on 2 cores instead of one.\n\n";
   std::string t = long_cut_markdown(s);
   t.erase(0, t.find("\n\n") + 2);
   return md + t + "\n" + image(dir, "long-cut/runs/s1/force.png") +
