@@ -1,14 +1,18 @@
 // rockcut: accuracy against run time (see accuracy.hpp).
 #include "studies/accuracy.hpp"
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <mutex>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 #include "engine/engine.hpp"
 #include "engine/model.hpp"
@@ -78,30 +82,14 @@ double json_num(const nlohmann::json& j, const std::string& key, const std::stri
   return j[key].get<double>();
 }
 
-AccuracyResult run_scene_case(const AccuracyCase& c, const AccuracyOptions& a,
-                              const std::string& dir) {
-  AccuracyResult r;
-  r.c = c;
-  fs::create_directories(dir);
-  const std::string scene = a.scenes + "/" + c.scene + ".toml";
-  std::vector<std::string> argv = {self_executable(), "run",       scene, "--out", dir,
-                                   "--quiet",         "--threads", "1"};
-  for (const auto& s : c.sets) argv.insert(argv.end(), {"--set", s});
-  const std::string log = dir + "/child.log";
-  const auto t0 = std::chrono::steady_clock::now();
-  const ChildExit e = run_child(argv, {log, log, true});
-  r.wall_s = r.process_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (!e.ok()) {
-    r.failure = e.describe() + " (see " + log + ")";
-    return r;
-  }
+// The quantities of one finished scene run, from its summary.json.
+void read_case_summary(AccuracyResult& r, const std::string& dir) {
   const std::string file = dir + "/summary.json";
   const nlohmann::json j = read_json_file(file, "run summary");
   // The scene's own time, without process start and output writing, when it has one.
   if (j.contains("wall_time_s") && j["wall_time_s"].is_number())
     r.wall_s = j["wall_time_s"].get<double>();
-  if (c.scene == "ucs") {
+  if (r.c.scene == "ucs") {
     r.q["ucs_MPa"] = json_num(j, "ucs_MPa", file);
     r.q["E_GPa"] = json_num(j, "E_GPa", file);
   } else {
@@ -115,6 +103,55 @@ AccuracyResult run_scene_case(const AccuracyCase& c, const AccuracyOptions& a,
   }
   if (j.contains("steps") && j["steps"].is_number()) r.q["steps"] = j["steps"].get<double>();
   if (j.contains("discs") && j["discs"].is_number()) r.q["discs"] = j["discs"].get<double>();
+}
+
+// A run is reused when its folder's marker (written once it finished) holds the same
+// arguments, so that a killed study resumes. The program's own path is left out of the
+// comparison: a rebuilt binary in another folder may resume. A marker that is no such
+// record stops the study, naming the file.
+constexpr const char* kMarker = "/accuracy_run.json";
+
+std::optional<double> finished_run(const std::string& dir, const std::vector<std::string>& args) {
+  const std::string file = dir + kMarker;
+  if (!fs::exists(file)) return std::nullopt;
+  const nlohmann::json j = read_json_file(file, "accuracy run marker");
+  if (!j.contains("args") || !j["args"].is_array() || !j.contains("process_s") ||
+      !j["process_s"].is_number())
+    throw std::runtime_error("accuracy: " + file +
+                             " is not a run marker (no 'args' list and 'process_s'); remove it");
+  if (j["args"] != nlohmann::json(args)) return std::nullopt;
+  return j["process_s"].get<double>();
+}
+
+AccuracyResult run_scene_case(const AccuracyCase& c, const AccuracyOptions& a,
+                              const std::string& dir) {
+  AccuracyResult r;
+  r.c = c;
+  fs::create_directories(dir);
+  const std::string scene = a.scenes + "/" + c.scene + ".toml";
+  std::vector<std::string> args = {"run", scene, "--out", dir, "--quiet", "--threads", "1"};
+  for (const auto& s : c.sets) args.insert(args.end(), {"--set", s});
+  if (const auto process_s = finished_run(dir, args)) {
+    r.process_s = *process_s;
+    r.reused = true;
+    read_case_summary(r, dir);
+    return r;
+  }
+  fs::remove(dir + kMarker);
+  std::vector<std::string> argv = {self_executable()};
+  argv.insert(argv.end(), args.begin(), args.end());
+  const std::string log = dir + "/child.log";
+  const auto t0 = std::chrono::steady_clock::now();
+  const ChildExit e = run_child(argv, {log, log, true});
+  r.wall_s = r.process_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!e.ok()) {
+    r.failure = e.describe() + " (see " + log + ")";
+    return r;
+  }
+  read_case_summary(r, dir);
+  write_file_atomic(dir + kMarker,
+                    nlohmann::json{{"args", args}, {"process_s", r.process_s}}.dump(1) + "\n");
   return r;
 }
 
@@ -364,14 +401,15 @@ static std::string quantity_cell(const AccuracyResult& r, const std::string& k, 
   return s + "; ";
 }
 
-std::string accuracy_markdown(const std::vector<AccuracyResult>& rs, bool quick) {
+std::string accuracy_markdown(const std::vector<AccuracyResult>& rs, bool quick, int jobs) {
   std::ostringstream f;
   bool seeded = false;
   for (const AccuracyResult& r : rs) seeded = seeded || r.seed_ids.size() > 1;
   f << "# rockcut accuracy " << (quick ? "(--quick)" : "(full)") << "\n\n"
     << "Relative error of each quantity against the reference run of its group (marked *: the\n"
     << "slowest/finest), or against the analytical contact time for the collision. Wall time of\n"
-    << "the scene's own loop (one thread).\n\n";
+    << "the scene's own loop (one thread"
+    << (jobs > 1 ? ", " + std::to_string(jobs) + " runs at once" : std::string()) << ").\n\n";
   if (seeded)
     f << "Several seeds a setting: each quantity is the mean over the seeds with its 95 % t\n"
       << "interval [lo, hi]; in brackets after the error, the change against the reference's\n"
@@ -390,44 +428,110 @@ std::string accuracy_markdown(const std::vector<AccuracyResult>& rs, bool quick)
   return f.str();
 }
 
+namespace {
+
+// One run of the study: a case's seed, in its own folder.
+struct AccuracyTask {
+  size_t case_index = 0;
+  int seed = 1;
+  AccuracyCase c;  // with the seed's overrides
+  std::string dir;
+  std::optional<AccuracyResult> result;  // empty until it ran
+};
+
+std::vector<AccuracyTask> accuracy_tasks(const std::vector<AccuracyCase>& cases,
+                                         const AccuracyOptions& a) {
+  std::vector<AccuracyTask> ts;
+  for (size_t k = 0; k < cases.size(); ++k) {
+    const std::string dir = a.out + "/case" + std::to_string(k);
+    // The collision has no specimen: one run whatever --seeds says.
+    const int seeds = cases[k].scene == "collision" ? 1 : a.seeds;
+    for (int seed = 1; seed <= seeds; ++seed) {
+      AccuracyTask t;
+      t.case_index = k, t.seed = seed, t.c = cases[k];
+      t.c.sets = accuracy_seed_sets(cases[k], seed);
+      t.dir = seed == 1 ? dir : dir + "-s" + std::to_string(seed);
+      ts.push_back(std::move(t));
+    }
+  }
+  return ts;
+}
+
+void log_run(std::FILE* log, const AccuracyTask& t, const AccuracyOptions& a) {
+  if (!log) return;
+  const AccuracyResult& r = *t.result;
+  const std::string seed =
+      a.seeds > 1 && t.c.scene != "collision" ? "seed " + std::to_string(t.seed) : std::string();
+  std::fprintf(log, "%-17s %-22s %-8s %s loop %8.2f s  process %8.2f s %s%s\n", t.c.group.c_str(),
+               t.c.knob.c_str(), fmt(t.c.value).c_str(), seed.c_str(), r.wall_s, r.process_s,
+               r.reused ? "(done before, reused) " : "",
+               r.failure.empty() ? "" : ("failed: " + r.failure).c_str());
+  std::fflush(log);
+}
+
+// Runs the tasks on `jobs` threads, each waiting on one child at a time. A stop signal or
+// an error lets the running runs end and starts no more; the first error is rethrown.
+void run_tasks(std::vector<AccuracyTask>& ts, const AccuracyOptions& a, std::FILE* log) {
+  std::atomic<size_t> next{0};
+  std::atomic<bool> failed{false};
+  std::mutex m;
+  std::exception_ptr error;
+  const auto worker = [&] {
+    while (!failed && !stop_requested()) {
+      const size_t k = next++;
+      if (k >= ts.size()) return;
+      AccuracyTask& t = ts[k];
+      try {
+        AccuracyResult r = t.c.scene == "collision" ? run_collision(t.c, t.c.value)
+                                                    : run_scene_case(t.c, a, t.dir);
+        const std::lock_guard<std::mutex> lock(m);
+        t.result = std::move(r);
+        log_run(log, t, a);
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(m);
+        if (!error) error = std::current_exception();
+        failed = true;
+      }
+    }
+  };
+  const int jobs = std::max(1, std::min<int>(a.jobs, int(ts.size())));
+  std::vector<std::thread> pool;
+  for (int k = 1; k < jobs; ++k) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+}
+
+}  // namespace
+
 AccuracyRun run_accuracy(const AccuracyOptions& a, std::FILE* log) {
   fs::create_directories(a.out);
   if (!fs::exists(a.scenes + "/ucs.toml") || !fs::exists(a.scenes + "/cut.toml"))
     throw std::runtime_error("accuracy: --scenes " + a.scenes + " has no ucs.toml and cut.toml");
   if (a.seeds < 1) throw std::runtime_error("accuracy: --seeds must be 1 or more");
+  if (a.jobs < 1) throw std::runtime_error("accuracy: --jobs must be 1 or more");
   AccuracyRun run;
-  std::vector<AccuracyResult>& rs = run.results;
   const auto t0 = std::chrono::steady_clock::now();
-  for (const AccuracyCase& c : accuracy_cases(a)) {
-    const std::string dir = a.out + "/case" + std::to_string(rs.size());
-    // The collision has no specimen: one run whatever --seeds says.
-    const int seeds = c.scene == "collision" ? 1 : a.seeds;
+  const std::vector<AccuracyCase> cases = accuracy_cases(a);
+  std::vector<AccuracyTask> ts = accuracy_tasks(cases, a);
+  run_tasks(ts, a, log);
+  if (stop_requested()) run.stop_signal = stop_signal();
+  // A setting is reported with the seeds that ran; one with none (stopped) is left out.
+  for (size_t k = 0; k < cases.size(); ++k) {
     std::vector<AccuracyResult> runs;
     std::vector<int> ids;
-    for (int seed = 1; seed <= seeds && !run.stop_signal; ++seed) {
-      AccuracyCase cs = c;
-      cs.sets = accuracy_seed_sets(c, seed);
-      const std::string d = seed == 1 ? dir : dir + "-s" + std::to_string(seed);
-      runs.push_back(c.scene == "collision" ? run_collision(c, c.value) : run_scene_case(cs, a, d));
-      ids.push_back(seed);
-      ++run.runs;
-      const AccuracyResult& r = runs.back();
-      if (log)
-        std::fprintf(log, "%-17s %-22s %-8s %s loop %8.2f s  process %8.2f s %s\n", c.group.c_str(),
-                     c.knob.c_str(), fmt(c.value).c_str(),
-                     seeds > 1 ? ("seed " + std::to_string(seed)).c_str() : "", r.wall_s,
-                     r.process_s, r.failure.empty() ? "" : ("failed: " + r.failure).c_str());
-      if (log) std::fflush(log);
-      if (stop_requested()) run.stop_signal = stop_signal();
-    }
-    rs.push_back(combine_seeds(runs, ids));
-    rs.back().c = c;
-    if (run.stop_signal) break;
+    for (const AccuracyTask& t : ts)
+      if (t.case_index == k && t.result) runs.push_back(*t.result), ids.push_back(t.seed);
+    if (runs.empty()) continue;
+    run.runs += int(runs.size());
+    run.results.push_back(combine_seeds(runs, ids));
+    run.results.back().c = cases[k];
   }
+  std::vector<AccuracyResult>& rs = run.results;
   compute_accuracy_errors(rs);
   write_file_atomic(a.out + "/accuracy.csv", accuracy_csv(rs));
   write_file_atomic(a.out + "/accuracy_seeds.csv", accuracy_seeds_csv(rs));
-  write_file_atomic(a.out + "/accuracy.md", accuracy_markdown(rs, a.quick));
+  write_file_atomic(a.out + "/accuracy.md", accuracy_markdown(rs, a.quick, a.jobs));
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return run;
 }

@@ -21,6 +21,7 @@ struct AccuracyOptions {
   std::string out, material = "rock5", scenes = "scenes";
   bool quick = false;
   int seeds = 1;                    // specimen seeds per setting (the collision has none)
+  int jobs = 1;                     // runs at once, each a one-thread child process
   std::vector<std::string> groups;  // run only these groups; empty: all
 };
 
@@ -40,6 +41,7 @@ struct AccuracyResult {
   std::map<std::string, double> q;    // measured quantities (the mean over the seeds)
   std::map<std::string, double> err;  // relative error of q against the reference's
   std::string failure;
+  bool reused = false;  // a run finished before (its folder's marker): read, not run again
   // Over the seeds (empty for a single run made by hand): wall_s and process_s are the
   // seeds' means, seed_wall_s each seed's loop time.
   std::vector<int> seed_ids;
@@ -68,8 +70,10 @@ AccuracyResult combine_seeds(const std::vector<AccuracyResult>& runs,
                              const std::vector<int>& seeds);
 
 // Runs every case and seed (a line per run on `log`), computes the errors and writes
-// DIR/accuracy.csv, DIR/accuracy_seeds.csv and DIR/accuracy.md. A stop signal ends it
-// after the running run. Seed 1 of case K runs in DIR/caseK, seed N in DIR/caseK-sN.
+// DIR/accuracy.csv, DIR/accuracy_seeds.csv and DIR/accuracy.md, `jobs` runs at a time. A
+// stop signal ends it after the running runs. Seed 1 of case K runs in DIR/caseK, seed N
+// in DIR/caseK-sN; a run that finished before with the same arguments is reused, so a
+// killed study resumes.
 AccuracyRun run_accuracy(const AccuracyOptions& a, std::FILE* log);
 
 // Relative errors against the group's reference (absolute when the reference is 0); with
@@ -79,6 +83,7 @@ void compute_accuracy_errors(std::vector<AccuracyResult>& rs, const BootstrapOpt
 std::string accuracy_csv(const std::vector<AccuracyResult>& rs);
 // A row per setting, seed and quantity (DIR/accuracy_seeds.csv).
 std::string accuracy_seeds_csv(const std::vector<AccuracyResult>& rs);
-std::string accuracy_markdown(const std::vector<AccuracyResult>& rs, bool quick);
+// jobs > 1: the runs shared the machine that many at a time (their times say so).
+std::string accuracy_markdown(const std::vector<AccuracyResult>& rs, bool quick, int jobs = 1);
 
 }  // namespace rockcut

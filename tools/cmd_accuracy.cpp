@@ -1,4 +1,4 @@
-// rockcut accuracy --out DIR [--quick] [--material NAME] [--scenes DIR] [--seeds N]
+// rockcut accuracy --out DIR [--quick] [--material NAME] [--scenes DIR] [--seeds N] [--jobs N]
 //                  [--group NAME]...
 // The error of reference quantities against the wall time they cost (studies/accuracy.*):
 // writes DIR/accuracy.csv, DIR/accuracy_seeds.csv, DIR/accuracy.md and, with render/,
@@ -38,6 +38,9 @@ const RegisterCommand reg("accuracy", [](CLI::App& app) -> std::function<int()> 
   app.add_option("--seeds", a->seeds,
                  "specimen seeds per UCS and cut setting: means with 95 % intervals (default 1)")
       ->check(CLI::Range(1, 1000));
+  app.add_option("--jobs", a->jobs,
+                 "runs at once, each a one-thread process (default 1; 2 on a 2-core machine)")
+      ->check(CLI::Range(1, 64));
   app.add_option("--group", a->groups,
                  "run only this group, e.g. \"cut dt\" (repeatable; default all)");
   return [a] { return accuracy(*a); };

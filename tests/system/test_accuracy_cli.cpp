@@ -1,5 +1,6 @@
-// rockcut accuracy --seeds as a user runs it: one quick group, two seeds a setting, each
-// seed in its own folder on its own specimen, and the report's intervals.
+// rockcut accuracy --seeds as a user runs it: one quick group, two seeds a setting, two runs
+// at once, each seed in its own folder on its own specimen, the report's intervals, and a
+// second run that reuses the finished ones (a killed study resumes).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -56,8 +57,8 @@ TEST(AccuracyCli, TwoSeedsASettingGiveIntervals) {
   const std::string out =
       (fs::temp_directory_path() / ("rockcut_accuracy_seeds_" + std::to_string(getpid()))).string();
   fs::remove_all(out);
-  const std::string cmd = kBin + " accuracy --quick --seeds 2 --group 'cut dt' --out '" + out +
-                          "' --scenes '" + kRoot + "/scenes' --material '" + kRoot +
+  const std::string cmd = kBin + " accuracy --quick --seeds 2 --jobs 2 --group 'cut dt' --out '" +
+                          out + "' --scenes '" + kRoot + "/scenes' --material '" + kRoot +
                           "/materials/rock5.toml' > '" + out + ".log' 2>&1";
   const int rc = std::system(cmd.c_str());
   ASSERT_TRUE(WIFEXITED(rc) && WEXITSTATUS(rc) == 0) << slurp(out + ".log");
@@ -102,6 +103,19 @@ TEST(AccuracyCli, TwoSeedsASettingGiveIntervals) {
     EXPECT_GE(std::stod(r.at(11)), std::stod(r.at(7)));
     EXPECT_EQ(r.at(12).empty(), r.at(3) == "1");  // a difference for all but the reference
   }
+  // Again into the same folder: every run is read back, none is run, the tables agree.
+  const std::string seeds_csv = slurp(out + "/accuracy_seeds.csv");
+  fs::remove(out + "/accuracy_seeds.csv");
+  const int again = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(again) && WEXITSTATUS(again) == 0) << slurp(out + ".log");
+  EXPECT_EQ(count(slurp(out + ".log"), "(done before, reused)"), 6) << slurp(out + ".log");
+  EXPECT_EQ(slurp(out + "/accuracy_seeds.csv"), seeds_csv);
+  // A marker that is no record stops the study and names it.
+  std::ofstream(out + "/case1-s2/accuracy_run.json") << "{\"args\": 3}";
+  const int crafted = std::system(cmd.c_str());
+  EXPECT_TRUE(WIFEXITED(crafted) && WEXITSTATUS(crafted) != 0);
+  EXPECT_NE(slurp(out + ".log").find("case1-s2/accuracy_run.json"), std::string::npos)
+      << slurp(out + ".log");
   fs::remove_all(out);
   fs::remove(out + ".log");
 }
