@@ -11,6 +11,7 @@
 // the scalar reference give the same bits.
 #include "engine/step_kernels.hpp"
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -51,7 +52,6 @@ ROCKCUT_LANE Vec4 load<Vec4>(const double* p) {
 }
 ROCKCUT_LANE void store(double* p, double v) { *p = v; }
 ROCKCUT_LANE void store(double* p, Vec4 v) { std::memcpy(p, &v, sizeof v); }
-ROCKCUT_LANE void store_byte(uint8_t* p, bool m, uint8_t yes, uint8_t no) { *p = m ? yes : no; }
 ROCKCUT_LANE int mask_bits(Mask4 m) {
 #if defined(__AVX__)
   return __builtin_ia32_movmskpd256((Vec4)m);
@@ -59,13 +59,28 @@ ROCKCUT_LANE int mask_bits(Mask4 m) {
   return int(m[0] & 1) | int(m[1] & 2) | int(m[2] & 4) | int(m[3] & 8);
 #endif
 }
-// Lane l's byte is yes where m is set, else no: four bytes from a 16-entry table.
-ROCKCUT_LANE void store_byte(uint8_t* p, Mask4 m, uint8_t yes, uint8_t no) {
-  const int bits = mask_bits(m);
-  uint8_t b[4];
-  for (int l = 0; l < 4; ++l) b[l] = (bits >> l) & 1 ? yes : no;
-  std::memcpy(p, b, 4);
+// A byte a lane: Yes where m is set, else No. Four lanes are four bytes (lane l is byte l)
+// looked up by the mask's bits, so a block's bytes cost one load and one store, not a
+// bit test and a byte store a lane.
+static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "lane l is byte l of the word");
+constexpr std::array<uint32_t, 16> byte_table(uint8_t yes, uint8_t no) {
+  std::array<uint32_t, 16> t{};
+  for (int bits = 0; bits < 16; ++bits)
+    for (int l = 0; l < 4; ++l) t[bits] |= uint32_t((bits >> l) & 1 ? yes : no) << (8 * l);
+  return t;
 }
+template <uint8_t Yes, uint8_t No>
+ROCKCUT_LANE uint8_t lane_bytes(bool m) {
+  return m ? Yes : No;
+}
+template <uint8_t Yes, uint8_t No>
+ROCKCUT_LANE uint32_t lane_bytes(Mask4 m) {
+  static constexpr std::array<uint32_t, 16> kTable = byte_table(Yes, No);
+  return kTable[mask_bits(m)];
+}
+ROCKCUT_LANE void store_bytes(uint8_t* p, uint8_t b) { *p = b; }
+ROCKCUT_LANE void store_bytes(uint8_t* p, uint32_t b) { std::memcpy(p, &b, sizeof b); }
+
 // A pair's outputs: the force on j (ContactList::fx, fy) and both ends' records for the
 // gather: {-f, ti} on i, {+f, tj} on j (adding -f is subtracting f, bit for bit).
 ROCKCUT_LANE void store_ends(const PairArrays& p, size_t k, double fx, double fy, double ti,
@@ -280,7 +295,7 @@ size_t contact_loop(const DiscArrays& d_in, const PairArrays& p_in, const PairLa
     store(p.fn + k, u.fn);
     store(p.fs + k, u.fs);
     store_ends(p, k, u.fx, u.fy, u.ti, u.tj);
-    store_byte(p.state + k, u.touch, kPairTouching, kPairIdle);
+    store_bytes(p.state + k, lane_bytes<kPairTouching, kPairIdle>(u.touch));
     if (kEnergy) {
       store(en.friction + k, u.friction);
       if (kViscous) store(en.viscous + k, u.viscous);
@@ -330,8 +345,8 @@ size_t contact_bond_loop(const DiscArrays& d_in, const PairArrays& p_in, const P
     store_ends(p, k, select(dead, u.fx, ftn * g.nx + fts * -g.ny),
                select(dead, u.fy, ftn * g.ny + fts * g.nx), select(dead, u.ti, -g.ai * fts),
                select(dead, u.tj, -g.aj * fts + 0.0));
-    store_byte(p.state + k, kernels::either(u.touch, kernels::negate(dead)), kPairTouching,
-               kPairIdle);
+    store_bytes(p.state + k, lane_bytes<kPairTouching, kPairIdle>(
+                                 kernels::either(u.touch, kernels::negate(dead))));
     // Rare: the kinds are written only where a lane broke (record_breaks clears them).
     if (const int64_t n = count(broke)) {
       store_kind(p.broke + k, tensile, shear);
@@ -399,10 +414,8 @@ size_t parallel_bond_loop(const DiscArrays& d_in, const PairArrays& p_in, const 
                select(dead, u.fy, ftn * g.ny + fts * g.nx), select(dead, u.ti, -g.ai * fts - bm),
                select(dead, u.tj, -g.aj * fts + bm));
     const Mask<T> touching = select_mask(dead, u.touch, touch);
-    uint8_t st[4];
-    store_byte(st, touching, kPairTouching, kPairIdle);
-    store_byte(p.state + k, dead, 0, kPairBondStiff);
-    for (size_t l = 0; l < sizeof(T) / sizeof(double); ++l) p.state[k + l] |= st[l];
+    const auto st = lane_bytes<kPairTouching, kPairIdle>(touching);
+    store_bytes(p.state + k, decltype(st)(st | lane_bytes<0, kPairBondStiff>(dead)));
     if (const int64_t n = count(broke)) {
       store_kind(p.broke + k, tensile, shear);
       broken += n;
