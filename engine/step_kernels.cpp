@@ -289,9 +289,24 @@ size_t contact_loop(const DiscArrays& d_in, const PairArrays& p_in, const PairLa
     const Geom<T> g = geom<T>(d.hot, p.i + k, p.j + k);
     T kn, ks, mu, cn, cs;
     law_of<T, kOneMat>(law, k, kn, ks, mu);
+    const T fs_old = load<T>(p.fs + k);
+    // Most unbonded pairs of a bonded rock are skin neighbours, apart: a block with no near
+    // lane stores what the law gives it (no force, idle; a shear spring let go releases its
+    // energy) without evaluating it.
+    if (!any(g.d2 < g.rsum * g.rsum)) {
+      const T z{};
+      store(p.fn + k, z);
+      store(p.fs + k, z);
+      store_ends(p, k, z, z, z, z);
+      store_bytes(p.state + k, lane_bytes<kPairIdle, kPairIdle>(Mask<T>{}));
+      if (kEnergy) {
+        store(en.friction + k, 0.5 * fs_old * fs_old / ks);
+        if (kViscous) store(en.viscous + k, z);
+      }
+      return;
+    }
     dashpots<T, kViscous>(law, k, cn, cs);
-    const Unbonded<T> u =
-        unbonded<T, kViscous, kEnergy>(g, kn, ks, mu, load<T>(p.fs + k), cn, cs, law.dt);
+    const Unbonded<T> u = unbonded<T, kViscous, kEnergy>(g, kn, ks, mu, fs_old, cn, cs, law.dt);
     store(p.fn + k, u.fn);
     store(p.fs + k, u.fs);
     store_ends(p, k, u.fx, u.fy, u.ti, u.tj);
