@@ -138,8 +138,10 @@ CutSetup cut_setup(const Config& cfg) {
   if (s.speed > kQuasiStaticSpeed)
     std::fprintf(
         stderr,
-        "rockcut: warning: %s: pick.speed_m_s = %g is above %g m/s, where the cut's "
-        "peak force and crack count were checked to be quasi-static (docs/findings/cutting.md)\n",
+        "rockcut: warning: %s: pick.speed_m_s = %g is above %g m/s, the fastest speed whose "
+        "peak force and crack count agree with the paper's 1 m/min within their 8-seed "
+        "intervals; the mean force is speed-dependent from 0.25 m/s "
+        "(docs/findings/accuracy.md)\n",
         cfg.file.c_str(), s.speed, kQuasiStaticSpeed);
   return s;
 }

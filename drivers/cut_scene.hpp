@@ -47,8 +47,10 @@ double cut_penetration(const CutSetup& s, double travel);
 
 Schema cut_schema();
 
-// Up to this pick speed the default cut's peak force is quasi-static: halving it to
-// 0.25 m/s changes the peak by 0.6%; at 2 m/s it is 44% higher (docs/findings/cutting.md).
+// The default pick speed, and the fastest without a resolved effect on the 2 mm cut's peak
+// force and crack count against the paper's 1 m/min (8 seeds: +10 % [-2.7, +26] and +4.8 %
+// [-15, +32]); its mean cutting force is already 43 % [13, 81] high, and 0.1 m/s is the
+// speed that mean needs (docs/findings/accuracy.md).
 constexpr double kQuasiStaticSpeed = 0.5;  // [m/s]
 
 }  // namespace rockcut
