@@ -51,6 +51,13 @@ std::string position(const std::string& text, size_t at) {
 // nesting only outside them, and non-ASCII text is allowed only inside them (TOML's bare
 // keys and values are ASCII). It also refuses control characters anywhere (TOML allows
 // none but tab and line ends) and malformed UTF-8. What it lets through, toml++ parses.
+//
+// Why non-ASCII text needs this care: toml++ 3.3.0 (Debian 12) asks whether a character
+// is whitespace wherever it expects whitespace or a value's end, and for most non-ASCII
+// characters (U+00A1-U+0499, U+2C5E-U+3057, U+FB26-U+FEFE) that question reaches
+// __builtin_unreachable: undefined behaviour (UBSan in the fuzz test). A quote opens a
+// string only where TOML allows one (after '=', '[', ',', '{', '.' or at a line's start):
+// elsewhere toml++ reads it as part of a bare value and goes on past it.
 class TomlGuard {
  public:
   TomlGuard(const std::string& text, const std::string& name) : t_(text), name_(name) {}
@@ -62,8 +69,10 @@ class TomlGuard {
       const char c = t_[k_];
       if (c == '#') {
         comment();
-      } else if (c == '"' || c == '\'') {
+        last_ = '\n';
+      } else if ((c == '"' || c == '\'') && std::strchr("=[,{.\n", last_)) {
         string(c);
+        last_ = c;
       } else if (c == '[' || c == '{') {
         if (++depth_ > kMaxDepth)
           fail("brackets nested deeper than " + std::to_string(kMaxDepth) + "; not a scene file");
@@ -77,8 +86,10 @@ class TomlGuard {
               "non-ASCII text outside a string or comment (TOML keys and values are ASCII; put "
               "such text in quotes)");
         plain_byte();
+        if (c != ' ' && c != '\t' && c != '\r') last_ = c;
         ++k_;
       }
+      if (c == '[' || c == '{' || c == ']' || c == '}') last_ = c;
     }
   }
 
@@ -132,6 +143,20 @@ class TomlGuard {
       }
       if (c == '\\' && q == '"') {
         ++k_;
+        const auto blank = [this] {
+          return k_ < t_.size() &&
+                 (t_[k_] == ' ' || t_[k_] == '\t' || t_[k_] == '\r' || t_[k_] == '\n');
+        };
+        if (multi && blank()) {
+          // A line-ending backslash: toml++ asks whether the first character after its
+          // whitespace is whitespace too (see the class comment).
+          while (blank()) ++k_;
+          if (k_ < t_.size() && static_cast<unsigned char>(t_[k_]) >= 0x80)
+            fail(
+                "non-ASCII text right after a line-ending backslash (toml++ 3.3 cannot read "
+                "it); begin that line with an ASCII character");
+          continue;
+        }
         if (k_ < t_.size()) text_char(multi);
         continue;
       }
@@ -143,6 +168,7 @@ class TomlGuard {
   const std::string& name_;
   size_t k_ = 0;
   int depth_ = 0;
+  char last_ = '\n';  // the last byte outside strings and comments that is not a blank
 };
 
 }  // namespace

@@ -87,6 +87,29 @@ TEST(SceneGuard, SizeNestingAndBytesAreStillCapped) {
   expect_has(error_of(std::string(2u << 20, '#')), {"1 MiB"});
 }
 
+// toml++ 3.3.0 reaches __builtin_unreachable when it asks whether most non-ASCII
+// characters are whitespace (io/toml_guard.cpp): the guard refuses them where it would ask.
+// The first is the fuzz test's finding (tests/fuzz/regressions/material/).
+TEST(SceneGuard, NonAsciiWhereTomlppAsksForWhitespaceIsRefused) {
+  // A quote inside a bare value opens no string: the text after it is outside one.
+  expect_has(error_of("scene = \"cut\"\nx = 50(cp'''''\xEF\xBB\xBD = 1\n"),
+             {"s.toml", "line 2", "non-ASCII"});
+  expect_has(error_of("scene = \"cut\"\nx = 1'\xC3\xA9'\n"), {"line 2", "non-ASCII"});
+  expect_has(error_of("scene = \"cut\"\ntitle = 'x' '\xC3\xA9'\n"), {"line 2", "non-ASCII"});
+  // After a line-ending backslash of a multi-line basic string (valid TOML).
+  expect_has(error_of("scene = \"cut\"\ntitle = \"\"\"a \\\n  \xC3\xA9\"\"\"\n"),
+             {"line 3", "line-ending backslash"});
+  expect_has(error_of("scene = \"cut\"\ntitle = \"\"\"a\\ \xC3\xA9\"\"\"\n"),
+             {"line 2", "line-ending backslash"});
+  // Strings still open wherever TOML puts them, and hold any text.
+  EXPECT_EQ(title_of("scene = \"cut\"\n\"title\" = \"\xC3\xA9\"\n"), "\xC3\xA9");
+  EXPECT_EQ(title_of("scene = \"cut\"\ntitle = \"\"\"a \\\n  b\xC3\xA9\"\"\"\n"), "a b\xC3\xA9");
+  EXPECT_EQ(title_of("scene = \"cut\"\ntitle = \"x\"\n[pick]\n\"corner_radius_mm\" = 1.0\n"), "x");
+  EXPECT_EQ(
+      title_of("scene = \"cut\"\ntitle = \"x\"\n[output]\nmaps_at_mm = [\n  1.0, # \xC3\xA9\n]\n"),
+      "x");
+}
+
 TEST(SceneGuard, MalformedSetListsAreRefused) {
   const std::string base = "scene = \"cut\"\n";
   for (const char* bad :
