@@ -68,8 +68,7 @@ class TomlGuard {
     while (k_ < t_.size()) {
       const char c = t_[k_];
       if (c == '#') {
-        comment();
-        last_ = '\n';
+        comment();  // its line end, outside the comment, sets last_
       } else if ((c == '"' || c == '\'') && std::strchr("=[,{.\n", last_)) {
         string(c);
         last_ = c;
