@@ -55,9 +55,12 @@ std::string position(const std::string& text, size_t at) {
 // Why non-ASCII text needs this care: toml++ 3.3.0 (Debian 12) asks whether a character
 // is whitespace wherever it expects whitespace or a value's end, and for most non-ASCII
 // characters (U+00A1-U+0499, U+2C5E-U+3057, U+FB26-U+FEFE) that question reaches
-// __builtin_unreachable: undefined behaviour (UBSan in the fuzz test). A quote opens a
-// string only where TOML allows one (after '=', '[', ',', '{', '.' or at a line's start):
-// elsewhere toml++ reads it as part of a bare value and goes on past it.
+// __builtin_unreachable: undefined behaviour (UBSan in the fuzz test). So the guard reads
+// the text as toml++ does: a bare value (a number, date, boolean) runs to a value
+// terminator (blank, line end, ']', '}', ',', '#'), quotes and brackets in it included,
+// and a quote opens a string only where TOML puts one: where a value starts (after '=',
+// or in an array after '[', ',' or a line end) or a key part does (at a line's start,
+// after '[' of a header, '{', ',' in an inline table or '.').
 class TomlGuard {
  public:
   TomlGuard(const std::string& text, const std::string& name) : t_(text), name_(name) {}
@@ -67,34 +70,62 @@ class TomlGuard {
       throw ConfigError(name_ + ": file larger than 1 MiB; not a scene file");
     while (k_ < t_.size()) {
       const char c = t_[k_];
+      if (bare_ && !std::strchr(" \t\r\n]},#", c)) {
+        outside_byte();
+        continue;
+      }
+      bare_ = false;
       if (c == '#') {
         comment();  // its line end, outside the comment, sets last_
-      } else if ((c == '"' || c == '\'') && std::strchr("=[,{.\n", last_)) {
+      } else if ((c == '"' || c == '\'') && opens_string()) {
         string(c);
         last_ = c;
       } else if (c == '[' || c == '{') {
         if (++depth_ > kMaxDepth)
           fail("brackets nested deeper than " + std::to_string(kMaxDepth) + "; not a scene file");
+        // An inline table holds keys; a '[' in a key's place opens a header, else an array.
+        if (depth_ <= kMaxDepth) open_[depth_ - 1] = c == '{' ? 'T' : key_ ? 'H' : 'A';
+        key_ = c == '{' || key_;
+        last_ = c;
         ++k_;
       } else if (c == ']' || c == '}') {
         if (depth_ > 0) --depth_;
+        key_ = false;  // after a value or a header's name
+        last_ = c;
         ++k_;
       } else {
-        if (static_cast<unsigned char>(c) >= 0x80)
-          fail(
-              "non-ASCII text outside a string or comment (TOML keys and values are ASCII; put "
-              "such text in quotes)");
-        plain_byte();
-        if (c != ' ' && c != '\t' && c != '\r') last_ = c;
-        ++k_;
+        if (c == '=') key_ = false;
+        if (c == ',') key_ = depth_ > 0 && open_[depth_ - 1] == 'T';
+        if (c == '\n' && depth_ == 0) key_ = true;
+        const bool blank = c == ' ' || c == '\t' || c == '\r' || c == '\n';
+        bare_ = !blank && c != '=' && c != ',' && !key_ && value_starts();
+        outside_byte();
       }
-      if (c == '[' || c == '{' || c == ']' || c == '}') last_ = c;
     }
   }
 
  private:
   static constexpr int kMaxDepth = 8;
 
+  // Where a value starts: after '=', or in an array after '[', ',' or a line end.
+  bool value_starts() const {
+    if (last_ == '=') return true;
+    return depth_ > 0 && open_[depth_ - 1] == 'A' && std::strchr("[,\n", last_) != nullptr;
+  }
+  bool opens_string() const {
+    return key_ ? std::strchr("[{,.\n", last_) != nullptr : value_starts();
+  }
+  // One byte outside strings and comments: ASCII, not a control character.
+  void outside_byte() {
+    const char c = t_[k_];
+    if (static_cast<unsigned char>(c) >= 0x80)
+      fail(
+          "non-ASCII text outside a string or comment (TOML keys and values are ASCII; put "
+          "such text in quotes)");
+    plain_byte();
+    if (c != ' ' && c != '\t' && c != '\r') last_ = c;
+    ++k_;
+  }
   [[noreturn]] void fail(const std::string& why) const {
     throw ConfigError(name_ + ": " + position(t_, k_) + ": " + why);
   }
@@ -156,6 +187,10 @@ class TomlGuard {
                 "it); begin that line with an ASCII character");
           continue;
         }
+        // toml++ asks whether an escaped character is whitespace (a line-ending backslash)
+        // in a multi-line string; no escape is a non-ASCII character anyway.
+        if (multi && k_ < t_.size() && static_cast<unsigned char>(t_[k_]) >= 0x80)
+          fail("a backslash before non-ASCII text (not a TOML escape)");
         if (k_ < t_.size()) text_char(multi);
         continue;
       }
@@ -167,7 +202,10 @@ class TomlGuard {
   const std::string& name_;
   size_t k_ = 0;
   int depth_ = 0;
-  char last_ = '\n';  // the last byte outside strings and comments that is not a blank
+  char last_ = '\n';           // the last byte outside strings and comments that is not a blank
+  bool key_ = true;            // a key's place (a line's start, an inline table), not a value's
+  bool bare_ = false;          // inside a bare value: no string or bracket opens before its end
+  char open_[kMaxDepth] = {};  // each open bracket: 'H' header, 'A' array, 'T' inline table
 };
 
 }  // namespace

@@ -101,10 +101,27 @@ TEST(SceneGuard, NonAsciiWhereTomlppAsksForWhitespaceIsRefused) {
              {"line 3", "line-ending backslash"});
   expect_has(error_of("scene = \"cut\"\ntitle = \"\"\"a\\ \xC3\xA9\"\"\"\n"),
              {"line 2", "line-ending backslash"});
+  // An escaped non-ASCII character in a multi-line basic string, a key's or a value's (the
+  // fuzz test's finding, tests/fuzz/regressions/config/).
+  expect_has(error_of("scene = \"cut\"\n\"\"\"a\\\xEF\xBB\xBD\"\"\" = 1\n"),
+             {"line 2", "backslash before non-ASCII"});
+  expect_has(error_of("scene = \"cut\"\ntitle = \"\"\"a\\\xC3\xA9\"\"\"\n"),
+             {"line 2", "backslash before non-ASCII"});
+  // A bare value runs to a value terminator, quotes and brackets in it included (the
+  // fuzz test's findings in a material file, tests/fuzz/regressions/material/).
+  expect_has(error_of("scene = \"cut\"\nx = 40.'\xEF\xBB\xAF'\n"), {"line 2", "non-ASCII"});
+  expect_has(error_of("scene = \"cut\"\nx = 1['\xC3\xA9'\n"), {"line 2", "non-ASCII"});
+  expect_has(error_of("scene = \"cut\"\nx = 1='\xC3\xA9'\n"), {"line 2", "non-ASCII"});
+  expect_has(error_of("scene = \"cut\"\nx = [1, 2.'\xC3\xA9']\n"), {"line 2", "non-ASCII"});
   // Strings still open wherever TOML puts them, and hold any text.
   EXPECT_EQ(title_of("scene = \"cut\"\n\"title\" = \"\xC3\xA9\"\n"), "\xC3\xA9");
   EXPECT_EQ(title_of("scene = \"cut\"\ntitle = \"\"\"a \\\n  b\xC3\xA9\"\"\"\n"), "a b\xC3\xA9");
   EXPECT_EQ(title_of("scene = \"cut\"\ntitle = \"x\"\n[pick]\n\"corner_radius_mm\" = 1.0\n"), "x");
+  EXPECT_EQ(title_of("scene = \"cut\"\ntitle = \"x\"\npick.\"corner_radius_mm\" = 1.0\n"), "x");
+  EXPECT_EQ(title_of("scene = \"cut\"\ntitle = \"x\"\n[\"pick\"]\ncorner_radius_mm = 1.0\n"), "x");
+  EXPECT_EQ(
+      title_of("scene = \"cut\"\npick = { \"corner_radius_mm\" = 1.0 }\ntitle = '\xC3\xA9'\n"),
+      "\xC3\xA9");
   EXPECT_EQ(
       title_of("scene = \"cut\"\ntitle = \"x\"\n[output]\nmaps_at_mm = [\n  1.0, # \xC3\xA9\n]\n"),
       "x");
