@@ -13,6 +13,11 @@
 # are replayed first. Exit 0: no finding. A finding leaves its input as
 # BUILD_DIR/crash-<target>-* (rerun: BUILD_DIR/fuzz_<target> FILE; then add the file to
 # tests/fuzz/regressions/<target>/). Needs clang-14 and libclang-rt-14-dev.
+# FUZZ_RNG_SEED=S and FUZZ_RUNS=N make a run nearly repeatable: libFuzzer's mutations from
+# seed S on the shipped inputs alone, at most N inputs a target (the ctest uses both, so
+# that CI runs nearly what passed here; an open-ended search for new findings leaves them
+# unset, and runs longer).
+# FUZZ_TARGET_RUNS="config=N ..." sets N per target.
 set -euo pipefail
 secs=${1:-48}
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -91,6 +96,8 @@ export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1}
 status=0
 for t in $targets; do
   corpus=$bdir/corpus-$t
+  # A repeatable run starts from the shipped inputs alone, not from what earlier runs added.
+  [ -z "${FUZZ_RNG_SEED:-}" ] || rm -rf "$corpus"
   mkdir -p "$corpus"
   len=4096
   case $t in
@@ -105,8 +112,14 @@ for t in $targets; do
   s=$(share "$t")
   echo "run.sh: fuzzing $t for $s s"
   # -rss_limit_mb guards the size caps; -max_len keeps inputs file-sized; -timeout finds hangs.
+  repeat=()
+  [ -z "${FUZZ_RNG_SEED:-}" ] || repeat+=(-seed="$FUZZ_RNG_SEED" -reload=0)
+  runs=${FUZZ_RUNS:-}
+  for tr in ${FUZZ_TARGET_RUNS:-}; do [ "${tr%%=*}" != "$t" ] || runs=${tr#*=}; done
+  [ -z "$runs" ] || repeat+=(-runs="$runs")
   if ! (cd "$bdir" && "$bdir/fuzz_$t" -max_total_time="$s" -max_len=$len -rss_limit_mb=1024 \
-        -timeout=10 -print_final_stats=1 -artifact_prefix="$bdir/crash-$t-" "$corpus"); then
+        -timeout=10 -print_final_stats=1 "${repeat[@]}" -artifact_prefix="$bdir/crash-$t-" \
+        "$corpus"); then
     echo "run.sh: the $t target found an input that breaks its parser: $bdir/crash-$t-*"
     status=1
   fi

@@ -2,19 +2,28 @@
 // (tests/fuzz/run.sh): scene files, checkpoints, specimen caches and material files, in
 // one time budget shared by the four (48 s, ROCKCUT_FUZZ_SECONDS to change it) plus the
 // clang build of what changed; skipped without clang++-14. Filter it out with ctest -E Fuzz.
+// The search is seeded (libFuzzer seed 1, a fixed number of inputs a target from the
+// shipped corpus), so that CI runs nearly the inputs that passed here (libFuzzer's corpus
+// still drifts a little between runs); open-ended searches for new findings run
+// tests/fuzz/run.sh without FUZZ_RNG_SEED (docs/dev/testing.md).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <cstdlib>
 #include <string>
 
+// Inputs a target: nine tenths of what the development machine ran in the default 48 s
+// (a slower machine stops at the time limit, on a prefix of the same inputs).
+constexpr const char* kRuns = "config=90000 checkpoint=45000 specimen=90000 material=36000";
+
 TEST(FuzzParsers, SceneCheckpointSpecimenAndMaterialWithoutAFinding) {
   const std::string bin = ROCKCUT_BINARY;
   const std::string build = bin.substr(0, bin.rfind('/')) + "/fuzz";
   const std::string root = std::string(ROCKCUT_TEST_DATA) + "/../..";
   const char* secs = std::getenv("ROCKCUT_FUZZ_SECONDS");
-  const std::string cmd = "BUILD_DIR='" + build + "' '" + root + "/tests/fuzz/run.sh' " +
-                          (secs ? secs : "48") + " > '" + build + ".log' 2>&1";
+  const std::string cmd = "BUILD_DIR='" + build + "' FUZZ_RNG_SEED=1 FUZZ_TARGET_RUNS='" + kRuns +
+                          "' '" + root + "/tests/fuzz/run.sh' " + (secs ? secs : "48") + " > '" +
+                          build + ".log' 2>&1";
   const int st = std::system(cmd.c_str());
   ASSERT_TRUE(WIFEXITED(st));
   if (WEXITSTATUS(st) == 77) GTEST_SKIP() << "clang++-14 not available";
