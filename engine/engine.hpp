@@ -82,7 +82,6 @@ class Engine {
     simd::PairVariant pair_variant;
     simd::DiscUpdate update;
     simd::DiscVariant disc_variant;
-    simd::DiscSink sink;
   };
 
   Model& m_;

@@ -71,7 +71,6 @@ void Engine::begin_step() {
     s_.hot.resize(n);
     kernels_.pack(disc_source(m_), s_.hot.data(), 0, n);
   }
-  s_.force.resize(n);
   views();
   times_.neighbour += omp_get_wtime() - t0;
 }
@@ -107,10 +106,9 @@ void Engine::views() {
   u.damping_work = s_.e_damping.data();
   u.body_work = s_.e_body.data();
   u.hot = s_.hot.data();
-  u.force = s_.force.data();
   view_.disc_variant = simd::DiscVariant{plan_.walls, u.alpha > 0.0, plan_.gravity, plan_.energy};
-  view_.sink = simd::DiscSink{p.x.data(), p.y.data(),  p.theta.data(), p.vx.data(), p.vy.data(),
-                              p.w.data(), p.fx.data(), p.fy.data(),    p.t.data()};
+  u.sink = simd::DiscSink{p.x.data(), p.y.data(),  p.theta.data(), p.vx.data(), p.vy.data(),
+                          p.w.data(), p.fx.data(), p.fy.data(),    p.t.data()};
 }
 
 size_t Engine::pair_share(int t, int nt) {
@@ -144,7 +142,6 @@ double Engine::disc_share(int t, int nt) {
   size_t q0, q1;
   share(m_.p.size(), t, nt, q0, q1);
   const double maxd2 = kernels_.discs(view_.update, q0, q1, view_.disc_variant);
-  kernels_.unpack(s_.hot.data(), s_.force.data(), view_.sink, q0, q1);
   return maxd2;
 }
 

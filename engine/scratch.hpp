@@ -59,7 +59,7 @@ struct Scratch {
   std::vector<double> wfx, wfy, wt;
   // The pair kernels' packed disc records, refreshed every step, and their output per end.
   std::vector<simd::DiscHot> hot;
-  std::vector<simd::EndForce> ends, force;
+  std::vector<simd::EndForce> ends;
   // Energy accounting (sized only when it is on): per pair and per disc terms of a step.
   std::vector<double> e_friction, e_viscous, e_damping, e_body;
 };

@@ -92,7 +92,7 @@ struct DiscUpdate {
   double* damping_work = nullptr;  // per disc, when accounting is on [J]
   double* body_work = nullptr;     // per disc, when accounting is on [J]
   DiscHot* hot = nullptr;          // the packed records: read and updated
-  EndForce* force = nullptr;       // per disc: the unbalanced force and torque [N], [N m]
+  DiscSink sink{};                 // the arrays written back, the forces before damping
 };
 
 struct DiscVariant {
@@ -110,11 +110,9 @@ struct KernelSet {
   size_t (*parallel_bonds)(const DiscArrays&, const PairArrays&, const PairLaw&, const PairEnergy&,
                            size_t begin, size_t end, PairVariant);
   // Sums the forces of discs [begin, end), damps and integrates them in their packed
-  // records; returns the largest squared displacement since the rebuild.
+  // records and writes their arrays (DiscUpdate::sink); returns the largest squared
+  // displacement since the rebuild.
   double (*discs)(const DiscUpdate&, size_t begin, size_t end, DiscVariant);
-  // Writes the records and forces of discs [begin, end) back to the arrays.
-  void (*unpack)(const DiscHot* hot, const EndForce* force, const DiscSink&, size_t begin,
-                 size_t end);
 };
 
 // The kernels for this CPU (or ROCKCUT_ISA), chosen once.
