@@ -263,9 +263,11 @@ std::string long_cut_section(const LongCutStudy& s, const std::string& dir, bool
                 "analytical references (docs/dev/model.md). At 2 m/s the mean force is not "
                 "quasi-static: on the accuracy check's block (2 mm of penetration, 8 seeds) "
                 "the mean cutting force at 2 m/s is 2.3x [1.9, 2.9] its value at the paper's "
-                "1 m/min (docs/findings/accuracy.md), so these ratios overstate a slow-feed "
-                "cut's. `--long-cut-seeds 8` gives intervals to trust: four rounds of ~300 s "
-                "on 2 cores instead of one.\n\n";
+                "1 m/min (docs/findings/accuracy.md), and over this long cut itself 0.5 m/s "
+                "gives a mean force and a work per removed volume both 66 % lower (4 seeds, "
+                "docs/findings/long-cut.md), so these ratios overstate a slow-feed cut's "
+                "several times over. `--long-cut-seeds 8` gives intervals to trust: four "
+                "rounds of ~300 s on 2 cores instead of one.\n\n";
   std::string t = long_cut_markdown(s);
   t.erase(0, t.find("\n\n") + 2);
   return md + t + "\n" + image(dir, "long-cut/runs/s1/force.png") +
