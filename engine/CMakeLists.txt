@@ -22,7 +22,7 @@ set(ROCKCUT_SIMD_FLAGS_baseline "")
 set(ROCKCUT_SIMD_FLAGS_avx2 -march=x86-64-v3)
 set(ROCKCUT_SIMD_FLAGS_avx512 -march=x86-64-v4 -mprefer-vector-width=512)
 foreach(isa ${ROCKCUT_SIMD_ISAS})
-  add_library(rockcut_step_${isa} OBJECT step_kernels.cpp)
+  add_library(rockcut_step_${isa} OBJECT step_kernels.cpp disc_kernels.cpp)
   target_link_libraries(rockcut_step_${isa} PRIVATE rockcut_kernels OpenMP::OpenMP_CXX)
   target_compile_definitions(rockcut_step_${isa} PRIVATE ROCKCUT_SIMD_NS=${isa})
   target_compile_options(rockcut_step_${isa} PRIVATE -fno-math-errno -fno-trapping-math
