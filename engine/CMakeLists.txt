@@ -13,7 +13,7 @@ rockcut_layer(rockcut_engine engine MAY_INCLUDE kernels FORBID ${ROCKCUT_NO_IO_H
 # (the argument is never negative); -fno-trapping-math lets it evaluate both arms of a
 # select in SIMD lanes (it would not speculate an add that could raise a flag). Neither
 # changes a value: no reassociation, no FMA (-ffp-contract=off, rockcut_flags), signed
-# zeros kept. The same bits on every ISA (tests/engine/test_isa.cpp).
+# zeros kept. The same bits on every ISA (tests/engine/test_golden.cpp, EngineGoldenIsa).
 set(ROCKCUT_SIMD_ISAS baseline)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND NOT ROCKCUT_NATIVE)
   list(APPEND ROCKCUT_SIMD_ISAS avx2 avx512)

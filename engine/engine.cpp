@@ -27,7 +27,9 @@ bool partitioned(const ContactList& c, const BondState& b) {
 
 }  // namespace
 
-Engine::Engine(Model& m) : m_(m), kernels_(simd::kernels()) {
+Engine::Engine(Model& m) : Engine(m, simd::kernels()) {}
+
+Engine::Engine(Model& m, const simd::KernelSet& kernels) : m_(m), kernels_(kernels) {
   plan_ = plan_for(m_);
   mt_ = material_table(m_.params);
   if (m_.skin <= 0.0) {

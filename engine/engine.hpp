@@ -33,6 +33,9 @@ class Engine {
   // Prepares the scratch buffers, the plan and the first timestep. The model must
   // outlive the engine. Call again (make a new Engine) after adding or removing discs.
   explicit Engine(Model& m);
+  // The same with the kernels of one instruction set (simd::kernels_for): every compiled
+  // set must give the same bits (tests/engine/test_golden.cpp).
+  Engine(Model& m, const simd::KernelSet& kernels);
 
   void step();
   // The steps run in one parallel region (a step is one region of its own).

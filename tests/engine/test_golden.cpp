@@ -114,9 +114,9 @@ struct Golden {
   size_t cracks = 0;
 };
 
-Golden measure(const Variant& v) {
+Golden measure(const Variant& v, const simd::KernelSet& kernels = simd::kernels()) {
   Model m = build(v);
-  Engine e(m);
+  Engine e(m, kernels);
   e.run(v.steps);
   Golden g;
   g.hash = state_hash(m);
@@ -201,6 +201,26 @@ TEST_P(EngineGolden, HashForcesAndStates) {
   first >> name >> word >> hash >> word >> cracks;
   EXPECT_EQ(g.cracks, cracks) << v.name;
   EXPECT_EQ(g.hash, hash) << v.name << ": the bits changed (samples above say by how much)";
+}
+
+// Every instruction set compiled in, and present on this CPU, gives the default kernels'
+// bits on every variant (which the test above holds to the golden file).
+TEST(EngineGoldenIsa, EveryCompiledInstructionSetGivesTheSameBits) {
+  omp_set_num_threads(1);
+  int ran = 0;
+  for (const char* isa : {"baseline", "avx2", "avx512"}) {
+    const simd::KernelSet* k = simd::kernels_for(isa);
+    if (!k || k == &simd::kernels()) continue;
+    ++ran;
+    for (const Variant& v : variants()) {
+      const Golden want = measure(v), got = measure(v, *k);
+      EXPECT_EQ(got.hash, want.hash)
+          << v.name << " on " << isa << " against " << simd::kernels().isa;
+      EXPECT_EQ(got.cracks, want.cracks) << v.name << " on " << isa;
+    }
+  }
+  // The baseline is always compiled; it is the default only on a CPU without AVX2.
+  if (ran == 0) GTEST_SKIP() << "only the " << simd::kernels().isa << " kernels on this CPU";
 }
 
 // The variants must exercise what they are named for.
