@@ -12,8 +12,8 @@
 #include <cstdlib>
 #include <string>
 
-// Inputs a target: nine tenths of what the development machine ran in the default 48 s
-// (a slower machine stops at the time limit, on a prefix of the same inputs).
+// Inputs a target: 85-88 % of what the development machine ran in the default 48 s
+// (a slower machine stops at the time limit, on fewer inputs of the same search).
 constexpr const char* kRuns = "config=90000 checkpoint=45000 specimen=90000 material=36000";
 
 TEST(FuzzParsers, SceneCheckpointSpecimenAndMaterialWithoutAFinding) {
