@@ -38,7 +38,7 @@ struct DiscSource {
   const double *x, *y, *theta, *r, *vx, *vy, *w;
 };
 // ... and back, with the disc pass's forces: the ParticleState arrays the rest of the
-// program reads (written once a step by a vector pass, not disc by disc).
+// program reads (written by the disc pass from its columns, four discs a store).
 struct DiscSink {
   double *x, *y, *theta, *vx, *vy, *w, *fx, *fy, *t;
 };

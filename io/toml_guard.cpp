@@ -84,7 +84,7 @@ class TomlGuard {
         if (++depth_ > kMaxDepth)
           fail("brackets nested deeper than " + std::to_string(kMaxDepth) + "; not a scene file");
         // An inline table holds keys; a '[' in a key's place opens a header, else an array.
-        if (depth_ <= kMaxDepth) open_[depth_ - 1] = c == '{' ? 'T' : key_ ? 'H' : 'A';
+        open_[depth_ - 1] = c == '{' ? 'T' : key_ ? 'H' : 'A';
         key_ = c == '{' || key_;
         last_ = c;
         ++k_;

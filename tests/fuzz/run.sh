@@ -14,10 +14,10 @@
 # BUILD_DIR/crash-<target>-* (rerun: BUILD_DIR/fuzz_<target> FILE; then add the file to
 # tests/fuzz/regressions/<target>/). Needs clang-14 and libclang-rt-14-dev.
 # FUZZ_RNG_SEED=S and FUZZ_RUNS=N make a run nearly repeatable: libFuzzer's mutations from
-# seed S on the shipped inputs alone, at most N inputs a target (the ctest uses both, so
-# that CI runs nearly what passed here; an open-ended search for new findings leaves them
-# unset, and runs longer).
-# FUZZ_TARGET_RUNS="config=N ..." sets N per target.
+# seed S on the shipped inputs alone, at most N inputs a target; FUZZ_TARGET_RUNS="config=N
+# ..." sets N per target. The ctest sets the seed and the per-target counts, so that CI
+# runs nearly what passed here; an open-ended search for new findings leaves them unset,
+# and runs longer.
 set -euo pipefail
 secs=${1:-48}
 root=$(cd "$(dirname "$0")/../.." && pwd)
