@@ -301,6 +301,96 @@ size_t contact_loop(const DiscArrays& d_in, const PairArrays& p_in, const PairLa
 // loop (engine/forces.cpp) then stores the forces after the break, and marks the bond
 // dead (NaN strengths): until the next rebuild moves it to the unbonded list, its lane
 // runs the unbonded law. (FLOPS: ~30, and ~40 for the unbonded law of dead lanes)
+//
+// The block of every lane: what each lane's law gives, dead, breaking or intact.
+// Returns the lanes that broke.
+template <class T, bool kOneMat, bool kViscous, bool kEnergy>
+ROCKCUT_LANE int64_t contact_bond_block(const DiscArrays& d, const PairArrays& p,
+                                        const PairLaw& law, const PairEnergy& en, size_t k) {
+  const double dt = law.dt;
+  const Geom<T> g = geom<T>(d.hot, p.i + k, p.j + k);
+  T kn, ks, mu, cn, cs;
+  law_of<T, kOneMat>(law, k, kn, ks, mu);
+  dashpots<T, kViscous>(law, k, cn, cs);
+  const T tn = load<T>(law.tn + k), fs_old = load<T>(p.fs + k);
+  const Mask<T> dead = tn != tn;
+  T fn = load<T>(p.fn + k), fs = fs_old, fnb, fsb;
+  Mask<T> tensile, shear;
+  kernels::contact_bond(kn, ks, mu, tn, load<T>(law.ts + k), g.overlap, g.vs * dt, fn, fs, fnb,
+                        fsb, tensile, shear);
+  T ftn = fn + 0.0, fts = fs + 0.0;
+  const T vn = g.dvx * g.nx + g.dvy * g.ny;
+  if (kViscous) {
+    ftn -= cn * vn;
+    fts -= cs * g.vs;
+  }
+  // A bond broken since the last rebuild is rare: its law only where a lane has one.
+  Unbonded<T> u{};
+  if (any(dead)) u = unbonded<T, kViscous, kEnergy>(g, kn, ks, mu, fs_old, cn, cs, dt);
+  const Mask<T> broke = kernels::either(tensile, shear);
+  store(p.fn + k, select(dead, u.fn, select(broke, fnb, fn)));
+  store(p.fs + k, select(dead, u.fs, select(broke, fsb, fs)));
+  store_ends(p, k, select(dead, u.fx, ftn * g.nx + fts * -g.ny),
+             select(dead, u.fy, ftn * g.ny + fts * g.nx), select(dead, u.ti, -g.ai * fts),
+             select(dead, u.tj, -g.aj * fts + 0.0));
+  store_bytes(p.state + k, lane_bytes<kPairTouching, kPairIdle>(
+                               kernels::either(u.touch, kernels::negate(dead))));
+  // Rare: the kinds are written only where a lane broke (record_breaks clears them).
+  const int64_t n = count(broke);
+  if (n) store_kind(p.broke + k, tensile, shear);
+  if (kEnergy) {
+    store(en.friction + k, select(dead, u.friction, T{}));
+    if (kViscous)
+      store(en.viscous + k, select(dead, u.viscous, (cn * vn * vn + cs * g.vs * g.vs) * dt));
+  }
+  return n;
+}
+
+// Four lanes of intact bonds, none breaking: contact_bond_block's expressions with no lane
+// dead, broken or sliding, so the same bits. It tests the break before storing anything and
+// returns false where a lane is dead or would break, for the full block to run instead:
+// the common block then keeps no second law's values (which spilled registers).
+template <bool kOneMat, bool kViscous, bool kEnergy>
+ROCKCUT_LANE bool intact_bond_block(const DiscArrays& d, const PairArrays& p, const PairLaw& law,
+                                    const PairEnergy& en, size_t k) {
+  using T = Vec4;
+  const double dt = law.dt;
+  const Geom<T> g = geom<T>(d.hot, p.i + k, p.j + k);
+  T kn, ks, mu, cn, cs;
+  law_of<T, kOneMat>(law, k, kn, ks, mu);
+  const T tn = load<T>(law.tn + k), ts = load<T>(law.ts + k);
+  // kernels::contact_bond up to its break test.
+  const T fn = kn * g.overlap, fs = load<T>(p.fs + k) - ks * (g.vs * dt);
+  const Mask<T> tensile = -fn >= tn;
+  const Mask<T> shear = kernels::both(kernels::negate(tensile), kernels::abs_of(fs) >= ts);
+  if (any(kernels::either(kernels::either(tensile, shear), tn != tn))) return false;
+  dashpots<T, kViscous>(law, k, cn, cs);
+  T ftn = fn + 0.0, fts = fs + 0.0;
+  const T vn = g.dvx * g.nx + g.dvy * g.ny;
+  if (kViscous) {
+    ftn -= cn * vn;
+    fts -= cs * g.vs;
+  }
+  store(p.fn + k, fn);
+  store(p.fs + k, fs);
+  store_ends(p, k, ftn * g.nx + fts * -g.ny, ftn * g.ny + fts * g.nx, -g.ai * fts,
+             -g.aj * fts + 0.0);
+  store_bytes(p.state + k, lane_bytes<kPairTouching, kPairIdle>(Mask<T>{} == Mask<T>{}));
+  if (kEnergy) {
+    store(en.friction + k, T{});
+    if (kViscous) store(en.viscous + k, (cn * vn * vn + cs * g.vs * g.vs) * dt);
+  }
+  return true;
+}
+
+// The full block out of line: rare, and inlined it would share the common block's registers.
+template <bool kOneMat, bool kViscous, bool kEnergy>
+__attribute__((noinline)) int64_t full_bond_block(const DiscArrays& d, const PairArrays& p,
+                                                  const PairLaw& law, const PairEnergy& en,
+                                                  size_t k) {
+  return contact_bond_block<Vec4, kOneMat, kViscous, kEnergy>(d, p, law, en, k);
+}
+
 template <bool kOneMat, bool kViscous, bool kEnergy>
 size_t contact_bond_loop(const DiscArrays& d_in, const PairArrays& p_in, const PairLaw& law_in,
                          const PairEnergy& en_in, size_t begin, size_t end) {
@@ -308,48 +398,13 @@ size_t contact_bond_loop(const DiscArrays& d_in, const PairArrays& p_in, const P
   const PairArrays p = p_in;
   const PairLaw law = law_in;
   const PairEnergy en = en_in;
-  const double dt = law.dt;
   int64_t broken = 0;
-  over_lanes(begin, end, [&](auto lanes, size_t k) {
-    using T = decltype(lanes);
-    const Geom<T> g = geom<T>(d.hot, p.i + k, p.j + k);
-    T kn, ks, mu, cn, cs;
-    law_of<T, kOneMat>(law, k, kn, ks, mu);
-    dashpots<T, kViscous>(law, k, cn, cs);
-    const T tn = load<T>(law.tn + k), fs_old = load<T>(p.fs + k);
-    const Mask<T> dead = tn != tn;
-    T fn = load<T>(p.fn + k), fs = fs_old, fnb, fsb;
-    Mask<T> tensile, shear;
-    kernels::contact_bond(kn, ks, mu, tn, load<T>(law.ts + k), g.overlap, g.vs * dt, fn, fs, fnb,
-                          fsb, tensile, shear);
-    T ftn = fn + 0.0, fts = fs + 0.0;
-    const T vn = g.dvx * g.nx + g.dvy * g.ny;
-    if (kViscous) {
-      ftn -= cn * vn;
-      fts -= cs * g.vs;
-    }
-    // A bond broken since the last rebuild is rare: its law only where a lane has one.
-    Unbonded<T> u{};
-    if (any(dead)) u = unbonded<T, kViscous, kEnergy>(g, kn, ks, mu, fs_old, cn, cs, dt);
-    const Mask<T> broke = kernels::either(tensile, shear);
-    store(p.fn + k, select(dead, u.fn, select(broke, fnb, fn)));
-    store(p.fs + k, select(dead, u.fs, select(broke, fsb, fs)));
-    store_ends(p, k, select(dead, u.fx, ftn * g.nx + fts * -g.ny),
-               select(dead, u.fy, ftn * g.ny + fts * g.nx), select(dead, u.ti, -g.ai * fts),
-               select(dead, u.tj, -g.aj * fts + 0.0));
-    store_bytes(p.state + k, lane_bytes<kPairTouching, kPairIdle>(
-                                 kernels::either(u.touch, kernels::negate(dead))));
-    // Rare: the kinds are written only where a lane broke (record_breaks clears them).
-    if (const int64_t n = count(broke)) {
-      store_kind(p.broke + k, tensile, shear);
-      broken += n;
-    }
-    if (kEnergy) {
-      store(en.friction + k, select(dead, u.friction, T{}));
-      if (kViscous)
-        store(en.viscous + k, select(dead, u.viscous, (cn * vn * vn + cs * g.vs * g.vs) * dt));
-    }
-  });
+  size_t k = begin;
+  for (; k + 4 <= end; k += 4)
+    if (!intact_bond_block<kOneMat, kViscous, kEnergy>(d, p, law, en, k))
+      broken += full_bond_block<kOneMat, kViscous, kEnergy>(d, p, law, en, k);
+  for (; k < end; ++k)
+    broken += contact_bond_block<double, kOneMat, kViscous, kEnergy>(d, p, law, en, k);
   return size_t(broken);
 }
 

@@ -10,6 +10,7 @@
 
 #include "io/atomic_file.hpp"
 #include "io/read_file.hpp"
+#include "io/config.hpp"
 #include "setup/material_io.hpp"
 #include "studies/paper_reference.hpp"
 #include "studies/sweep_run.hpp"
@@ -106,6 +107,22 @@ static std::string checked_column_set(const StudySpec& s, const std::string& key
         "--set " + key + "=" + value + ": the " + s.kind + " study sets " + key + " itself" +
         (key == "material" ? " (use --material-suffix for another variant of the rocks)" : ""));
   return value;
+}
+
+void check_scene_material(const StudySpec& s) {
+  const Config cfg = load_config(s.scene, {});
+  if (std::find(cfg.given.begin(), cfg.given.end(), "material") == cfg.given.end()) return;
+  const std::string& mat = cfg.str("material");
+  for (const StudyCase& c : s.cases)
+    if (c.material == mat || fs::path(c.material).stem() == mat) return;
+  for (const std::string& kv : s.sets)
+    if (kv.rfind("material=", 0) == 0) return;  // --set material= names the rock
+  const std::string& study_mat = s.cases.empty() ? std::string() : s.cases.back().material;
+  throw std::runtime_error(
+      s.scene + ": material = \"" + mat + "\", but the " + s.kind + " study sets the rock of every run " +
+      "itself (here " + fs::path(study_mat).stem().string() +
+      "): ask for a variant of the rocks with --material-suffix (e.g. -pb for rock1-pb ... rock5-pb)" +
+      (s.kind == "corner-radius" ? " or --set material=NAME" : ""));
 }
 
 SweepTable study_table(const StudySpec& s, const std::string& out_dir) {

@@ -46,6 +46,10 @@ StudySpec rock_strength_study(const std::string& scene, const std::vector<std::s
 std::vector<std::string> rock_materials(const std::string& out_dir, std::string* note,
                                         const std::string& suffix = "");
 
+// Refuses a scene whose `material` is none of the study's rocks (nor a --set material=):
+// the study sets each run's rock itself, so a scene of rock5-pb would run as rock5 without
+// a word. Throws, naming the scene, its material and --material-suffix.
+void check_scene_material(const StudySpec& s);
 // Rows case x seed, named "<label>-s<seed>"; every row shares DIR/specimens/seed-N.txt.
 SweepTable study_table(const StudySpec& s, const std::string& out_dir);
 // Runs the first case of each seed first (they generate the shared specimens), then the rest.

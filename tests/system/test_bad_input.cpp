@@ -324,3 +324,16 @@ TEST(BadInput, SmallerHoles) {
   EXPECT_EQ(r.err.find("started anew"), std::string::npos) << r.err;
   EXPECT_EQ(rockcut::ResultsReader(dir + "/nul/results.h5").frames(), frames);
 }
+
+// A study sets each run's rock itself: scenes/cut-pb.toml (material = "rock5-pb") ran as
+// rock5, its key ignored. Now refused before anything runs, naming the way to the variant.
+TEST(BadInput, StudyRefusesASceneOfAnotherRock) {
+  const std::string dir = fresh_dir("study-rock");
+  for (const std::string kind : {"corner-radius", "rock-strength"}) {
+    const Result r = run_bin({"study", kind, "--scene", kRoot + "/scenes/cut-pb.toml", "--seeds",
+                              "1", "--quick", "--out", dir + "/" + kind},
+                             "study-" + kind);
+    expect_refused(r, {"cut-pb.toml", "material = \"rock5-pb\"", "--material-suffix"});
+    EXPECT_FALSE(fs::exists(dir + "/" + kind + "/runs")) << kind;
+  }
+}
