@@ -30,8 +30,9 @@ StudyRun run_named_study(const std::string& kind, const std::string& out_dir,
     throw std::runtime_error("unknown study \"" + kind +
                              "\" (expected corner-radius or rock-strength)");
   spec.sets.insert(spec.sets.end(), sets.begin(), sets.end());
-  // Provisional rocks stand in for missing ones under the scene's name; the note says so.
-  if (run.note.empty()) check_scene_material(spec);
+  // A suffix names the rocks outright; provisional ones stand in for missing ones (the
+  // note says so): neither is a scene key overridden unasked.
+  if (run.note.empty() && material_suffix.empty()) check_scene_material(spec);
   o.out_dir = (fs::path(out_dir) / "runs").string();
   const SweepTable t = study_table(spec, out_dir);
   run.sweep = run_study(spec, t, o);

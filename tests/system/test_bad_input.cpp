@@ -336,4 +336,11 @@ TEST(BadInput, StudyRefusesASceneOfAnotherRock) {
     expect_refused(r, {"cut-pb.toml", "material = \"rock5-pb\"", "--material-suffix"});
     EXPECT_FALSE(fs::exists(dir + "/" + kind + "/runs")) << kind;
   }
+  // A suffix names the rocks outright, whatever the scene's: the default scene (rock5) with
+  // a suffix gets past the check to the variant's own lookup.
+  const Result r = run_bin({"study", "corner-radius", "--material-suffix", "-none", "--seeds", "1",
+                            "--quick", "--out", dir + "/suffix"},
+                           "study-suffix");
+  expect_refused(r, {"rock1-none"});
+  EXPECT_EQ(r.err.find("sets the rock of every run"), std::string::npos) << r.err;
 }
