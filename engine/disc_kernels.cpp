@@ -24,11 +24,16 @@ ROCKCUT_LANE void transpose(Vec4& r0, Vec4& r1, Vec4& r2, Vec4& r3) {
 }
 
 // The sum of disc q's pair ends, in ascending partner id (12f891a's order, whatever the
-// disc order), onto f: its gravity and wall forces (fx, fy, t, 0).
+// disc order), onto f: its gravity and wall forces (fx, fy, t, 0). Two ends a turn, one
+// after the other (the same sum): the runs have even lengths.
 ROCKCUT_LANE Vec4 add_ends(const DiscUpdate& u, size_t q, const Vec4& f0) {
   Vec4 f = f0;
-  const Vec4* __restrict ends = reinterpret_cast<const Vec4*>(u.ends);
-  for (uint32_t a = u.start[q]; a < u.start[q + 1]; ++a) f += ends[u.adj[a]];
+  const double* __restrict ends = reinterpret_cast<const double*>(u.ends);
+  const uint32_t* __restrict at = u.offsets;
+  for (uint32_t a = u.start[q]; a < u.start[q + 1]; a += 2) {
+    f += load<Vec4>(ends + at[a]);
+    f += load<Vec4>(ends + at[a + 1]);
+  }
   return f;
 }
 

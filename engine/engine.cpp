@@ -74,15 +74,18 @@ void Engine::update_timestep() {
 
 // The stiffness pair k counts in the estimate: what its last evaluation carried, or
 // where it has not been evaluated since the rebuild, what its geometry says it will.
-double Engine::pair_stiffness(size_t k) const {
+// A parallel bond's k_n A is the plan's for the bond list (law_constants: the same function
+// of the same radii); a flag carried past a rebuild out of the list is computed afresh.
+double Engine::pair_stiffness(size_t k, size_t pm) const {
   const ContactList& c = m_.contacts;
   const ParticleState& p = m_.p;
   const uint32_t i = c.i[k], j = c.j[k];
-  const size_t pm = mt_.pair(p.mat[i], p.mat[j]);
   const uint8_t st = c.state[k];
   if (st != kPairIdle) {
     double kk = (st & kPairTouching) ? mt_.kn_pair[pm] : 0.0;
-    if (st & kPairBondStiff) kk += parallel_bond_consts(m_, mt_, i, j).kn_area;
+    if (st & kPairBondStiff)
+      kk += k < s_.law.kn_area.size() ? s_.law.kn_area[k]
+                                      : parallel_bond_consts(m_, mt_, i, j).kn_area;
     return kk;
   }
   const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], rs = p.r[i] + p.r[j];
@@ -124,9 +127,9 @@ double Engine::estimate_critical_dt() {
   ks_of.resize(np);
 #pragma omp parallel for schedule(static) if (np > size_t(4 * kParallelMinDiscs))
   for (size_t k = 0; k < np; ++k) {
-    kn_of[k] = pair_stiffness(k);
-    ks_of[k] =
-        mt_.count == 1 ? mt_.ks_pair[0] : mt_.ks_pair[mt_.pair(p.mat[c.i[k]], p.mat[c.j[k]])];
+    const size_t pm = mt_.count == 1 ? 0 : mt_.pair(p.mat[c.i[k]], p.mat[c.j[k]]);
+    kn_of[k] = pair_stiffness(k, pm);
+    ks_of[k] = mt_.ks_pair[pm];
   }
   double v2max = 0.0;
 #pragma omp parallel for schedule(static) reduction(min   \
@@ -163,7 +166,8 @@ size_t Engine::memory_bytes() const {
   auto cap = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   b += cap(m_.x_ref) + cap(m_.y_ref);
   const Scratch& s = s_;
-  for (const auto* v : {&s.cell_start, &s.cell_items, &s.cell_of, &s.plan.start, &s.plan.adj})
+  for (const auto* v : {&s.cell_start, &s.cell_items, &s.cell_of, &s.plan.start, &s.plan.adj,
+                        &s.plan.offset_start, &s.plan.offsets})
     b += cap(*v);
   for (const auto* v :
        {&s.law.kn,      &s.law.ks,      &s.law.mu,         &s.law.cn,    &s.law.cs,

@@ -59,7 +59,7 @@ class Engine {
 
  private:
   void update_timestep();
-  double pair_stiffness(size_t k) const;
+  double pair_stiffness(size_t k, size_t pm) const;
   // The stages of a step (engine_step.cpp): serial ones run on one thread, the *_share
   // ones on thread t of nt, each on its share of the pairs or the discs.
   void rebuild();

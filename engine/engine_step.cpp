@@ -86,8 +86,8 @@ void Engine::views() {
   view_.pair_variant = simd::PairVariant{mt_.count == 1, plan_.viscous, plan_.energy};
   simd::DiscUpdate& u = view_.update;
   u = simd::DiscUpdate{};
-  u.start = s_.plan.start.data();
-  u.adj = s_.plan.adj.data();
+  u.start = s_.plan.offset_start.data();
+  u.offsets = s_.plan.offsets.data();
   u.ends = s_.ends.data();
   u.wfx = s_.wfx.data();
   u.wfy = s_.wfy.data();

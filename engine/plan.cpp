@@ -1,7 +1,10 @@
 // rockcut: what the kernels read, derived from the pair list after it changes.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 #include "engine/forces.hpp"
 #include "engine/parallel.hpp"
@@ -81,6 +84,29 @@ void sort_run(std::vector<uint32_t>& adj, uint32_t a, uint32_t b, const ContactL
       std::swap(adj[v - 1], adj[v]);
 }
 
+// The disc pass's copy of the plan (GatherPlan::offsets): offsets in doubles, each run
+// padded to an even length with the pad end 2 np.
+void offset_plan(GatherPlan& g, size_t n, size_t np) {
+  constexpr size_t kDoublesPerEnd = sizeof(simd::EndForce) / sizeof(double);
+  if ((2 * np + 1) * kDoublesPerEnd > UINT32_MAX)
+    throw std::runtime_error("the gather plan: " + std::to_string(np) +
+                             " pairs are more than its 32-bit offsets reach (about 5e8)");
+  g.offset_start.resize(n + 1);
+  g.offset_start[0] = 0;
+  for (size_t q = 0; q < n; ++q) {
+    const uint32_t len = g.start[q + 1] - g.start[q];
+    g.offset_start[q + 1] = g.offset_start[q] + len + (len & 1);
+  }
+  g.offsets.resize(g.offset_start[n]);
+  const uint32_t pad = uint32_t(2 * np * kDoublesPerEnd);
+  for (size_t q = 0; q < n; ++q) {
+    uint32_t o = g.offset_start[q];
+    for (uint32_t a = g.start[q]; a < g.start[q + 1]; ++a)
+      g.offsets[o++] = uint32_t(g.adj[a] * kDoublesPerEnd);
+    if (o < g.offset_start[q + 1]) g.offsets[o] = pad;
+  }
+}
+
 // The gather plan: each disc's ends where it is j, then those where it is i, each run
 // in ascending partner id. Every pair of the list takes part (as in 12f891a's CSR),
 // touching or not, so that the sums repeat its order exactly.
@@ -110,6 +136,7 @@ void gather_plan(const Model& m, Scratch& s) {
     sort_run(g.adj, g.start[q], mid[q], c, m.p.id);
     sort_run(g.adj, mid[q], g.start[q + 1], c, m.p.id);
   }
+  offset_plan(g, n, np);
 }
 
 }  // namespace
@@ -137,7 +164,9 @@ simd::DiscSource disc_source(const Model& m) {
 
 simd::PairArrays pair_arrays(Model& m, Scratch& s) {
   ContactList& c = m.contacts;
-  s.ends.resize(2 * c.size());
+  // The pairs' ends, then the gather's pad (GatherPlan), which no kernel writes.
+  s.ends.resize(2 * c.size() + 1);
+  s.ends.back() = simd::EndForce{-0.0, -0.0, -0.0, -0.0};
   return {c.i.data(),    c.j.data(),  c.fn.data(), c.fs.data(),   c.pb_fn.data(), c.pb_fs.data(),
           c.pb_m.data(), c.fx.data(), c.fy.data(), s.ends.data(), c.state.data(), s.broke.data()};
 }

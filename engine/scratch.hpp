@@ -28,8 +28,13 @@ struct PairConstants {
 
 // The gather's plan: the pair ends of each disc in ascending partner id (see
 // simd::DiscUpdate), built at each plan; adj holds end indices (pair k's are 2k, 2k + 1).
+// The disc pass reads its own copy, offsets: each end's offset in doubles into the ends
+// (4 an end: no shift in the address), each disc's run padded to an even length with the
+// pad end 2 np, whose record is -0.0 (x + -0.0 is x, bit for bit, -0.0 and +0.0 included),
+// so that the gather adds two ends a turn with no remainder.
 struct GatherPlan {
   std::vector<uint32_t> start, adj;
+  std::vector<uint32_t> offset_start, offsets;
 };
 
 struct Scratch {

@@ -78,10 +78,11 @@ struct PairVariant {
 
 // The gather and the centred-difference update of discs [begin, end).
 struct DiscUpdate {
-  // The ends of disc q's pairs, adj[start[q] .. start[q + 1]), in ascending partner id
-  // (those where q is j first, then those where q is i): every sum has one order
-  // whatever the disc order, 12f891a's.
-  const uint32_t *start, *adj;
+  // The ends of disc q's pairs, at offsets[start[q] .. start[q + 1]) in doubles from ends,
+  // in ascending partner id (those where q is j first, then those where q is i): every sum
+  // has one order whatever the disc order, 12f891a's. Each run has an even length, padded
+  // with the offset of a -0.0 record (GatherPlan).
+  const uint32_t *start, *offsets;
   const EndForce* ends;    // pair outputs
   double *wfx, *wfy, *wt;  // wall forces of the step, cleared here
   const double *m, *inv_m, *inv_i;

@@ -57,6 +57,18 @@ void check_plan(const Model& m, const Scratch& s) {
       if (e >= seen.size() || seen[e]++) broken("a pair end missing or twice in the plan", k);
       if ((e % 2 ? c.j[k] : c.i[k]) != q) broken("a pair end under another disc", k);
     }
+  // The disc pass's copy: the same ends in the same order, then at most one pad.
+  constexpr uint32_t kPer = sizeof(simd::EndForce) / sizeof(double);
+  const uint32_t pad = uint32_t(2 * c.size()) * kPer;
+  if (g.offset_start.size() != n + 1 || g.offsets.size() != g.offset_start[n])
+    broken("the gather offsets' size", 0);
+  for (size_t q = 0; q < n; ++q) {
+    const uint32_t len = g.start[q + 1] - g.start[q], o = g.offset_start[q];
+    if (g.offset_start[q + 1] - o != len + (len & 1)) broken("a gather run's length", q);
+    for (uint32_t a = 0; a < len; ++a)
+      if (g.offsets[o + a] != g.adj[g.start[q] + a] * kPer) broken("a gather offset", q);
+    if ((len & 1) && g.offsets[o + len] != pad) broken("a gather run's pad", q);
+  }
 }
 
 }  // namespace
