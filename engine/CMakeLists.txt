@@ -1,7 +1,8 @@
 # The engine: state, neighbour search, forces, the step and its diagnostics.
 # OpenMP and the standard library only: no file format reaches it.
 add_library(rockcut_engine STATIC
-  contacts.cpp diagnostics.cpp energy.cpp engine.cpp engine_step.cpp forces.cpp isa.cpp neighbor.cpp order.cpp
+  affinity.cpp contacts.cpp diagnostics.cpp energy.cpp engine.cpp engine_step.cpp forces.cpp isa.cpp
+  neighbor.cpp order.cpp
   plan.cpp
   state.cpp validate.cpp walls.cpp)
 target_link_libraries(rockcut_engine PUBLIC rockcut_kernels OpenMP::OpenMP_CXX)

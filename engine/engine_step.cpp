@@ -11,6 +11,7 @@
 #include <exception>
 #include <vector>
 
+#include "engine/affinity.hpp"
 #include "engine/engine.hpp"
 #include "engine/neighbor.hpp"
 #include "engine/parallel.hpp"
@@ -200,9 +201,11 @@ int64_t Engine::batch(int64_t steps) {
       stop = true;
     }
   };
+  const TeamBinding binding(nt);
 #pragma omp parallel num_threads(nt)
   {
     const int t = omp_get_thread_num();
+    binding.enter(t);
     while (true) {
 #pragma omp single
       serial([&] {

@@ -2,9 +2,17 @@
 // threads: a failed frame must not stop a simulation that is still producing.
 #include "render/async_writer.hpp"
 
+#include <pthread.h>
+#include <sched.h>
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
 #include <exception>
 
 namespace rockcut::render {
+
+constexpr int kRenderNice = 10;
 
 AsyncFrameWriter::AsyncFrameWriter(const AsyncWriterOptions& o) : opt_(o) {
   if (opt_.capacity == 0) opt_.capacity = 1;
@@ -80,6 +88,15 @@ AsyncWriterResult AsyncFrameWriter::finish() {
 
 // The worker: the Renderer (and its GL context) is created and used here only.
 void AsyncFrameWriter::run() {
+  // The pictures yield to the simulation: on a box whose cores all step the engine (2
+  // threads on 2 cores), a drawing or encoding thread at equal priority took a core from a
+  // stepping thread at every frame, and the other waited at the next barrier (the default
+  // cut's loop 27-33 s on 2 threads against 21 s on 1). Linux's nice is per thread, and
+  // the ffmpeg this thread starts inherits it; the queue's back-pressure still bounds how
+  // far the frames fall behind.
+  sched_param idle{};
+  if (pthread_setschedparam(pthread_self(), SCHED_IDLE, &idle) != 0)
+    (void)setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), kRenderNice);
   Renderer renderer;
   std::unique_ptr<MovieWriter> movie;
   for (;;) {

@@ -2,6 +2,7 @@
 // brute force, determinism across thread counts, the stability guard.
 #include <gtest/gtest.h>
 #include <omp.h>
+#include <sched.h>
 
 #include <algorithm>
 #include <random>
@@ -134,4 +135,20 @@ TEST(EngineSystem, TooLargeTimestepTripsTheGuard) {
   }
   // Stopped before any NaN reached the state.
   for (size_t k = 0; k < m.p.size(); ++k) ASSERT_TRUE(std::isfinite(m.p.x[k]));
+}
+
+// The engine binds a team that fills the allowed CPUs (engine/affinity.hpp) only for the
+// batch: the thread that stepped it gets its own CPU set back, so that the threads and
+// processes it starts later (the movie encoder, a sweep's runs) are not held to one CPU.
+TEST(EngineSystem, SteppingThreadGetsItsCpuSetBack) {
+  cpu_set_t before, after;
+  ASSERT_EQ(sched_getaffinity(0, sizeof before, &before), 0);
+  const int cpus = CPU_COUNT(&before);
+  omp_set_num_threads(std::max(2, cpus));
+  Model m = gas(48, true, 0.5, 9);  // 2,304 discs: a parallel batch
+  Engine e(m);
+  e.run(20);
+  ASSERT_EQ(sched_getaffinity(0, sizeof after, &after), 0);
+  EXPECT_TRUE(CPU_EQUAL(&before, &after)) << CPU_COUNT(&after) << " of " << cpus << " CPUs left";
+  omp_set_num_threads(2);
 }
