@@ -316,8 +316,8 @@ ROCKCUT_LANE int64_t contact_bond_block(const DiscArrays& d, const PairArrays& p
   const Mask<T> dead = tn != tn;
   T fn = load<T>(p.fn + k), fs = fs_old, fnb, fsb;
   Mask<T> tensile, shear;
-  kernels::contact_bond(kn, ks, mu, tn, load<T>(law.ts + k), g.overlap, g.vs * dt, fn, fs, fnb,
-                        fsb, tensile, shear);
+  kernels::contact_bond(kn, ks, mu, tn, load<T>(law.ts + k), g.overlap, g.vs * dt, fn, fs, fnb, fsb,
+                        tensile, shear);
   T ftn = fn + 0.0, fts = fs + 0.0;
   const T vn = g.dvx * g.nx + g.dvy * g.ny;
   if (kViscous) {

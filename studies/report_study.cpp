@@ -9,8 +9,8 @@
 #include <stdexcept>
 
 #include "io/atomic_file.hpp"
-#include "io/read_file.hpp"
 #include "io/config.hpp"
+#include "io/read_file.hpp"
 #include "setup/material_io.hpp"
 #include "studies/paper_reference.hpp"
 #include "studies/sweep_run.hpp"
@@ -117,11 +117,13 @@ void check_scene_material(const StudySpec& s) {
     if (c.material == mat || fs::path(c.material).stem() == mat) return;
   for (const std::string& kv : s.sets)
     if (kv.rfind("material=", 0) == 0) return;  // --set material= names the rock
-  const std::string& study_mat = s.cases.empty() ? std::string() : s.cases.back().material;
+  const std::string study_rock =
+      s.cases.empty() ? std::string() : fs::path(s.cases.back().material).stem().string();
   throw std::runtime_error(
-      s.scene + ": material = \"" + mat + "\", but the " + s.kind + " study sets the rock of every run " +
-      "itself (here " + fs::path(study_mat).stem().string() +
-      "): ask for a variant of the rocks with --material-suffix (e.g. -pb for rock1-pb ... rock5-pb)" +
+      s.scene + ": material = \"" + mat + "\", but the " + s.kind +
+      " study sets the rock of every run itself (here " + study_rock +
+      "): ask for a variant of the rocks with --material-suffix (e.g. -pb for rock1-pb ... "
+      "rock5-pb)" +
       (s.kind == "corner-radius" ? " or --set material=NAME" : ""));
 }
 
