@@ -1,9 +1,9 @@
 // rockcut: binding the threads of a parallel batch to CPUs (engine_step.cpp).
 //
 // Unbound, the two threads of a step drift between the cores of this project's 2-core VM
-// and take their caches' misses with them: the default cut on 2 threads took 23-25 s
-// unbound against 11-13 s bound (OMP_PROC_BIND=true, and this binding), 1 thread 21 s either
-// way (docs/findings/speed.md, "Thread binding"). OMP_PROC_BIND must be set before the program
+// and take their caches' misses with them: the default cut's loop on 2 threads took a
+// median 23.3 s unbound against 12.7 s bound (OMP_PROC_BIND=true, or this binding), 1 thread
+// 22.9 s (docs/findings/speed.md, "Thread binding"). OMP_PROC_BIND must be set before the program
 // starts, so the engine binds its own team instead, unless the user asked for a binding
 // (OMP_PROC_BIND, OMP_PLACES or GOMP_CPU_AFFINITY set: theirs is kept) or ROCKCUT_BIND=0.
 #pragma once
