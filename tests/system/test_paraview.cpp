@@ -4,11 +4,13 @@
 // is missing (Debian: paraview, python3-paraview, xvfb).
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <string>
+#include <thread>
 
 #include "render/image.hpp"
 
@@ -39,13 +41,18 @@ TEST(ParaView, DrawsDiscsCracksByTypeAndThePick) {
   const std::string draw = "xvfb-run -a pvbatch " + root + "/tools/pv_render.py " + out +
                            "/results.xdmf " + png + " --size 800x500 > " + out +
                            "/pvbatch.log 2>&1";
-  // Once more if the first try fails: xvfb-run's server can fail to start on a loaded
-  // machine ("Xvfb failed to start"), which is not what this test looks at.
-  if (std::system(draw.c_str()) != 0) {
+  // Up to three tries, two seconds apart: xvfb-run's server can fail to start or to take
+  // the connection on a loaded machine ("Xvfb failed to start", "bad X server
+  // connection"; twice in a row under the suite's parallel tests), which is not what this
+  // test looks at. A fault of the script or of the results fails every try.
+  int rc = std::system(draw.c_str());
+  for (int attempt = 2; rc != 0 && attempt <= 3; ++attempt) {
     std::ifstream log(out + "/pvbatch.log");
-    std::cerr << "pvbatch failed once:\n" << log.rdbuf() << "\n";
-    ASSERT_EQ(std::system(draw.c_str()), 0) << draw << " (see " << out << "/pvbatch.log)";
+    std::cerr << "pvbatch failed (try " << attempt - 1 << "):\n" << log.rdbuf() << "\n";
+    std::this_thread::sleep_for(std::chrono::seconds(2));
+    rc = std::system(draw.c_str());
   }
+  ASSERT_EQ(rc, 0) << draw << " (see " << out << "/pvbatch.log)";
   const rockcut::render::Image img = rockcut::render::read_png(png);
   ASSERT_EQ(img.width, 800);
   size_t red = 0, blue = 0, green = 0, grey = 0;
