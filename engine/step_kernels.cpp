@@ -358,11 +358,11 @@ ROCKCUT_LANE bool intact_bond_block(const DiscArrays& d, const PairArrays& p, co
   const Geom<T> g = geom<T>(d.hot, p.i + k, p.j + k);
   T kn, ks, mu, cn, cs;
   law_of<T, kOneMat>(law, k, kn, ks, mu);
-  const T tn = load<T>(law.tn + k), ts = load<T>(law.ts + k);
-  // kernels::contact_bond up to its break test.
-  const T fn = kn * g.overlap, fs = load<T>(p.fs + k) - ks * (g.vs * dt);
-  const Mask<T> tensile = -fn >= tn;
-  const Mask<T> shear = kernels::both(kernels::negate(tensile), kernels::abs_of(fs) >= ts);
+  const T tn = load<T>(law.tn + k);
+  T fn, fs = load<T>(p.fs + k);
+  Mask<T> tensile, shear;
+  kernels::contact_bond_trial(kn, ks, tn, load<T>(law.ts + k), g.overlap, g.vs * dt, fn, fs,
+                              tensile, shear);
   if (any(kernels::either(kernels::either(tensile, shear), tn != tn))) return false;
   dashpots<T, kViscous>(law, k, cn, cs);
   T ftn = fn + 0.0, fts = fs + 0.0;
@@ -375,7 +375,7 @@ ROCKCUT_LANE bool intact_bond_block(const DiscArrays& d, const PairArrays& p, co
   store(p.fs + k, fs);
   store_ends(p, k, ftn * g.nx + fts * -g.ny, ftn * g.ny + fts * g.nx, -g.ai * fts,
              -g.aj * fts + 0.0);
-  store_bytes(p.state + k, lane_bytes<kPairTouching, kPairIdle>(Mask<T>{} == Mask<T>{}));
+  store_bytes(p.state + k, lane_bytes<kPairTouching, kPairTouching>(Mask<T>{}));
   if (kEnergy) {
     store(en.friction + k, T{});
     if (kViscous) store(en.viscous + k, (cn * vn * vn + cs * g.vs * g.vs) * dt);

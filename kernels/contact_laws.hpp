@@ -33,6 +33,19 @@ static inline __attribute__((always_inline)) void linear_contact(T kn, T ks, T m
 }
 
 // Contact bond (PFC's linearcbond): tension allowed, no slip while intact.
+// A contact bond's springs this step and its break test, tensile first as PFC: what an
+// intact bond carries (the engine's common block stores these where no lane breaks).
+template <class T>
+static inline __attribute__((always_inline)) void contact_bond_trial(T kn, T ks, T tn, T ts,
+                                                                     T overlap, T dus, T& fn, T& fs,
+                                                                     Mask<T>& tensile,
+                                                                     Mask<T>& shear) {
+  fn = kn * overlap;
+  fs -= ks * dus;
+  tensile = -fn >= tn;
+  shear = both(negate(tensile), abs_of(fs) >= ts);
+}
+
 // Tensile test first, as PFC: -fn >= tn breaks in tension and zeroes both forces;
 // else |fs| >= ts breaks in shear and leaves a frictional contact if in overlap.
 // fn_break/fs_break are the forces at the break (for the released energy); tensile and
@@ -42,12 +55,9 @@ static inline __attribute__((always_inline)) void contact_bond(T kn, T ks, T mu,
                                                                T overlap, T dus, T& fn, T& fs,
                                                                T& fn_break, T& fs_break,
                                                                Mask<T>& tensile, Mask<T>& shear) {
-  fn = kn * overlap;
-  fs -= ks * dus;
+  contact_bond_trial(kn, ks, tn, ts, overlap, dus, fn, fs, tensile, shear);
   fn_break = fn;
   fs_break = fs;
-  tensile = -fn >= tn;
-  shear = both(negate(tensile), abs_of(fs) >= ts);
   const T lim = mu * fn;
   const T slid = select(fs > lim, lim, select(fs < -lim, -lim, fs));
   const Mask<T> gone = either(tensile, both(shear, negate(overlap > T{})));
