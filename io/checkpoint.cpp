@@ -81,6 +81,14 @@ struct In {
     std::memcpy(&v, p, sizeof(T));
     p += sizeof(T);
   }
+  // A flag is one byte that must be 0 or 1: any other byte read as a bool is undefined
+  // behaviour (a crafted file found it, tests/fuzz/regressions/checkpoint/).
+  void pod(bool& v) {
+    uint8_t b = 0;
+    pod(b);
+    if (b > 1) fail("a flag holds " + std::to_string(b) + ", not 0 or 1");
+    v = b == 1;
+  }
   template <class T>
   void vec(std::vector<T>& v) {
     uint64_t n = 0;

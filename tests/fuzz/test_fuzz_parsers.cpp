@@ -10,11 +10,32 @@
 #include <sys/wait.h>
 
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 // Inputs a target: 85-88 % of what the development machine ran in the default 48 s
 // (a slower machine stops at the time limit, on fewer inputs of the same search).
 constexpr const char* kRuns = "config=90000 checkpoint=45000 specimen=90000 material=36000";
+
+// The log's finding (the sanitizer report, libFuzzer's crash line and run.sh's verdict), so
+// that a CI failure shows which target and which input broke without the build folder.
+static std::string finding_in(const std::string& log) {
+  std::ifstream in(log);
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  size_t from = lines.size() > 60 ? lines.size() - 60 : 0;
+  for (size_t i = 0; i < lines.size(); ++i)
+    if (lines[i].find("ERROR:") != std::string::npos ||
+        lines[i].find("runtime error") != std::string::npos) {
+      from = i > 5 ? i - 5 : 0;
+      break;
+    }
+  std::ostringstream out;
+  for (size_t i = from; i < lines.size() && i < from + 80; ++i) out << lines[i] << "\n";
+  return out.str();
+}
 
 TEST(FuzzParsers, SceneCheckpointSpecimenAndMaterialWithoutAFinding) {
   const std::string bin = ROCKCUT_BINARY;
@@ -28,5 +49,6 @@ TEST(FuzzParsers, SceneCheckpointSpecimenAndMaterialWithoutAFinding) {
   ASSERT_TRUE(WIFEXITED(st));
   if (WEXITSTATUS(st) == 77) GTEST_SKIP() << "clang++-14 not available";
   EXPECT_EQ(WEXITSTATUS(st), 0) << "libFuzzer found an input that breaks a parser; see " << build
-                                << ".log and " << build << "/crash-*";
+                                << ".log and " << build << "/crash-*\n"
+                                << finding_in(build + ".log");
 }

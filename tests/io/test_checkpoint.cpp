@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -230,6 +231,44 @@ TEST(Checkpoint, TruncatedAndBitFlippedFilesAreRejected) {
   EXPECT_EQ(caught, tried);
   // The model was not touched by the failed loads.
   expect_equal(b, Model{});
+}
+
+// Offset of the last byte of section `tag`'s body, found by walking the section headers
+// (magic, version and byte order, then a tag, a size and a body each).
+size_t section_end(const std::string& b, uint32_t tag) {
+  size_t at = 16;
+  for (uint32_t t = 0;; ++t) {
+    uint64_t size = 0;
+    std::memcpy(&size, b.data() + at + 4, 8);
+    at += 12 + size;
+    if (t == tag) return at - 1;
+  }
+}
+
+// A flag byte other than 0 or 1, under a valid checksum (as a crafted file has it), is
+// refused by name; read as a bool it was undefined behaviour (found by the fuzzer).
+TEST(Checkpoint, FlagBytesOtherThanZeroOrOneAreRefused) {
+  Model a = fixture::random_model(12, 30, 20, 2, 4);
+  std::string bytes = checkpoint_bytes(a, kDriver, kScene);
+  // need_rebuild is the run section's last field before the energy ledger.
+  const size_t at = section_end(bytes, 5) - sizeof(a.energy);
+  ASSERT_EQ(bytes[at], char(a.need_rebuild ? 1 : 0));
+  for (char v : {char(2), char(96), char(-1)}) {
+    std::string bad = bytes;
+    bad[at] = v;
+    const uint64_t sum = checksum64(bad.data(), bad.size() - 8);
+    std::memcpy(&bad[bad.size() - 8], &sum, 8);
+    Model b;
+    nlohmann::json drv;
+    std::string scene;
+    try {
+      parse_checkpoint(bad, "flag", b, drv, scene);
+      FAIL() << "accepted a flag byte " << int(v);
+    } catch (const std::runtime_error& e) {
+      const std::string msg = e.what();
+      EXPECT_NE(msg.find("not 0 or 1 (section run)"), std::string::npos) << msg;
+    }
+  }
 }
 
 TEST(Checkpoint, FallsBackToThePreviousFile) {
