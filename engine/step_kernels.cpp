@@ -112,16 +112,13 @@ ROCKCUT_LANE bool any(bool m) { return m; }
 ROCKCUT_LANE int64_t count(Mask4 m) { return __builtin_popcount(unsigned(mask_bits(m))); }
 ROCKCUT_LANE bool any(Mask4 m) { return mask_bits(m) != 0; }
 
-// The discs of the lanes, idx[0 .. width), from their packed records.
-ROCKCUT_LANE void discs(const DiscHot* h, const uint32_t* idx, double& x, double& y, double& vx,
-                        double& vy, double& w, double& r) {
+// Positions and radii only (the first half of each record): enough to tell whether the
+// lanes' discs are near.
+ROCKCUT_LANE void places(const DiscHot* h, const uint32_t* idx, double& x, double& y, double& r) {
   const DiscHot& d = h[*idx];
-  x = d.x, y = d.y, r = d.r, vx = d.vx, vy = d.vy, w = d.w;
+  x = d.x, y = d.y, r = d.r;
 }
-ROCKCUT_LANE void discs(const DiscHot* h, const uint32_t* idx, Vec4& x, Vec4& y, Vec4& vx, Vec4& vy,
-                        Vec4& w, Vec4& r) {
-  // Two aligned loads a disc (the records are 64-byte aligned): (x, y, theta, r) and
-  // (vx, vy, w, 0), then a transpose of each four.
+ROCKCUT_LANE void places(const DiscHot* h, const uint32_t* idx, Vec4& x, Vec4& y, Vec4& r) {
   const Vec4* a0 = reinterpret_cast<const Vec4*>(&h[idx[0]]);
   const Vec4* a1 = reinterpret_cast<const Vec4*>(&h[idx[1]]);
   const Vec4* a2 = reinterpret_cast<const Vec4*>(&h[idx[2]]);
@@ -133,6 +130,24 @@ ROCKCUT_LANE void discs(const DiscHot* h, const uint32_t* idx, Vec4& x, Vec4& y,
   x = __builtin_shufflevector(t0, t2, 0, 1, 4, 5);
   y = __builtin_shufflevector(t1, t3, 0, 1, 4, 5);
   r = __builtin_shufflevector(t1, t3, 2, 3, 6, 7);
+}
+
+// The discs of the lanes, idx[0 .. width), from their packed records.
+ROCKCUT_LANE void discs(const DiscHot* h, const uint32_t* idx, double& x, double& y, double& vx,
+                        double& vy, double& w, double& r) {
+  places(h, idx, x, y, r);
+  const DiscHot& d = h[*idx];
+  vx = d.vx, vy = d.vy, w = d.w;
+}
+ROCKCUT_LANE void discs(const DiscHot* h, const uint32_t* idx, Vec4& x, Vec4& y, Vec4& vx, Vec4& vy,
+                        Vec4& w, Vec4& r) {
+  // Two aligned loads a disc (the records are 64-byte aligned): (x, y, theta, r) and
+  // (vx, vy, w, 0), then a transpose of each four.
+  places(h, idx, x, y, r);
+  const Vec4* a0 = reinterpret_cast<const Vec4*>(&h[idx[0]]);
+  const Vec4* a1 = reinterpret_cast<const Vec4*>(&h[idx[1]]);
+  const Vec4* a2 = reinterpret_cast<const Vec4*>(&h[idx[2]]);
+  const Vec4* a3 = reinterpret_cast<const Vec4*>(&h[idx[3]]);
   const Vec4 u0 = __builtin_shufflevector(a0[1], a1[1], 0, 4, 2, 6);  // vx0 vx1 w0 w1
   const Vec4 u1 = __builtin_shufflevector(a0[1], a1[1], 1, 5, 3, 7);  // vy0 vy1 0 0
   const Vec4 u2 = __builtin_shufflevector(a2[1], a3[1], 0, 4, 2, 6);
@@ -148,6 +163,21 @@ template <class T>
 struct Geom {
   T nx, ny, overlap, ai, aj, dvx, dvy, vs, d2, rsum, wi, wj;
 };
+
+// The lanes' squared centre distances and radius sums, from the positions alone: the
+// contact kernel's test for a block with no near pair, before any square root.
+template <class T>
+struct Reach {
+  T d2, rsum;
+};
+template <class T>
+ROCKCUT_LANE Reach<T> reach(const DiscHot* h, const uint32_t* i, const uint32_t* j) {
+  T xi, yi, ri, xj, yj, rj;
+  places(h, i, xi, yi, ri);
+  places(h, j, xj, yj, rj);
+  const T dx = xj - xi, dy = yj - yi;
+  return {dx * dx + dy * dy, ri + rj};
+}
 
 template <class T>
 ROCKCUT_LANE Geom<T> geom(const DiscHot* h, const uint32_t* i, const uint32_t* j) {
@@ -263,14 +293,14 @@ size_t contact_loop(const DiscArrays& d_in, const PairArrays& p_in, const PairLa
   const PairEnergy en = en_in;
   over_lanes(begin, end, [&](auto lanes, size_t k) {
     using T = decltype(lanes);
-    const Geom<T> g = geom<T>(d.hot, p.i + k, p.j + k);
     T kn, ks, mu, cn, cs;
     law_of<T, kOneMat>(law, k, kn, ks, mu);
     const T fs_old = load<T>(p.fs + k);
     // Most unbonded pairs of a bonded rock are skin neighbours, apart: a block with no near
     // lane stores what the law gives it (no force, idle; a shear spring let go releases its
-    // energy) without evaluating it.
-    if (!any(g.d2 < g.rsum * g.rsum)) {
+    // energy) without evaluating it, or even its square root (the test is geom's d2 < rsum^2).
+    const Reach<T> near = reach<T>(d.hot, p.i + k, p.j + k);
+    if (!any(near.d2 < near.rsum * near.rsum)) {
       const T z{};
       store(p.fn + k, z);
       store(p.fs + k, z);
@@ -282,6 +312,7 @@ size_t contact_loop(const DiscArrays& d_in, const PairArrays& p_in, const PairLa
       }
       return;
     }
+    const Geom<T> g = geom<T>(d.hot, p.i + k, p.j + k);
     dashpots<T, kViscous>(law, k, cn, cs);
     const Unbonded<T> u = unbonded<T, kViscous, kEnergy>(g, kn, ks, mu, fs_old, cn, cs, law.dt);
     store(p.fn + k, u.fn);

@@ -218,6 +218,34 @@ std::vector<int> contact_counts(const Model& m, double tol, bool walls) {
   return n;
 }
 
+// The gaps from disc k to the other discs (std::hypot's) and to the walls that can be among
+// its three smallest. A plain sqrt, a few ulps from hypot and several times cheaper, screens
+// the discs first: hypot runs only within a margin, far wider than those ulps, of the
+// screen's third smallest, so the three smallest gaps are the same bits as over all discs.
+void near_gaps(const Model& m, size_t k, std::vector<double>& gaps) {
+  const ParticleState& p = m.p;
+  const size_t n = p.size();
+  double a = HUGE_VAL, b = HUGE_VAL, c = HUGE_VAL, rmax = 0.0;  // the three smallest, a <= b <= c
+  for (size_t j = 0; j < n; ++j) {
+    const double dx = p.x[j] - p.x[k], dy = p.y[j] - p.y[k];
+    const double g = j == k ? HUGE_VAL : std::sqrt(dx * dx + dy * dy) - p.r[j] - p.r[k];
+    rmax = std::max(rmax, p.r[j]);
+    if (g >= c) continue;
+    c = g;
+    if (c < b) std::swap(b, c);
+    if (b < a) std::swap(a, b);
+  }
+  const double limit = c + 1e-8 * (std::abs(c) + 2.0 * rmax);
+  gaps.clear();
+  for (size_t j = 0; j < n; ++j) {
+    if (j == k) continue;
+    const double dx = p.x[j] - p.x[k], dy = p.y[j] - p.y[k];
+    if (std::sqrt(dx * dx + dy * dy) - p.r[j] - p.r[k] <= limit)
+      gaps.push_back(std::hypot(dx, dy) - p.r[j] - p.r[k]);
+  }
+  for (const Wall& wl : m.walls.walls) gaps.push_back(wall_gap(m, k, wl));
+}
+
 // Grows each floater by its third-smallest gap so that it touches three bodies,
 // unless that would grow it by more than cap x its radius. Returns the number grown.
 int grow_floaters(Model& m, const std::vector<int>& counts, double rho, double extra, double cap,
@@ -227,11 +255,8 @@ int grow_floaters(Model& m, const std::vector<int>& counts, double rho, double e
   for (size_t k = 0; k < m.p.size(); ++k) {
     if (counts[k] >= 3) continue;
     g.tick();  // each floater searches all discs: long for a large specimen
-    gaps.clear();
-    for (size_t j = 0; j < m.p.size(); ++j)
-      if (j != k)
-        gaps.push_back(std::hypot(m.p.x[j] - m.p.x[k], m.p.y[j] - m.p.y[k]) - m.p.r[j] - m.p.r[k]);
-    for (const Wall& wl : m.walls.walls) gaps.push_back(wall_gap(m, k, wl));
+    near_gaps(m, k, gaps);
+    if (gaps.size() < 3) continue;  // fewer than three bodies to touch
     std::partial_sort(gaps.begin(), gaps.begin() + 3, gaps.end());
     if (gaps[2] > cap * m.p.r[k]) continue;
     set_radius(m.p, k, m.p.r[k] + std::max(0.0, gaps[2]) + extra, rho, m.params.sim.thickness);
