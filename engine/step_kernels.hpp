@@ -48,8 +48,8 @@ struct PairArrays {
   const uint32_t *i, *j;
   double *fn, *fs;               // linear springs (contact or contact bond) [N]
   double *pb_fn, *pb_fs, *pb_m;  // parallel bond [N], [N m]
-  double *fx, *fy;               // force on j [N]
-  EndForce* ends;                // both ends' force and torque, for the gather
+  EndForce* ends;  // both ends' force and torque, for the gather; the force on j is
+                   // end 2k + 1's (ContactList::fx, fy are filled from it after a batch)
   uint8_t* state;                // PairState bits of this evaluation
   uint8_t* broke;                // bond lists: kernels::BreakKind of this step
 };
