@@ -90,8 +90,8 @@ class Engine {
 
   Model& m_;
   const simd::KernelSet& kernels_;
-  int64_t packed_at_ = -1;  // the step whose disc state the packed records hold
-  bool rebuilt_ = false;    // this step's rebuild estimated dt already
+  int64_t packed_at_ = -1;   // the step whose disc state the packed records hold
+  bool rebuilt_ = false;     // this step's rebuild estimated dt already
   bool ends_fresh_ = false;  // the pair ends hold the current list's last evaluation
   View view_{};
   Scratch s_;
