@@ -118,8 +118,10 @@ double Engine::estimate_critical_dt() {
   double dt = vwall > 0.0 ? 0.5 * m_.skin / vwall / m_.params.sim.dt_safety : 1e300;
   // Translation: sqrt(m / sum k_n); rotation: sqrt(I / (r^2 sum k_s)) (PFC's estimate).
   // A disc with no contact is rated by its own stiffness, so its first contact is safe.
-  // The stiffness each pair counts (and its shear stiffness), once a pair; then each
-  // disc's sums over its pair ends in the gather's order.
+  // The stiffness each pair counts (and its shear stiffness, 0 where it counts none), once
+  // a pair; then each disc's sums over its pair ends in the gather's order. A pair that
+  // counts nothing adds +0.0 to sums that start at +0.0 and only grow: the same bits as
+  // skipping it, with no branch in the sum.
   const size_t np = c.size();
   std::vector<double>& kn_of = s_.pair_kn;
   std::vector<double>& ks_of = s_.pair_ks;
@@ -128,32 +130,35 @@ double Engine::estimate_critical_dt() {
 #pragma omp parallel for schedule(static) if (np > size_t(4 * kParallelMinDiscs))
   for (size_t k = 0; k < np; ++k) {
     const size_t pm = mt_.count == 1 ? 0 : mt_.pair(p.mat[c.i[k]], p.mat[c.j[k]]);
-    kn_of[k] = pair_stiffness(k, pm);
-    ks_of[k] = mt_.ks_pair[pm];
+    const double kk = pair_stiffness(k, pm);
+    kn_of[k] = kk > 0.0 ? kk : 0.0;
+    ks_of[k] = kk > 0.0 ? mt_.ks_pair[pm] : 0.0;
   }
-  double v2max = 0.0;
-#pragma omp parallel for schedule(static) reduction(min   \
-                                                    : dt) \
-    reduction(max                                         \
+  // sqrt is monotone and correctly rounded, so the least of the square roots is the square
+  // root of the least ratio: one sqrt for all discs, the same dt.
+  double v2max = 0.0, trans = HUGE_VAL, rot = HUGE_VAL;
+#pragma omp parallel for schedule(static) reduction(min           \
+                                                    : trans, rot) \
+    reduction(max                                                 \
               : v2max) if (n > kParallelMinDiscs)
   for (long q = 0; q < n; ++q) {
     double kn_sum = wall_k[q], ks_sum = wall_k[q];
     for (uint32_t a = g.start[q]; a < g.start[q + 1]; ++a) {
       const uint32_t k = g.adj[a] >> 1;  // the end's pair
-      const double kk = kn_of[k];
-      if (kk <= 0.0) continue;
-      kn_sum += kk;
+      kn_sum += kn_of[k];
       ks_sum += ks_of[k];
     }
     if (kn_sum <= 0.0) {
       kn_sum = mt_.kn[p.mat[q]];
       ks_sum = mt_.ks[p.mat[q]];
     }
-    if (p.inv_m[q] > 0.0) dt = std::min(dt, std::sqrt(p.m[q] / kn_sum));
+    if (p.inv_m[q] > 0.0) trans = std::min(trans, p.m[q] / kn_sum);
     if (p.inv_i[q] > 0.0 && ks_sum > 0.0)
-      dt = std::min(dt, std::sqrt(p.inertia[q] / (ks_sum * p.r[q] * p.r[q])));
+      rot = std::min(rot, p.inertia[q] / (ks_sum * p.r[q] * p.r[q]));
     v2max = std::max(v2max, p.vx[q] * p.vx[q] + p.vy[q] * p.vy[q]);
   }
+  dt = std::min(dt, std::sqrt(trans));
+  dt = std::min(dt, std::sqrt(rot));
   // Kinematic limit: the fastest disc crosses at most a quarter of the skin per
   // step (after the safety factor); the guard stops a run at half of it.
   if (v2max > 0.0) dt = std::min(dt, 0.25 * m_.skin / std::sqrt(v2max) / m_.params.sim.dt_safety);
