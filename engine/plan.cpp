@@ -74,14 +74,15 @@ void law_constants(const Model& m, const StepPlan& plan, const MaterialTable& mt
   }
 }
 
-// Sorts adj[a, b) (ends) by the partner's id (runs are a few pairs long: insertion sort).
-void sort_run(std::vector<uint32_t>& adj, uint32_t a, uint32_t b, const ContactList& c,
-              const std::vector<uint32_t>& id) {
-  // End 2k is on i (partner j), end 2k + 1 on j (partner i).
-  auto partner = [&](uint32_t e) { return id[(e & 1) ? c.i[e >> 1] : c.j[e >> 1]]; };
-  for (uint32_t u = a + 1; u < b; ++u)
-    for (uint32_t v = u; v > a && partner(adj[v - 1]) > partner(adj[v]); --v)
-      std::swap(adj[v - 1], adj[v]);
+// Sorts key[a, b) (partner id << 32 | end; runs are a few pairs long: insertion sort). A
+// disc's partners are distinct discs, so the ids never tie and the end bits never decide.
+void sort_run(uint64_t* key, uint32_t a, uint32_t b) {
+  for (uint32_t u = a + 1; u < b; ++u) {
+    const uint64_t x = key[u];
+    uint32_t v = u;
+    for (; v > a && key[v - 1] > x; --v) key[v] = key[v - 1];
+    key[v] = x;
+  }
 }
 
 // The disc pass's copy of the plan (GatherPlan::offsets): offsets in doubles, each run
@@ -125,16 +126,22 @@ void gather_plan(const Model& m, Scratch& s) {
     mid[q] = g.start[q] + as_j[q + 1];
     g.start[q + 1] = mid[q] + as_i[q + 1];
   }
+  // Each slot takes its end with the partner's id above it (end 2k is on i, partner j;
+  // 2k + 1 on j, partner i), so that the sort compares plain integers.
   g.adj.resize(2 * np);
+  std::vector<uint64_t>& key = s.plan_keys;
+  key.resize(2 * np);
+  const std::vector<uint32_t>& id = m.p.id;
   std::vector<uint32_t> fill_j(g.start.begin(), g.start.end() - 1), fill_i(mid);
   for (size_t k = 0; k < np; ++k) {
-    g.adj[fill_j[c.j[k]]++] = uint32_t(2 * k + 1);
-    g.adj[fill_i[c.i[k]]++] = uint32_t(2 * k);
+    key[fill_j[c.j[k]]++] = uint64_t(id[c.i[k]]) << 32 | uint32_t(2 * k + 1);
+    key[fill_i[c.i[k]]++] = uint64_t(id[c.j[k]]) << 32 | uint32_t(2 * k);
   }
 #pragma omp parallel for schedule(static) if (n > size_t(kParallelMinDiscs))
   for (size_t q = 0; q < n; ++q) {
-    sort_run(g.adj, g.start[q], mid[q], c, m.p.id);
-    sort_run(g.adj, mid[q], g.start[q + 1], c, m.p.id);
+    sort_run(key.data(), g.start[q], mid[q]);
+    sort_run(key.data(), mid[q], g.start[q + 1]);
+    for (uint32_t a = g.start[q]; a < g.start[q + 1]; ++a) g.adj[a] = uint32_t(key[a]);
   }
   offset_plan(g, n, np);
 }

@@ -54,7 +54,8 @@ struct Scratch {
   std::vector<uint32_t> index_of_id;
   PairConstants law;
   GatherPlan plan;
-  std::vector<uint8_t> broke;  // per bond-list entry: kernels::BreakKind of this step
+  std::vector<uint64_t> plan_keys;  // the plan's sort: (partner id << 32 | end), by slot
+  std::vector<uint8_t> broke;       // per bond-list entry: kernels::BreakKind of this step
   std::vector<BreakEvent> breaks;
   // Per wall: whether it owns its end A / end B (a shared vertex belongs to one wall).
   std::vector<uint8_t> own_a, own_b;
