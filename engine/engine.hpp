@@ -70,7 +70,6 @@ class Engine {
   void serial_forces(size_t broken);
   double disc_share(int t, int nt);
   void end_step(double maxd2);
-  void pair_forces_from_ends();
   int threads() const;
   // The step before's dt. Velocities live at half steps, so the kick between two of
   // them spans the mean of the two steps around the force; a re-estimate inside a
@@ -90,9 +89,8 @@ class Engine {
 
   Model& m_;
   const simd::KernelSet& kernels_;
-  int64_t packed_at_ = -1;   // the step whose disc state the packed records hold
-  bool rebuilt_ = false;     // this step's rebuild estimated dt already
-  bool ends_fresh_ = false;  // the pair ends hold the current list's last evaluation
+  int64_t packed_at_ = -1;  // the step whose disc state the packed records hold
+  bool rebuilt_ = false;    // this step's rebuild estimated dt already
   View view_{};
   Scratch s_;
   StepPlan plan_;

@@ -54,7 +54,6 @@ void Engine::rebuild() {
 #endif
   packed_at_ = -1;
   rebuilt_ = true;
-  ends_fresh_ = false;
   ++times_.rebuilds;
   update_timestep();
   times_.neighbour += omp_get_wtime() - t0;
@@ -220,7 +219,6 @@ int64_t Engine::batch(int64_t steps) {
       serial([&] {
         size_t broken = 0;
         for (int u = 0; u < nt; ++u) broken += broken_of[u];
-        ends_fresh_ = true;
         times_.contacts += omp_get_wtime() - t_pairs;
         serial_forces(broken);
         t_discs = omp_get_wtime();
@@ -240,22 +238,8 @@ int64_t Engine::batch(int64_t steps) {
       if (stop) break;
     }
   }
-  if (ends_fresh_) pair_forces_from_ends();
   if (error) std::rethrow_exception(error);
   return done;
-}
-
-// ContactList::fx, fy (the force on j) for whoever reads the list between batches: end
-// 2k + 1 of the last evaluation holds it, so the kernels store it once a step, not twice.
-void Engine::pair_forces_from_ends() {
-  ContactList& c = m_.contacts;
-  const simd::EndForce* e = s_.ends.data();
-  const long np = static_cast<long>(c.size());
-#pragma omp parallel for schedule(static) if (np > 4 * kParallelMinDiscs)
-  for (long k = 0; k < np; ++k) {
-    c.fx[k] = e[2 * k + 1].fx;
-    c.fy[k] = e[2 * k + 1].fy;
-  }
 }
 
 void Engine::step() { run(1); }

@@ -174,8 +174,8 @@ simd::PairArrays pair_arrays(Model& m, Scratch& s) {
   // The pairs' ends, then the gather's pad (GatherPlan), which no kernel writes.
   s.ends.resize(2 * c.size() + 1);
   s.ends.back() = simd::EndForce{-0.0, -0.0, -0.0, -0.0};
-  return {c.i.data(),     c.j.data(),    c.fn.data(),   c.fs.data(),    c.pb_fn.data(),
-          c.pb_fs.data(), c.pb_m.data(), s.ends.data(), c.state.data(), s.broke.data()};
+  return {c.i.data(),    c.j.data(),  c.fn.data(), c.fs.data(),   c.pb_fn.data(), c.pb_fs.data(),
+          c.pb_m.data(), c.fx.data(), c.fy.data(), s.ends.data(), c.state.data(), s.broke.data()};
 }
 
 simd::PairLaw pair_law(const Model& m, const MaterialTable& mt, const Scratch& s) {

@@ -58,15 +58,20 @@ ROCKCUT_LANE uint32_t lane_bytes(Mask4 m) {
 ROCKCUT_LANE void store_bytes(uint8_t* p, uint8_t b) { *p = b; }
 ROCKCUT_LANE void store_bytes(uint8_t* p, uint32_t b) { std::memcpy(p, &b, sizeof b); }
 
-// A pair's outputs: both ends' records for the gather, {-f, ti} on i, {+f, tj} on j
-// (adding -f is subtracting f, bit for bit), f the force on j. ContactList::fx, fy are not
-// written here, each step: the engine copies them from the ends after a batch.
+// A pair's outputs: the force on j (ContactList::fx, fy) and both ends' records for the
+// gather: {-f, ti} on i, {+f, tj} on j (adding -f is subtracting f, bit for bit). The force
+// is stored twice on purpose: a copy from the ends after each batch was tried, and the cut
+// runs a batch a step, so the copy became one more pass over the pairs every step.
 ROCKCUT_LANE void store_ends(const PairArrays& p, size_t k, double fx, double fy, double ti,
                              double tj) {
+  p.fx[k] = fx;
+  p.fy[k] = fy;
   p.ends[2 * k] = EndForce{-fx, -fy, ti, 0.0};
   p.ends[2 * k + 1] = EndForce{fx, fy, tj, 0.0};
 }
 ROCKCUT_LANE void store_ends(const PairArrays& p, size_t k, Vec4 fx, Vec4 fy, Vec4 ti, Vec4 tj) {
+  store(p.fx + k, fx);
+  store(p.fy + k, fy);
   // Two 4 x 4 transposes: lanes (fx, fy, t, 0) become one record a pair end.
   const Vec4 z{}, nx = -fx, ny = -fy;
   Vec4* e = reinterpret_cast<Vec4*>(p.ends + 2 * k);

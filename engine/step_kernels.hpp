@@ -48,10 +48,10 @@ struct PairArrays {
   const uint32_t *i, *j;
   double *fn, *fs;               // linear springs (contact or contact bond) [N]
   double *pb_fn, *pb_fs, *pb_m;  // parallel bond [N], [N m]
-  EndForce* ends;                // both ends' force and torque, for the gather; the force on j is
-                   // end 2k + 1's (ContactList::fx, fy are filled from it after a batch)
-  uint8_t* state;  // PairState bits of this evaluation
-  uint8_t* broke;  // bond lists: kernels::BreakKind of this step
+  double *fx, *fy;               // force on j [N]
+  EndForce* ends;                // both ends' force and torque, for the gather
+  uint8_t* state;                // PairState bits of this evaluation
+  uint8_t* broke;                // bond lists: kernels::BreakKind of this step
 };
 
 // Constants of the pair laws. One material: the scalars; else per-pair arrays.
