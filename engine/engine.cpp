@@ -131,8 +131,8 @@ double Engine::estimate_critical_dt() {
   for (size_t k = 0; k < np; ++k) {
     const size_t pm = mt_.count == 1 ? 0 : mt_.pair(p.mat[c.i[k]], p.mat[c.j[k]]);
     const double kk = pair_stiffness(k, pm);
-    kn_of[k] = kk > 0.0 ? kk : 0.0;
-    ks_of[k] = kk > 0.0 ? mt_.ks_pair[pm] : 0.0;
+    kn_of[k] = kk <= 0.0 ? 0.0 : kk;  // (a NaN still counts, as it did when skipped by test)
+    ks_of[k] = kk <= 0.0 ? 0.0 : mt_.ks_pair[pm];
   }
   // sqrt is monotone and correctly rounded, so the least of the square roots is the square
   // root of the least ratio: one sqrt for all discs, the same dt.
