@@ -222,13 +222,15 @@ std::vector<int> contact_counts(const Model& m, double tol, bool walls) {
 // its three smallest. A plain sqrt, a few ulps from hypot and several times cheaper, screens
 // the discs first: hypot runs only within a margin, far wider than those ulps, of the
 // screen's third smallest, so the three smallest gaps are the same bits as over all discs.
-void near_gaps(const Model& m, size_t k, std::vector<double>& gaps) {
+void near_gaps(const Model& m, size_t k, std::vector<double>& screen, std::vector<double>& gaps) {
   const ParticleState& p = m.p;
   const size_t n = p.size();
+  screen.resize(n);
   double a = HUGE_VAL, b = HUGE_VAL, c = HUGE_VAL, rmax = 0.0;  // the three smallest, a <= b <= c
   for (size_t j = 0; j < n; ++j) {
     const double dx = p.x[j] - p.x[k], dy = p.y[j] - p.y[k];
     const double g = j == k ? HUGE_VAL : std::sqrt(dx * dx + dy * dy) - p.r[j] - p.r[k];
+    screen[j] = g;
     rmax = std::max(rmax, p.r[j]);
     if (g >= c) continue;
     c = g;
@@ -237,12 +239,9 @@ void near_gaps(const Model& m, size_t k, std::vector<double>& gaps) {
   }
   const double limit = c + 1e-8 * (std::abs(c) + 2.0 * rmax);
   gaps.clear();
-  for (size_t j = 0; j < n; ++j) {
-    if (j == k) continue;
-    const double dx = p.x[j] - p.x[k], dy = p.y[j] - p.y[k];
-    if (std::sqrt(dx * dx + dy * dy) - p.r[j] - p.r[k] <= limit)
-      gaps.push_back(std::hypot(dx, dy) - p.r[j] - p.r[k]);
-  }
+  for (size_t j = 0; j < n; ++j)
+    if (j != k && screen[j] <= limit)
+      gaps.push_back(std::hypot(p.x[j] - p.x[k], p.y[j] - p.y[k]) - p.r[j] - p.r[k]);
   for (const Wall& wl : m.walls.walls) gaps.push_back(wall_gap(m, k, wl));
 }
 
@@ -251,11 +250,11 @@ void near_gaps(const Model& m, size_t k, std::vector<double>& gaps) {
 int grow_floaters(Model& m, const std::vector<int>& counts, double rho, double extra, double cap,
                   GenProgress& g) {
   int grown = 0;
-  std::vector<double> gaps;
+  std::vector<double> gaps, screen;
   for (size_t k = 0; k < m.p.size(); ++k) {
     if (counts[k] >= 3) continue;
     g.tick();  // each floater searches all discs: long for a large specimen
-    near_gaps(m, k, gaps);
+    near_gaps(m, k, screen, gaps);
     if (gaps.size() < 3) continue;  // fewer than three bodies to touch
     std::partial_sort(gaps.begin(), gaps.begin() + 3, gaps.end());
     if (gaps[2] > cap * m.p.r[k]) continue;
