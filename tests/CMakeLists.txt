@@ -1,5 +1,9 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+# Every test program's main (tests/support/test_main.cpp): a folder of its own for the
+# files it writes, removed when its tests pass.
+add_library(rockcut_test_main STATIC support/test_main.cpp)
+target_link_libraries(rockcut_test_main PUBLIC GTest::gtest)
 # The folders mirror the sources; one executable per test file, so that a module's tests
 # build and run alone. Labels (ctest -L):
 #   unit       tests/<layer>/: the libraries alone, no rockcut binary (ctest -L unit)
@@ -18,7 +22,7 @@ function(rockcut_test src label)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
-  target_link_libraries(${name} PRIVATE rockcut_studies GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE rockcut_studies rockcut_test_main)
   if(ROCKCUT_SANITIZE)
     # The sanitizers check the libraries, built with the preset's optimisation; a test's own
     # code does little work, and unoptimised it compiles in 0.6 of the time.
