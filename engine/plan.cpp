@@ -146,6 +146,18 @@ void gather_plan(const Model& m, Scratch& s) {
   offset_plan(g, n, np);
 }
 
+// The pairs' record offsets in the packed discs (simd::PairArrays::i, j).
+void record_offsets(const ContactList& c, size_t discs, Scratch& s) {
+  constexpr uint32_t w = simd::kDoublesPerRecord;
+  if (discs > UINT32_MAX / w)
+    throw std::length_error(std::to_string(discs) + " discs: more than the " +
+                            std::to_string(UINT32_MAX / w) + " the pair kernels can address");
+  const size_t np = c.size();
+  s.hot_i.resize(np);
+  s.hot_j.resize(np);
+  for (size_t k = 0; k < np; ++k) s.hot_i[k] = c.i[k] * w, s.hot_j[k] = c.j[k] * w;
+}
+
 }  // namespace
 
 void plan_pairs(const Model& m, const StepPlan& plan, const MaterialTable& mt, Scratch& s) {
@@ -153,6 +165,7 @@ void plan_pairs(const Model& m, const StepPlan& plan, const MaterialTable& mt, S
   gather_plan(m, s);
   s.broke.assign(m.contacts.bonded, 0);
   const size_t n = m.p.size(), np = m.contacts.size();
+  record_offsets(m.contacts, n, s);
   if (s.wfx.size() != n) {
     s.wfx.assign(n, 0.0);
     s.wfy.assign(n, 0.0);
@@ -174,8 +187,9 @@ simd::PairArrays pair_arrays(Model& m, Scratch& s) {
   // The pairs' ends, then the gather's pad (GatherPlan), which no kernel writes.
   s.ends.resize(2 * c.size() + 1);
   s.ends.back() = simd::EndForce{-0.0, -0.0, -0.0, -0.0};
-  return {c.i.data(),    c.j.data(),  c.fn.data(), c.fs.data(),   c.pb_fn.data(), c.pb_fs.data(),
-          c.pb_m.data(), c.fx.data(), c.fy.data(), s.ends.data(), c.state.data(), s.broke.data()};
+  return {s.hot_i.data(), s.hot_j.data(), c.fn.data(),    c.fs.data(),
+          c.pb_fn.data(), c.pb_fs.data(), c.pb_m.data(),  c.fx.data(),
+          c.fy.data(),    s.ends.data(),  c.state.data(), s.broke.data()};
 }
 
 simd::PairLaw pair_law(const Model& m, const MaterialTable& mt, const Scratch& s) {

@@ -66,6 +66,8 @@ struct Scratch {
   // The pair kernels' packed disc records, refreshed every step, and their output per end.
   std::vector<simd::DiscHot> hot;
   std::vector<simd::EndForce> ends;
+  // Per pair: its discs' record offsets in hot (simd::PairArrays::i, j), at each plan.
+  std::vector<uint32_t> hot_i, hot_j;
   // Energy accounting (sized only when it is on): per pair and per disc terms of a step.
   std::vector<double> e_friction, e_viscous, e_damping, e_body;
 };

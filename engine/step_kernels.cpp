@@ -116,15 +116,22 @@ ROCKCUT_LANE bool any(Mask4 m) { return mask_bits(m) != 0; }
 
 // Positions and radii only (the first half of each record): enough to tell whether the
 // lanes' discs are near.
+// The record at offset `at` (PairArrays::i, j: doubles from the first record).
+ROCKCUT_LANE const DiscHot& record(const DiscHot* h, uint32_t at) {
+  return *reinterpret_cast<const DiscHot*>(reinterpret_cast<const double*>(h) + at);
+}
+ROCKCUT_LANE const Vec4* halves(const DiscHot* h, uint32_t at) {
+  return reinterpret_cast<const Vec4*>(reinterpret_cast<const double*>(h) + at);
+}
 ROCKCUT_LANE void places(const DiscHot* h, const uint32_t* idx, double& x, double& y, double& r) {
-  const DiscHot& d = h[*idx];
+  const DiscHot& d = record(h, *idx);
   x = d.x, y = d.y, r = d.r;
 }
 ROCKCUT_LANE void places(const DiscHot* h, const uint32_t* idx, Vec4& x, Vec4& y, Vec4& r) {
-  const Vec4* a0 = reinterpret_cast<const Vec4*>(&h[idx[0]]);
-  const Vec4* a1 = reinterpret_cast<const Vec4*>(&h[idx[1]]);
-  const Vec4* a2 = reinterpret_cast<const Vec4*>(&h[idx[2]]);
-  const Vec4* a3 = reinterpret_cast<const Vec4*>(&h[idx[3]]);
+  const Vec4* a0 = halves(h, idx[0]);
+  const Vec4* a1 = halves(h, idx[1]);
+  const Vec4* a2 = halves(h, idx[2]);
+  const Vec4* a3 = halves(h, idx[3]);
   const Vec4 t0 = __builtin_shufflevector(a0[0], a1[0], 0, 4, 2, 6);  // x0 x1 th0 th1
   const Vec4 t1 = __builtin_shufflevector(a0[0], a1[0], 1, 5, 3, 7);  // y0 y1 r0 r1
   const Vec4 t2 = __builtin_shufflevector(a2[0], a3[0], 0, 4, 2, 6);
@@ -134,11 +141,11 @@ ROCKCUT_LANE void places(const DiscHot* h, const uint32_t* idx, Vec4& x, Vec4& y
   r = __builtin_shufflevector(t1, t3, 2, 3, 6, 7);
 }
 
-// The discs of the lanes, idx[0 .. width), from their packed records.
+// The discs of the lanes, at record offsets idx[0 .. width), from their packed records.
 ROCKCUT_LANE void discs(const DiscHot* h, const uint32_t* idx, double& x, double& y, double& vx,
                         double& vy, double& w, double& r) {
   places(h, idx, x, y, r);
-  const DiscHot& d = h[*idx];
+  const DiscHot& d = record(h, *idx);
   vx = d.vx, vy = d.vy, w = d.w;
 }
 ROCKCUT_LANE void discs(const DiscHot* h, const uint32_t* idx, Vec4& x, Vec4& y, Vec4& vx, Vec4& vy,
@@ -146,10 +153,10 @@ ROCKCUT_LANE void discs(const DiscHot* h, const uint32_t* idx, Vec4& x, Vec4& y,
   // Two aligned loads a disc (the records are 64-byte aligned): (x, y, theta, r) and
   // (vx, vy, w, 0), then a transpose of each four.
   places(h, idx, x, y, r);
-  const Vec4* a0 = reinterpret_cast<const Vec4*>(&h[idx[0]]);
-  const Vec4* a1 = reinterpret_cast<const Vec4*>(&h[idx[1]]);
-  const Vec4* a2 = reinterpret_cast<const Vec4*>(&h[idx[2]]);
-  const Vec4* a3 = reinterpret_cast<const Vec4*>(&h[idx[3]]);
+  const Vec4* a0 = halves(h, idx[0]);
+  const Vec4* a1 = halves(h, idx[1]);
+  const Vec4* a2 = halves(h, idx[2]);
+  const Vec4* a3 = halves(h, idx[3]);
   const Vec4 u0 = __builtin_shufflevector(a0[1], a1[1], 0, 4, 2, 6);  // vx0 vx1 w0 w1
   const Vec4 u1 = __builtin_shufflevector(a0[1], a1[1], 1, 5, 3, 7);  // vy0 vy1 0 0
   const Vec4 u2 = __builtin_shufflevector(a2[1], a3[1], 0, 4, 2, 6);

@@ -22,6 +22,9 @@ struct alignas(64) DiscHot {
   double vx, vy, w, zero;  // [m/s], [m/s], [rad/s], 0
 };
 
+constexpr uint32_t kDoublesPerRecord = sizeof(DiscHot) / sizeof(double);
+static_assert(kDoublesPerRecord == 8, "a record is one scaled load away from its offset");
+
 // The force and torque a pair puts on one of its discs (an "end": pair k's are 2k, on i,
 // and 2k + 1, on j), laid out so that the gather adds one record a contact.
 struct alignas(32) EndForce {
@@ -45,6 +48,9 @@ struct DiscSink {
 
 // One range of the pair list: persistent forces, outputs, and per-pair constants.
 struct PairArrays {
+  // The pairs' discs as offsets of their records in DiscArrays::hot, in doubles (index x 8,
+  // kDoublesPerRecord): the address is then one scaled load, where a disc index cost a
+  // shift and an add per lane. ContactList::i, j keep the indices.
   const uint32_t *i, *j;
   double *fn, *fs;               // linear springs (contact or contact bond) [N]
   double *pb_fn, *pb_fs, *pb_m;  // parallel bond [N], [N m]
