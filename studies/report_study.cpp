@@ -19,9 +19,12 @@ namespace fs = std::filesystem;
 
 namespace rockcut {
 
+// A study reads no term of the energy budget, and the ledger costs a tenth of a cut's
+// instructions (it changes no bit of the cut): off, as the movie is, unless --set asks.
 std::vector<std::string> study_quick_sets() {
   return {"block.width_mm=30",           "block.height_mm=14",      "pick.cut_depth_mm=6",
-          "cut.stop_penetration_mm=1.0", "output.maps_at_mm=[1.0]", "output.movie_every_mm=0"};
+          "cut.stop_penetration_mm=1.0", "output.maps_at_mm=[1.0]", "output.movie_every_mm=0",
+          "output.energy=false"};
 }
 
 namespace {
@@ -29,7 +32,7 @@ namespace {
 std::vector<std::string> base_sets(bool quick) {
   if (quick) return study_quick_sets();
   return {"cut.stop_penetration_mm=" + std::to_string(paper::kStudyPenetration_mm),
-          "output.maps_at_mm=[2.0]", "output.movie_every_mm=0"};
+          "output.maps_at_mm=[2.0]", "output.movie_every_mm=0", "output.energy=false"};
 }
 
 std::string fmt(double v, int prec = 3) { return format_g(v, prec); }
