@@ -114,8 +114,6 @@ ROCKCUT_LANE bool any(bool m) { return m; }
 ROCKCUT_LANE int64_t count(Mask4 m) { return __builtin_popcount(unsigned(mask_bits(m))); }
 ROCKCUT_LANE bool any(Mask4 m) { return mask_bits(m) != 0; }
 
-// Positions and radii only (the first half of each record): enough to tell whether the
-// lanes' discs are near.
 // The record at offset `at` (PairArrays::i, j: doubles from the first record).
 ROCKCUT_LANE const DiscHot& record(const DiscHot* h, uint32_t at) {
   return *reinterpret_cast<const DiscHot*>(reinterpret_cast<const double*>(h) + at);
@@ -123,6 +121,9 @@ ROCKCUT_LANE const DiscHot& record(const DiscHot* h, uint32_t at) {
 ROCKCUT_LANE const Vec4* halves(const DiscHot* h, uint32_t at) {
   return reinterpret_cast<const Vec4*>(reinterpret_cast<const double*>(h) + at);
 }
+
+// Positions and radii only (the first half of each record): enough to tell whether the
+// lanes' discs are near.
 ROCKCUT_LANE void places(const DiscHot* h, const uint32_t* idx, double& x, double& y, double& r) {
   const DiscHot& d = record(h, *idx);
   x = d.x, y = d.y, r = d.r;
