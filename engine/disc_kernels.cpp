@@ -24,17 +24,32 @@ ROCKCUT_LANE void transpose(Vec4& r0, Vec4& r1, Vec4& r2, Vec4& r3) {
 }
 
 // The sum of disc q's pair ends, in ascending partner id (12f891a's order, whatever the
-// disc order), onto f: its gravity and wall forces (fx, fy, t, 0). Two ends a turn, one
-// after the other (the same sum): the runs have even lengths.
+// disc order), onto f: its gravity and wall forces (fx, fy, t, 0). Its ends are lane q % 4
+// of its block's offsets (DiscUpdate::start); the block's pads add -0.0, which changes no
+// sum. Two ends a turn, one after the other (the same sum): a block's length is even.
 ROCKCUT_LANE Vec4 add_ends(const DiscUpdate& u, size_t q, const Vec4& f0) {
   Vec4 f = f0;
   const double* __restrict ends = reinterpret_cast<const double*>(u.ends);
   const uint32_t* __restrict at = u.offsets;
-  for (uint32_t a = u.start[q]; a < u.start[q + 1]; a += 2) {
+  for (uint32_t a = u.start[q / 4] + uint32_t(q % 4); a < u.start[q / 4 + 1]; a += 8) {
     f += load<Vec4>(ends + at[a]);
-    f += load<Vec4>(ends + at[a + 1]);
+    f += load<Vec4>(ends + at[a + 4]);
   }
   return f;
+}
+
+// The same for the four discs of block q / 4, as rows: one loop, four independent sums.
+ROCKCUT_LANE void add_block_ends(const DiscUpdate& u, size_t q, Vec4& f0, Vec4& f1, Vec4& f2,
+                                 Vec4& f3) {
+  const double* __restrict ends = reinterpret_cast<const double*>(u.ends);
+  const uint32_t* __restrict at = u.offsets + u.start[q / 4];
+  const uint32_t* const last = u.offsets + u.start[q / 4 + 1];
+  for (; at < last; at += 8) {
+    f0 += load<Vec4>(ends + at[0]), f1 += load<Vec4>(ends + at[1]);
+    f2 += load<Vec4>(ends + at[2]), f3 += load<Vec4>(ends + at[3]);
+    f0 += load<Vec4>(ends + at[4]), f1 += load<Vec4>(ends + at[5]);
+    f2 += load<Vec4>(ends + at[6]), f3 += load<Vec4>(ends + at[7]);
+  }
 }
 
 // Disc q's unbalanced force and torque (fx, fy, t, 0): gravity, walls, then its ends.
@@ -64,8 +79,7 @@ ROCKCUT_LANE void block_force(const DiscUpdate& u, size_t q, Vec4& fx, Vec4& fy,
   }
   Vec4 f3{};
   transpose(fx, fy, ft, f3);
-  fx = add_ends(u, q, fx), fy = add_ends(u, q + 1, fy);
-  ft = add_ends(u, q + 2, ft), f3 = add_ends(u, q + 3, f3);
+  add_block_ends(u, q, fx, fy, ft, f3);
   transpose(fx, fy, ft, f3);
 }
 

@@ -182,9 +182,9 @@ size_t Engine::memory_bytes() const {
         &s.e_body})
     b += cap(*v);
   b += fields::bytes(s.next_contacts);
-  b += cap(s.candidates) + cap(s.broke) + cap(s.own_a) + cap(s.own_b) + cap(s.breaks) + cap(s.hot) +
-       cap(s.ends) + cap(s.merge_keep) + cap(s.merge_loose) + cap(s.merge_from) + cap(s.merge_key) +
-       cap(s.plan_keys);
+  b += cap(s.cell_discs) + cap(s.candidates) + cap(s.broke) + cap(s.own_a) + cap(s.own_b) +
+       cap(s.breaks) + cap(s.hot) + cap(s.ends) + cap(s.merge_keep) + cap(s.merge_loose) +
+       cap(s.merge_from) + cap(s.merge_key) + cap(s.plan_keys);
   for (const auto& v : s.pairs) b += cap(v);
   return b;
 }

@@ -52,6 +52,26 @@ void build_cells(const ParticleState& p, double skin, Scratch& s) {
   for (size_t c = 0; c < nc; ++c) s.cell_start[c + 1] += s.cell_start[c];
   std::vector<uint32_t> fill(s.cell_start.begin(), s.cell_start.end() - 1);
   for (size_t k = 0; k < n; ++k) s.cell_items[fill[s.cell_of[k]]++] = static_cast<uint32_t>(k);
+  // The discs again in cell order, so that the candidate scan reads each row of three
+  // cells as one contiguous run.
+  s.cell_discs.resize(n);
+  for (size_t q = 0; q < n; ++q) {
+    const uint32_t k = s.cell_items[q];
+    s.cell_discs[q] = CellDisc{p.x[k], p.y[k], p.r[k], p.id[k], k};
+  }
+}
+
+// Disc i's candidates of higher id among cell discs [a, b), appended to row in cell
+// order. Every disc is written and the count grows only where it passes, so the loop has
+// no branch on the test (taken about half the time, it was mispredicted as often).
+size_t scan_cells(const CellDisc* __restrict c, uint32_t a, uint32_t b, uint32_t i,
+                  const CellDisc& di, double skin, uint64_t* __restrict row, size_t count) {
+  for (uint32_t q = a; q < b; ++q) {
+    const double dx = c[q].x - di.x, dy = c[q].y - di.y, cut = di.r + c[q].r + skin;
+    row[count] = pair_key(i, c[q].index);
+    count += size_t((c[q].id > di.id) & (dx * dx + dy * dy < cut * cut));
+  }
+  return count;
 }
 
 // Candidate keys (i, j) within r_i + r_j + skin, i the disc of the lower id, sorted:
@@ -62,36 +82,32 @@ void candidate_pairs(const ParticleState& p, double skin, Scratch& s, std::vecto
   s.pairs.resize(nthreads);
   for (auto& v : s.pairs) v.clear();  // a region of fewer threads leaves some unused
   const long n = static_cast<long>(p.size());
-  const double* __restrict x = p.x.data();
-  const double* __restrict y = p.y.data();
-  const double* __restrict r = p.r.data();
-  const uint32_t* __restrict id = p.id.data();
+  const CellDisc* cells = s.cell_discs.data();
 #pragma omp parallel if (n > kParallelMinDiscs)
   {
     std::vector<uint64_t>& mine = s.pairs[omp_get_thread_num()];
     mine.clear();
+    std::vector<uint64_t> row;
 #pragma omp for schedule(static)
     for (long i = 0; i < n; ++i) {
-      const size_t first = mine.size();
       const uint32_t c0 = s.cell_of[i];
       const int cx = int(c0 % uint32_t(s.nx)), cy = int(c0 / uint32_t(s.nx));
-      const double xi = x[i], yi = y[i], ri = r[i];
-      const uint32_t idi = id[i];
-      for (int gy = std::max(0, cy - 1); gy <= std::min(s.ny - 1, cy + 1); ++gy) {
-        const uint32_t row = uint32_t(gy) * s.nx;
-        const uint32_t a = s.cell_start[row + std::max(0, cx - 1)];
-        const uint32_t b = s.cell_start[row + std::min(s.nx - 1, cx + 1) + 1];
-        // The three cells of a row are contiguous in cell_items.
-        for (uint32_t q = a; q < b; ++q) {
-          const uint32_t j = s.cell_items[q];
-          const double dx = x[j] - xi, dy = y[j] - yi, cut = ri + r[j] + skin;
-          if (id[j] > idi && dx * dx + dy * dy < cut * cut)
-            mine.push_back(pair_key(uint32_t(i), j));
-        }
-      }
+      const CellDisc di{p.x[i], p.y[i], p.r[i], p.id[i], uint32_t(i)};
+      const int y0 = std::max(0, cy - 1), y1 = std::min(s.ny - 1, cy + 1);
+      const uint32_t x0 = uint32_t(std::max(0, cx - 1)), x1 = uint32_t(std::min(s.nx - 1, cx + 1));
+      // The three cells of a row are contiguous in cell order.
+      size_t span = 0;
+      for (int gy = y0; gy <= y1; ++gy)
+        span += s.cell_start[gy * s.nx + x1 + 1] - s.cell_start[gy * s.nx + x0];
+      if (row.size() < span) row.resize(span);
+      size_t count = 0;
+      for (int gy = y0; gy <= y1; ++gy)
+        count = scan_cells(cells, s.cell_start[gy * s.nx + x0], s.cell_start[gy * s.nx + x1 + 1],
+                           uint32_t(i), di, skin, row.data(), count);
       // Rows are short: insertion sort.
-      for (size_t u = first + 1; u < mine.size(); ++u)
-        for (size_t v = u; v > first && mine[v - 1] > mine[v]; --v) std::swap(mine[v - 1], mine[v]);
+      for (size_t u = 1; u < count; ++u)
+        for (size_t v = u; v > 0 && row[v - 1] > row[v]; --v) std::swap(row[v - 1], row[v]);
+      mine.insert(mine.end(), row.begin(), row.begin() + long(count));
     }
   }
   out.clear();

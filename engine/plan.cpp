@@ -85,26 +85,35 @@ void sort_run(uint64_t* key, uint32_t a, uint32_t b) {
   }
 }
 
-// The disc pass's copy of the plan (GatherPlan::offsets): offsets in doubles, each run
-// padded to an even length with the pad end 2 np.
+// The disc pass's copy of the plan (GatherPlan::offsets): offsets in doubles, four discs
+// (a block of the disc pass) interleaved, entry 4 t + l of a block being end t of its disc
+// l. Each block's runs are padded with the pad end 2 np to the longest of them, rounded
+// up to even: the pass then sums a block in one loop of four independent chains, where it
+// ran four loops a block, each to its own disc's length.
 void offset_plan(GatherPlan& g, size_t n, size_t np) {
   constexpr size_t kDoublesPerEnd = sizeof(simd::EndForce) / sizeof(double);
   if ((2 * np + 1) * kDoublesPerEnd > UINT32_MAX)
     throw std::runtime_error("the gather plan: " + std::to_string(np) +
                              " pairs are more than its 32-bit offsets reach (about 5e8)");
-  g.offset_start.resize(n + 1);
+  const size_t blocks = (n + 3) / 4;
+  g.offset_start.resize(blocks + 1);
   g.offset_start[0] = 0;
-  for (size_t q = 0; q < n; ++q) {
-    const uint32_t len = g.start[q + 1] - g.start[q];
-    g.offset_start[q + 1] = g.offset_start[q] + len + (len & 1);
+  size_t total = 0;
+  for (size_t b = 0; b < blocks; ++b) {
+    uint32_t longest = 0;
+    for (size_t q = 4 * b; q < std::min(n, 4 * b + 4); ++q)
+      longest = std::max(longest, g.start[q + 1] - g.start[q]);
+    total += 4 * size_t(longest + (longest & 1));
+    if (total > UINT32_MAX)
+      throw std::runtime_error("the gather plan: more than 2^32 entries for " + std::to_string(n) +
+                               " discs");
+    g.offset_start[b + 1] = uint32_t(total);
   }
-  g.offsets.resize(g.offset_start[n]);
-  const uint32_t pad = uint32_t(2 * np * kDoublesPerEnd);
+  g.offsets.assign(total, uint32_t(2 * np * kDoublesPerEnd));
   for (size_t q = 0; q < n; ++q) {
-    uint32_t o = g.offset_start[q];
-    for (uint32_t a = g.start[q]; a < g.start[q + 1]; ++a)
-      g.offsets[o++] = uint32_t(g.adj[a] * kDoublesPerEnd);
-    if (o < g.offset_start[q + 1]) g.offsets[o] = pad;
+    uint32_t o = g.offset_start[q / 4] + uint32_t(q % 4);
+    for (uint32_t a = g.start[q]; a < g.start[q + 1]; ++a, o += 4)
+      g.offsets[o] = uint32_t(g.adj[a] * kDoublesPerEnd);
   }
 }
 

@@ -37,11 +37,18 @@ struct GatherPlan {
   std::vector<uint32_t> offset_start, offsets;
 };
 
+// A disc as the candidate scan reads it, in cell order.
+struct CellDisc {
+  double x, y, r;
+  uint32_t id, index;
+};
+
 struct Scratch {
   // Cell list over the disc bounding box.
   double cell = 0, ox = 0, oy = 0;
   int nx = 0, ny = 0;
   std::vector<uint32_t> cell_start, cell_items, cell_of;
+  std::vector<CellDisc> cell_discs;  // cell_items' discs
   // Per-thread buffers (static schedule: thread t owns a contiguous chunk, so
   // concatenating in thread order keeps the global order fixed).
   std::vector<std::vector<uint64_t>> pairs;

@@ -84,10 +84,11 @@ struct PairVariant {
 
 // The gather and the centred-difference update of discs [begin, end).
 struct DiscUpdate {
-  // The ends of disc q's pairs, at offsets[start[q] .. start[q + 1]) in doubles from ends,
-  // in ascending partner id (those where q is j first, then those where q is i): every sum
-  // has one order whatever the disc order, 12f891a's. Each run has an even length, padded
-  // with the offset of a -0.0 record (GatherPlan).
+  // The ends of disc q's pairs, as offsets in doubles from ends, in ascending partner id
+  // (those where q is j first, then those where q is i): every sum has one order whatever
+  // the disc order, 12f891a's. Four discs a block: block b's entries are
+  // offsets[start[b] .. start[b + 1]), entry 4 t + l being end t of disc 4 b + l, and
+  // each run is padded with the offset of a -0.0 record to the block's even length.
   const uint32_t *start, *offsets;
   const EndForce* ends;    // pair outputs
   double *wfx, *wfy, *wt;  // wall forces of the step, cleared here

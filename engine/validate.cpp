@@ -57,17 +57,21 @@ void check_plan(const Model& m, const Scratch& s) {
       if (e >= seen.size() || seen[e]++) broken("a pair end missing or twice in the plan", k);
       if ((e % 2 ? c.j[k] : c.i[k]) != q) broken("a pair end under another disc", k);
     }
-  // The disc pass's copy: the same ends in the same order, then at most one pad.
+  // The disc pass's copy: each disc's ends in the same order in its lane of its block,
+  // then pads to the block's even length.
   constexpr uint32_t kPer = sizeof(simd::EndForce) / sizeof(double);
   const uint32_t pad = uint32_t(2 * c.size()) * kPer;
-  if (g.offset_start.size() != n + 1 || g.offsets.size() != g.offset_start[n])
+  const size_t blocks = (n + 3) / 4;
+  if (g.offset_start.size() != blocks + 1 || g.offsets.size() != g.offset_start[blocks])
     broken("the gather offsets' size", 0);
-  for (size_t q = 0; q < n; ++q) {
-    const uint32_t len = g.start[q + 1] - g.start[q], o = g.offset_start[q];
-    if (g.offset_start[q + 1] - o != len + (len & 1)) broken("a gather run's length", q);
-    for (uint32_t a = 0; a < len; ++a)
-      if (g.offsets[o + a] != g.adj[g.start[q] + a] * kPer) broken("a gather offset", q);
-    if ((len & 1) && g.offsets[o + len] != pad) broken("a gather run's pad", q);
+  for (size_t q = 0; q < 4 * blocks; ++q) {
+    const uint32_t o = g.offset_start[q / 4], width = g.offset_start[q / 4 + 1] - o;
+    const uint32_t len = q < n ? g.start[q + 1] - g.start[q] : 0;
+    if (width % 8 || width / 4 < len) broken("a gather block's length", q);
+    for (uint32_t t = 0; t < width / 4; ++t) {
+      const uint32_t at = g.offsets[o + 4 * t + q % 4];
+      if (at != (t < len ? g.adj[g.start[q] + t] * kPer : pad)) broken("a gather offset", q);
+    }
   }
 }
 
