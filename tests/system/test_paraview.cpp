@@ -22,6 +22,17 @@ bool have(const char* tool) {
   return std::system((std::string("command -v ") + tool + " >/dev/null 2>&1").c_str()) == 0;
 }
 
+// xvfb-run -a can leave its Xvfb running with no parent: one was found long after a suite
+// had passed. Each try's server has its -auth file under this program's TMPDIR
+// (tests/support/test_main.cpp), so a server left there is this test's. ("[X]vfb": the
+// pattern then does not match the shell that runs pkill.)
+void stop_stray_servers() {
+  const char* tmp = std::getenv("TMPDIR");
+  if (!tmp || !*tmp) return;
+  const std::string kill = "pkill -f '[X]vfb .*-auth " + std::string(tmp) + "/' >/dev/null 2>&1";
+  [[maybe_unused]] const int rc = std::system(kill.c_str());  // 1: none was left
+}
+
 }  // namespace
 
 TEST(ParaView, DrawsDiscsCracksByTypeAndThePick) {
@@ -52,6 +63,7 @@ TEST(ParaView, DrawsDiscsCracksByTypeAndThePick) {
     std::this_thread::sleep_for(std::chrono::seconds(2));
     rc = std::system(draw.c_str());
   }
+  stop_stray_servers();
   ASSERT_EQ(rc, 0) << draw << " (see " << out << "/pvbatch.log)";
   const rockcut::render::Image img = rockcut::render::read_png(png);
   ASSERT_EQ(img.width, 800);
