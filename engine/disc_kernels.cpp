@@ -181,7 +181,8 @@ ROCKCUT_LANE double disc_row(const DiscUpdate& u, size_t q) {
 // The disc pass over discs [begin, end): each disc's force sum, local damping, the
 // centred-difference update and the write-back of its arrays, four discs at a time
 // (lanes = discs), the rest one at a time. Returns the largest squared displacement since
-// the last rebuild (a max: the same whatever the grouping).
+// the last rebuild (a max: the same whatever the grouping). begin is a block's first disc
+// (a multiple of 4, as engine_step.cpp's share() gives): the plan is laid out by blocks.
 // (MEM: 1 index + 32 bytes a pair end; 64 bytes of record, ~12 doubles read and 9 written
 // a disc)
 template <bool kWalls, bool kDamp, bool kGravity, bool kEnergy>

@@ -63,7 +63,7 @@ void build_cells(const ParticleState& p, double skin, Scratch& s) {
 
 // Disc i's candidates of higher id among cell discs [a, b), appended to row in cell
 // order. Every disc is written and the count grows only where it passes, so the loop has
-// no branch on the test (taken about half the time, it was mispredicted as often).
+// no branch on the test: it passes about half the time, which no predictor can follow.
 size_t scan_cells(const CellDisc* __restrict c, uint32_t a, uint32_t b, uint32_t i,
                   const CellDisc& di, double skin, uint64_t* __restrict row, size_t count) {
   for (uint32_t q = a; q < b; ++q) {

@@ -119,7 +119,7 @@ struct KernelSet {
                            size_t begin, size_t end, PairVariant);
   // Sums the forces of discs [begin, end), damps and integrates them in their packed
   // records and writes their arrays (DiscUpdate::sink); returns the largest squared
-  // displacement since the rebuild.
+  // displacement since the rebuild. begin is a multiple of 4: the plan's blocks.
   double (*discs)(const DiscUpdate&, size_t begin, size_t end, DiscVariant);
 };
 
