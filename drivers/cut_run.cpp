@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <limits>
 #include <memory>
@@ -278,13 +279,32 @@ struct CutRunner {
     }
   }
 
+  // A movie's pictures are drawn by a worker at idle priority, and its ffmpeg, which a team
+  // on every core leaves no core: on the 2-core VM the default cut took a median 17.1 s
+  // (11.8-20.5) on 2 threads against 14.8 s (14.4-15.1) on 1 (8 runs each,
+  // docs/findings/speed.md). So a run that draws one, given no thread count (--threads or
+  // OMP_NUM_THREADS), steps on one core fewer than it has.
+  void leave_a_core_to_the_movie(bool movie_on) const {
+    const int nt = omp_get_max_threads();
+    if (!movie_on || opt.threads > 0 || std::getenv("OMP_NUM_THREADS") || nt < 2 ||
+        nt < omp_get_num_procs())
+      return;
+    omp_set_num_threads(nt - 1);
+    if (!opt.quiet)
+      std::fprintf(stderr,
+                   "rockcut: stepping on %d of %d threads, leaving one to the movie's pictures "
+                   "(--threads N to choose)\n",
+                   nt - 1, nt);
+  }
+
   int loop() {
+    const bool movie_on = opt.sink && s.movie_every > 0;
+    leave_a_core_to_the_movie(movie_on);
     Engine e(m);
     install_stop_handlers();
     ProgressOptions po;
     if (opt.quiet) po.mode = ProgressMode::kQuiet;
     Progress progress("cut", "mm", po);
-    const bool movie_on = opt.sink && s.movie_every > 0;
     CheckpointClock clock(cfg);
     const auto elapsed = [&] { return clock.elapsed(); };
     if (m.step == 0) observe(movie_on);

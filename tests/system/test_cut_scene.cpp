@@ -1,6 +1,7 @@
 // The cut scene end to end on a small block: every summary key the issue names is
 // present, and the counts agree with the crack log and the history.
 #include <gtest/gtest.h>
+#include <sched.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -216,4 +217,39 @@ TEST(CutScene, EachChipIsStampedWithTheCheckThatFoundItOff) {
   for (const auto& row : rows)
     if (row[1] == double(at.step)) at_pen = row[0];
   EXPECT_NEAR(at_pen, when, 1e-6) << "frame step " << at.step;  // the CSV keeps 10 digits
+}
+
+namespace {
+
+int allowed_cpus() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  return sched_getaffinity(0, sizeof set, &set) == 0 ? CPU_COUNT(&set) : 1;
+}
+
+// The small cut with a movie of six frames, with no --threads; env is prefixed.
+nlohmann::json movie_cut(const std::string& name, const std::string& env) {
+  const std::string data = ROCKCUT_TEST_DATA;
+  const std::string out = fs::temp_directory_path() / (name + std::to_string(getpid()));
+  fs::remove_all(out);
+  const std::string cmd =
+      "env -u OMP_NUM_THREADS " + env + " " + std::string(ROCKCUT_BINARY) + " run " + data +
+      "/../../scenes/cut.toml --out " + out + " --quiet --set material=" + data + "/prov5.toml" +
+      " --set block.width_mm=30 --set block.height_mm=20 --set pick.cut_depth_mm=8" +
+      " --set cut.stop_penetration_mm=0.6 --set output.movie_every_mm=0.1" +
+      " --set output.image_width_px=320 --set output.image_height_px=200" +
+      " --set output.maps_at_mm=[0.6] --set output.results_h5=false";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  return nlohmann::json::parse(std::ifstream(out + "/summary.json"));
+}
+
+}  // namespace
+
+// A movie's picture worker needs a core of its own: with no thread count given, a run that
+// draws one steps on one thread fewer than the CPUs it may use; OMP_NUM_THREADS still rules.
+TEST(CutScene, AMovieRunLeavesACoreToThePictures) {
+  const int cpus = allowed_cpus();
+  if (cpus < 2) GTEST_SKIP() << "one CPU: nothing to leave";
+  EXPECT_EQ(movie_cut("rockcut_cut_movie_", "")["threads"].get<int>(), cpus - 1);
+  EXPECT_EQ(movie_cut("rockcut_cut_movie_omp_", "OMP_NUM_THREADS=2")["threads"].get<int>(), 2);
 }
