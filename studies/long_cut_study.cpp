@@ -189,6 +189,14 @@ LongCutStudy run_long_cut_study(const std::string& out_dir, const std::string& s
   o.out_dir = (fs::path(out_dir) / "runs").string();
   check_sweep_rows(t, o);
   const SweepResult sw = run_sweep(t, o);
+  if (sw.stopped) {  // no table of a part of the seeds; the same command resumes
+    for (const char* f : {"long_cut.json", "long_cut.md"}) fs::remove(fs::path(out_dir) / f);
+    write_sweep_csv(t, o);
+    LongCutStudy r;
+    r.seeds = seeds;
+    r.sweep = sw;
+    return r;
+  }
   std::vector<nlohmann::json> sums;
   std::vector<int> done;
   for (size_t k = 0; k < t.rows.size(); ++k) {

@@ -52,6 +52,7 @@ LongCutStudy read_long_cut_json(const std::string& path);
 // Runs seeds 1..N of `scene` (with `sets`) into out_dir/runs/s<N>, then writes
 // out_dir/long_cut.json and long_cut.md (and sweep.csv). With `against` (a folder of an
 // earlier long-cut study), also the change of each metric from that study to this one.
+// Stopped by a signal (sweep.stopped), it writes no table and removes an earlier one.
 LongCutStudy run_long_cut_study(const std::string& out_dir, const std::string& scene, int seeds,
                                 const std::vector<std::string>& sets, SweepOptions o,
                                 const std::string& against = "");

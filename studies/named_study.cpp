@@ -14,6 +14,15 @@ std::string default_cut_scene() {
   return std::string(ROCKCUT_SOURCE_DIR) + "/scenes/cut.toml";
 }
 
+void remove_study_tables(const std::string& out_dir) {
+  for (const char* f : {"table.csv", "table.json", "table.md", "fig10_corner_radius.png",
+                        "fig11_rock_strength.png", "specific_energy_bars.png"}) {
+    std::error_code ec;
+    fs::remove(fs::path(out_dir) / f, ec);
+    if (ec) throw std::runtime_error((fs::path(out_dir) / f).string() + ": " + ec.message());
+  }
+}
+
 StudyRun run_named_study(const std::string& kind, const std::string& out_dir,
                          const std::string& scene, int seeds, bool quick,
                          const std::vector<std::string>& sets, SweepOptions o,
@@ -36,6 +45,14 @@ StudyRun run_named_study(const std::string& kind, const std::string& out_dir,
   o.out_dir = (fs::path(out_dir) / "runs").string();
   const SweepTable t = study_table(spec, out_dir);
   run.sweep = run_study(spec, t, o);
+  if (run.sweep.stopped) {
+    // Outputs are complete or absent: a stopped study leaves its finished runs (the same
+    // command resumes them) and the rows' status, but no table of a part of the seeds.
+    remove_study_tables(out_dir);
+    write_sweep_csv(t, o);
+    run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return run;
+  }
   run.stats = study_stats(spec, t, o);
   run.trends =
       kind == "corner-radius" ? corner_radius_trends(run.stats) : rock_strength_trends(run.stats);

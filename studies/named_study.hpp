@@ -18,11 +18,16 @@ struct StudyRun {
   std::string note;    // e.g. provisional materials
   double seconds = 0;  // wall time of the whole study
 };
-// material_suffix picks rockN<suffix> (e.g. "-fine"); those must all exist.
+// material_suffix picks rockN<suffix> (e.g. "-fine"); those must all exist. A study
+// stopped by a signal (sweep.stopped) writes no table: it removes an earlier run's tables
+// and figures from out_dir and leaves stats and trends empty.
 StudyRun run_named_study(const std::string& kind, const std::string& out_dir,
                          const std::string& scene, int seeds, bool quick,
                          const std::vector<std::string>& sets, SweepOptions o,
                          const std::string& material_suffix = "");
+
+// Removes out_dir's table.csv, table.json, table.md and the study's figures.
+void remove_study_tables(const std::string& out_dir);
 
 // scenes/cut.toml of the working folder, else of the source tree.
 std::string default_cut_scene();

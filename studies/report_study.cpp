@@ -166,7 +166,11 @@ SweepResult run_study(const StudySpec& s, const SweepTable& t, const SweepOption
   std::vector<size_t> first, rest;
   for (size_t r = 0; r < t.rows.size(); ++r) (r < size_t(s.seeds) ? first : rest).push_back(r);
   SweepResult a = run_sweep(t, o, &first);
-  if (a.stopped) return a;
+  if (a.stopped) {
+    for (size_t r : rest)  // so that the count of what is finished is true
+      if (sweep_row_finished(t.rows[r], o)) a.rows[r].status = RowStatus::kSkipped, ++a.skipped;
+    return a;
+  }
   const SweepResult b = run_sweep(t, o, &rest);
   for (size_t r : rest) a.rows[r] = b.rows[r];
   a.done += b.done, a.skipped += b.skipped, a.failed += b.failed, a.interrupted += b.interrupted;
@@ -266,6 +270,7 @@ StudyStats study_stats(const StudySpec& s, const SweepTable& t, const SweepOptio
         ++st.failed_runs;
         continue;
       }
+      ++cs.runs_ok;
       const auto flat = flatten_numeric(j);
       double n = std::nan(""), a = std::nan("");
       for (size_t k = 0; k < metrics.size(); ++k)

@@ -74,6 +74,7 @@ struct CaseStats {
   // kPooledCrackProxy's holds each seed's (cracks, cut area) pair.
   std::vector<SeedSample> seeds;
   std::string seed1_dir;  // the first seed's run folder (panels)
+  int runs_ok = 0;        // seeds whose run finished and entered the statistics
 };
 struct StudyStats {
   StudySpec spec;

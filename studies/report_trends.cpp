@@ -274,7 +274,15 @@ std::string study_markdown(const StudyStats& s, const std::vector<TrendCheck>& t
   const auto& metrics = study_metrics();
   o << "Ensemble of " << s.spec.seeds << " seed(s) per case (mean ± sample standard deviation)"
     << (s.spec.quick ? "; QUICK settings (smaller block, shallower cut, 1 mm penetration)" : "")
-    << ".\n\n";
+    << ".";
+  // The seeds asked for are not the seeds behind a case's numbers when runs failed.
+  if (s.failed_runs > 0) {
+    o << " " << s.failed_runs << " run(s) failed and are left out, so the cases hold";
+    for (size_t k = 0; k < s.cases.size(); ++k)
+      o << (k ? ", " : " ") << s.cases[k].c.label << " " << s.cases[k].runs_ok;
+    o << " of " << s.spec.seeds << " seeds.";
+  }
+  o << "\n\n";
   if (s.spec.kind == "corner-radius") o << table3_markdown(s);
   o << "| case |";
   for (const auto& m : metrics) o << " " << m.label << " |";
@@ -286,8 +294,6 @@ std::string study_markdown(const StudyStats& s, const std::vector<TrendCheck>& t
     for (const MeanSd& v : c.m) o << " " << pm(v) << " |";
     o << "\n";
   }
-  if (s.failed_runs > 0)
-    o << "\n" << s.failed_runs << " run(s) failed or were interrupted and are left out.\n";
   o << "\n";
   if (s.spec.kind == "rock-strength") o << similar_rocks_note(s);
   o << trends_markdown(trends);
@@ -307,14 +313,13 @@ void write_study_tables(const StudyStats& s, const std::vector<TrendCheck>& tren
   j["seeds"] = s.spec.seeds;
   j["quick"] = s.spec.quick;
   j["sets"] = s.spec.sets;
+  j["failed_runs"] = s.failed_runs;
   for (const CaseStats& c : s.cases) {
     csv << c.c.label << "," << c.c.corner_radius_mm << "," << c.c.rock << "," << c.c.material << ","
-        << (c.m.empty() ? 0 : c.m[0].n);
-    nlohmann::json cj = {{"case", c.c.label},
-                         {"corner_radius_mm", c.c.corner_radius_mm},
-                         {"rock", c.c.rock},
-                         {"material", c.c.material},
-                         {"seed1_dir", c.seed1_dir}};
+        << c.runs_ok;
+    nlohmann::json cj = {{"case", c.c.label},        {"corner_radius_mm", c.c.corner_radius_mm},
+                         {"rock", c.c.rock},         {"material", c.c.material},
+                         {"seed1_dir", c.seed1_dir}, {"seeds_ok", c.runs_ok}};
     for (size_t k = 0; k < metrics.size(); ++k) {
       csv << "," << c.m[k].mean << "," << c.m[k].sd;
       nlohmann::json& mj = cj["metrics"][metrics[k].key];

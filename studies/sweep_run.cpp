@@ -187,10 +187,10 @@ class SweepRunner {
     char buf[256];
     std::snprintf(
         buf, sizeof buf,
-        "sweep: %zu/%zu finished (%d run, %d skipped), %d failed, %zu running, %zu queued; "
-        "%s elapsed, ETA %s",
-        finished, total_, res_.done, res_.skipped, res_.failed, running_.size(), queue_.size(),
-        format_duration(el).c_str(), eta.c_str());
+        "sweep: %zu/%zu finished (%d run, %d skipped), %d failed, %d interrupted, %zu running, "
+        "%zu queued; %s elapsed, ETA %s",
+        finished, total_, res_.done, res_.skipped, res_.failed, res_.interrupted, running_.size(),
+        queue_.size(), format_duration(el).c_str(), eta.c_str());
     return buf;
   }
 

@@ -47,17 +47,30 @@ struct StudyArgs {
   std::vector<std::string> sets;
 };
 
+// What a stopped study finished and what the same command would resume; 128 + the signal.
+int stopped_study(const std::string& kind, const SweepResult& r) {
+  int not_started = 0;
+  for (const RowOutcome& row : r.rows) not_started += row.status == RowStatus::kNotRun;
+  const int sig = stop_signal() ? stop_signal() : 2;
+  std::fprintf(stderr,
+               "rockcut study %s: stopped by signal %d: %d run(s) finished now and %d before, "
+               "%d interrupted, %d not started, %d failed. No table was written; the same "
+               "command resumes the interrupted runs and skips the finished ones.\n",
+               kind.c_str(), sig, r.done, r.skipped, r.interrupted, not_started, r.failed);
+  return 128 + sig;
+}
+
 int long_cut_study(const StudyArgs& a, const SweepOptions& o) {
   if (a.quick || !a.suffix.empty())
     throw std::runtime_error("the long-cut study takes neither --quick nor --material-suffix");
   const LongCutStudy s = run_long_cut_study(
       a.out, a.scene.empty() ? default_long_cut_scene() : a.scene, a.seeds, a.sets, o, a.against);
+  if (s.sweep.stopped) return stopped_study(a.kind, s.sweep);
   std::printf(
       "long-cut study: %d runs, %d skipped, %d failed in %.1f s; wrote %s/long_cut.md, "
       "long_cut.json\n\n%s",
       s.sweep.done, s.sweep.skipped, s.sweep.failed, s.seconds, a.out.c_str(),
       long_cut_markdown(s).c_str());
-  if (s.sweep.stopped) return 128 + (stop_signal() ? stop_signal() : 2);
   return s.sweep.failed > 0 ? 1 : 0;
 }
 
@@ -71,6 +84,7 @@ int study(const StudyArgs& a) {
       run_named_study(a.kind, a.out, a.scene.empty() ? default_cut_scene() : a.scene, a.seeds,
                       a.quick, a.sets, o, a.suffix);
   if (!run.note.empty()) std::printf("note: %s\n", run.note.c_str());
+  if (run.sweep.stopped) return stopped_study(a.kind, run.sweep);
   for (const std::string& f : study_figures(run, a.out)) std::printf("wrote %s\n", f.c_str());
   std::printf(
       "%s study: %d runs, %d skipped, %d failed in %.1f s; wrote %s/table.csv, table.json, "

@@ -211,7 +211,8 @@ TEST(StudyStats, PooledRatioIsSumOverSumWithTheCutsSpreadAboutIt) {
 }
 
 // study_stats pairs each run's cracks with its own cut area, counts a run without a chip
-// (S = 0) in the pool but not in the mean of ratios, and leaves out an interrupted run.
+// (S = 0) in the pool but not in the mean of ratios, and leaves out an interrupted run
+// (and says so).
 TEST(StudyStats, PoolsTheRunsSummaries) {
   const fs::path dir = fs::temp_directory_path() / "rockcut_study_pooled";
   fs::remove_all(dir);
@@ -242,6 +243,14 @@ TEST(StudyStats, PoolsTheRunsSummaries) {
   EXPECT_EQ(seed_values(st.cases[0], kPooledCrackProxy).den, std::vector<double>({1, 10, 0}));
   EXPECT_EQ(seed_values(st.cases[0], "cracks.total").num, std::vector<double>({10, 40, 20}));
   EXPECT_FALSE(seed_values(st.cases[0], "cracks.total").pooled());
+  // The table's first line says how many seeds each case holds, not only how many were asked.
+  EXPECT_EQ(st.cases[0].runs_ok, 3);
+  EXPECT_EQ(st.failed_runs, 1 + 3 * 4);
+  const std::string md = study_markdown(st, {});
+  EXPECT_NE(md.find("13 run(s) failed and are left out, so the cases hold r0 3, r1 0, r2 0, r3 0 "
+                    "of 4 seeds."),
+            std::string::npos)
+      << md.substr(0, 300);
   fs::remove_all(dir);
 }
 
