@@ -515,8 +515,17 @@ AccuracyRun run_accuracy(const AccuracyOptions& a, std::FILE* log) {
   const std::vector<AccuracyCase> cases = accuracy_cases(a);
   std::vector<AccuracyTask> ts = accuracy_tasks(cases, a);
   run_tasks(ts, a, log);
-  if (stop_requested()) run.stop_signal = stop_signal();
-  // A setting is reported with the seeds that ran; one with none (stopped) is left out.
+  run.tasks = int(ts.size());
+  if (stop_requested()) {
+    // Outputs are complete or absent: no table of the settings and seeds that finished
+    // (the same command reuses those runs).
+    run.stop_signal = stop_signal();
+    for (const AccuracyTask& t : ts) run.runs += t.result.has_value();
+    for (const char* f : {"accuracy.csv", "accuracy_seeds.csv", "accuracy.md", "accuracy.png"})
+      fs::remove(fs::path(a.out) / f);
+    return run;
+  }
+  // Every setting is reported with the seeds that ran.
   for (size_t k = 0; k < cases.size(); ++k) {
     std::vector<AccuracyResult> runs;
     std::vector<int> ids;

@@ -54,8 +54,11 @@ struct AccuracyResult {
 struct AccuracyRun {
   std::vector<AccuracyResult> results;  // one per setting
   int runs = 0;                         // the runs behind them (settings x seeds)
+  int tasks = 0;                        // the runs asked for
   double seconds = 0;
-  int stop_signal = 0;  // a SIGINT/SIGTERM stopped it before every case ran
+  // A SIGINT/SIGTERM stopped it before every run ended: then results is empty, `runs`
+  // counts the runs that finished, and no table was written (an earlier one removed).
+  int stop_signal = 0;
 };
 
 // The cases of the full run or of --quick (only a.groups' when given; throws on a name

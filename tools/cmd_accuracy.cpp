@@ -17,12 +17,18 @@ namespace {
 
 int accuracy(const AccuracyOptions& a) {
   const AccuracyRun run = run_accuracy(a, stdout);
+  if (run.stop_signal) {
+    std::fprintf(stderr,
+                 "rockcut accuracy: stopped by signal %d with %d of %d runs finished. No table "
+                 "was written; the same command reuses the finished runs.\n",
+                 run.stop_signal, run.runs, run.tasks);
+    return 128 + run.stop_signal;
+  }
 #ifdef ROCKCUT_HAVE_RENDER
   render::draw_accuracy_plot(run.results, a.out + "/accuracy.png");
 #endif
   std::printf("accuracy: %zu settings, %d runs in %.0f s; %s/accuracy.md\n", run.results.size(),
               run.runs, run.seconds, a.out.c_str());
-  if (run.stop_signal) return 128 + run.stop_signal;
   for (const AccuracyResult& r : run.results)
     if (!r.failure.empty()) return 1;
   return 0;

@@ -1,6 +1,7 @@
 // A study stopped by SIGTERM: it exits 128 + 15, says what finished, writes no table of a
 // part of its seeds (and removes an earlier one), and the same command then finishes it.
-// The corner-radius and long-cut studies; rock-strength shares the former's code.
+// The corner-radius and long-cut studies (rock-strength shares the former's code) and
+// `rockcut accuracy`.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -25,9 +26,9 @@ std::string read(const std::string& path) {
   return ss.str();
 }
 
-// `rockcut study ARGS... --jobs 1 --out OUT` as a child, its stderr to `err`.
-pid_t start(std::vector<std::string> args, const std::string& out, const std::string& err) {
-  args.insert(args.begin(), {ROCKCUT_BINARY, "study"});
+// `rockcut ARGS... --jobs 1 --out OUT` as a child, its stderr to `err`.
+pid_t run(std::vector<std::string> args, const std::string& out, const std::string& err) {
+  args.insert(args.begin(), ROCKCUT_BINARY);
   args.insert(args.end(), {"--jobs", "1", "--out", out});
   const pid_t pid = fork();
   if (pid == 0) {
@@ -43,7 +44,7 @@ pid_t start(std::vector<std::string> args, const std::string& out, const std::st
 
 // The quick corner-radius study at one seed: four ~2 s cuts.
 pid_t start_study(const std::string& out, const std::string& err) {
-  return start({"corner-radius", "--quick", "--seeds", "1"}, out, err);
+  return run({"study", "corner-radius", "--quick", "--seeds", "1"}, out, err);
 }
 
 void wait_for(const std::string& path) {
@@ -107,16 +108,38 @@ TEST(StudyStop, LongCutWritesNoPartialTable) {
   fs::create_directories(out);
   std::ofstream(out + "/long_cut.md") << "# Long cut over seeds\n\n9 of 9 seeds finished.\n";
   // Short cuts of a small block (~1.5 s each), three seeds.
-  const pid_t pid = start({"long-cut", "--seeds", "3", "--set", "block.width_mm=30", "--set",
-                           "block.height_mm=14", "--set", "pick.cut_depth_mm=6", "--set",
-                           "cut.stop_travel_mm=3", "--set", "output.maps_at_mm=[]"},
-                          out, err);
+  const pid_t pid = run({"study", "long-cut", "--seeds", "3", "--set", "block.width_mm=30", "--set",
+                         "block.height_mm=14", "--set", "pick.cut_depth_mm=6", "--set",
+                         "cut.stop_travel_mm=3", "--set", "output.maps_at_mm=[]"},
+                        out, err);
   ASSERT_GT(pid, 0);
   wait_for(out + "/runs/s1/summary.json");
   kill(pid, SIGTERM);
   EXPECT_EQ(wait_exit(pid), 128 + SIGTERM) << read(err);
   EXPECT_FALSE(fs::exists(out + "/long_cut.md"));
   EXPECT_FALSE(fs::exists(out + "/long_cut.json"));
+  EXPECT_NE(read(err).find("No table was written"), std::string::npos) << read(err);
+  fs::remove_all(dir);
+}
+
+// `rockcut accuracy` likewise: no accuracy.md of the runs that finished, an earlier one
+// removed, and the same command reuses the finished runs.
+TEST(StudyStop, AccuracyWritesNoPartialTable) {
+  const fs::path dir = fs::temp_directory_path() / ("rockcut_acc_stop_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  const std::string out = (dir / "acc").string(), err = (dir / "stderr.txt").string();
+  fs::create_directories(out);
+  std::ofstream(out + "/accuracy.md") << "an earlier table\n";
+  const std::string root = ROCKCUT_SOURCE_DIR;
+  const pid_t pid = run({"accuracy", "--quick", "--seeds", "2", "--group", "cut dt", "--scenes",
+                         root + "/scenes", "--material", root + "/materials/rock5.toml"},
+                        out, err);
+  ASSERT_GT(pid, 0);
+  wait_for(out + "/case0/accuracy_run.json");
+  kill(pid, SIGTERM);
+  EXPECT_EQ(wait_exit(pid), 128 + SIGTERM) << read(err);
+  for (const char* f : {"accuracy.md", "accuracy.csv", "accuracy_seeds.csv", "accuracy.png"})
+    EXPECT_FALSE(fs::exists(out + "/" + f)) << f;
   EXPECT_NE(read(err).find("No table was written"), std::string::npos) << read(err);
   fs::remove_all(dir);
 }
