@@ -184,6 +184,14 @@ std::vector<std::string> remove_stale_temps(const std::string& dir) {
   return removed;
 }
 
+void remove_outputs(const std::string& dir, const std::vector<std::string>& names) {
+  for (const std::string& n : names) {
+    const std::string p = dir + "/" + n;
+    if (std::remove(p.c_str()) != 0 && errno != ENOENT)
+      throw OutputError(p + ": cannot remove the earlier output: " + std::strerror(errno));
+  }
+}
+
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), temp_(temp_name(path_)) {
   if (path_.empty()) throw OutputError("atomic file: empty path");
   refuse_non_regular_target(path_);

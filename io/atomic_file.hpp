@@ -59,6 +59,10 @@ void refuse_non_regular_target(const std::string& path);
 // Returns the names removed.
 std::vector<std::string> remove_stale_temps(const std::string& dir);
 
+// Removes dir/NAME for each name that exists, so that a run that stops before writing its
+// tables leaves none of an earlier run's. Throws OutputError naming a file it cannot remove.
+void remove_outputs(const std::string& dir, const std::vector<std::string>& names);
+
 // fsync of an existing file, then of its directory (so that a rename is durable).
 void fsync_path(const std::string& path);
 void fsync_parent_dir(const std::string& path);

@@ -521,8 +521,7 @@ AccuracyRun run_accuracy(const AccuracyOptions& a, std::FILE* log) {
     // (the same command reuses those runs).
     run.stop_signal = stop_signal();
     for (const AccuracyTask& t : ts) run.runs += t.result.has_value();
-    for (const char* f : {"accuracy.csv", "accuracy_seeds.csv", "accuracy.md", "accuracy.png"})
-      fs::remove(fs::path(a.out) / f);
+    remove_outputs(a.out, {"accuracy.csv", "accuracy_seeds.csv", "accuracy.md", "accuracy.png"});
     return run;
   }
   // Every setting is reported with the seeds that ran.

@@ -190,7 +190,7 @@ LongCutStudy run_long_cut_study(const std::string& out_dir, const std::string& s
   check_sweep_rows(t, o);
   const SweepResult sw = run_sweep(t, o);
   if (sw.stopped) {  // no table of a part of the seeds; the same command resumes
-    for (const char* f : {"long_cut.json", "long_cut.md"}) fs::remove(fs::path(out_dir) / f);
+    remove_outputs(out_dir, {"long_cut.json", "long_cut.md"});
     write_sweep_csv(t, o);
     LongCutStudy r;
     r.seeds = seeds;

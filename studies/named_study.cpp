@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "io/atomic_file.hpp"
+
 namespace fs = std::filesystem;
 
 namespace rockcut {
@@ -15,12 +17,8 @@ std::string default_cut_scene() {
 }
 
 void remove_study_tables(const std::string& out_dir) {
-  for (const char* f : {"table.csv", "table.json", "table.md", "fig10_corner_radius.png",
-                        "fig11_rock_strength.png", "specific_energy_bars.png"}) {
-    std::error_code ec;
-    fs::remove(fs::path(out_dir) / f, ec);
-    if (ec) throw std::runtime_error((fs::path(out_dir) / f).string() + ": " + ec.message());
-  }
+  remove_outputs(out_dir, {"table.csv", "table.json", "table.md", "fig10_corner_radius.png",
+                           "fig11_rock_strength.png", "specific_energy_bars.png"});
 }
 
 StudyRun run_named_study(const std::string& kind, const std::string& out_dir,

@@ -319,7 +319,7 @@ std::string report_markdown(const ReproduceOptions& a, const Parts& p, double to
 int reproduce(const ReproduceOptions& a, const StudyFigures& figures) {
   std::filesystem::create_directories(a.out);
   // An earlier report would outlive a run stopped or failed before it writes this one.
-  for (const char* f : {"report.md", "report.html"}) std::filesystem::remove(a.out + "/" + f);
+  remove_outputs(a.out, {"report.md", "report.html"});
   const auto t0 = Clock::now();
   Parts p;
   if (const int stopped = run_parts(a, figures, p)) return stopped;

@@ -130,6 +130,26 @@ TEST(AtomicFile, StaleTempsAreRemovedAndNothingElse) {
     EXPECT_TRUE(exists(dir + "/" + n)) << n;
 }
 
+// remove_outputs removes the named files that exist, leaves the rest, and names a file
+// it cannot remove (here a folder that is not empty) instead of going on.
+TEST(AtomicFile, RemoveOutputsRemovesWhatIsThereAndNamesWhatItCannot) {
+  const std::string dir = fresh("outputs");
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir + "/table.md");
+  std::ofstream(dir + "/table.md/x") << "x";
+  std::ofstream(dir + "/table.csv") << "x";
+  std::ofstream(dir + "/keep.csv") << "x";
+  remove_outputs(dir, {"table.csv", "table.json"});
+  EXPECT_FALSE(exists(dir + "/table.csv"));
+  EXPECT_TRUE(exists(dir + "/keep.csv"));
+  try {
+    remove_outputs(dir, {"table.md"});
+    FAIL() << "a folder that is not empty was not refused";
+  } catch (const OutputError& e) {
+    EXPECT_NE(std::string(e.what()).find(dir + "/table.md"), std::string::npos) << e.what();
+  }
+}
+
 TEST(RunLock, SecondLockIsRefusedNamingTheHolder) {
   const std::string dir = fresh("lock");
   std::filesystem::remove_all(dir);
