@@ -43,9 +43,7 @@ pid_t run(std::vector<std::string> args, const std::string& out, const std::stri
 }
 
 // The quick corner-radius study at one seed: four ~2 s cuts.
-pid_t start_study(const std::string& out, const std::string& err) {
-  return run({"study", "corner-radius", "--quick", "--seeds", "1"}, out, err);
-}
+const std::vector<std::string> kQuickStudy = {"study", "corner-radius", "--quick", "--seeds", "1"};
 
 void wait_for(const std::string& path) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -60,26 +58,37 @@ int wait_exit(pid_t pid) {
   return WIFEXITED(st) ? WEXITSTATUS(st) : 1000 + WTERMSIG(st);
 }
 
+// A fresh folder for test `name`, with OUT = dir/out in it; returns OUT.
+std::string fresh_out(const std::string& name) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("rockcut_" + name + "_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "out");
+  return (dir / "out").string();
+}
+
+// Runs `rockcut ARGS...` into out, sends SIGTERM once `first` exists (its first finished
+// run), and returns the exit status; stderr goes to out + ".stderr".
+int stopped_after(const std::vector<std::string>& args, const std::string& out,
+                  const std::string& first) {
+  const pid_t pid = run(args, out, out + ".stderr");
+  if (pid <= 0) return -1;
+  wait_for(first);
+  kill(pid, SIGTERM);
+  return wait_exit(pid);
+}
+
 }  // namespace
 
 TEST(StudyStop, WritesNoPartialTableAndTheSameCommandFinishesIt) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("rockcut_study_stop_" + std::to_string(getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  const std::string out = (dir / "cr").string(), err = (dir / "stderr.txt").string();
+  const std::string out = fresh_out("study_stop"), err = out + ".stderr";
   // An earlier run's table and figure, which the stopped study must not leave behind.
-  fs::create_directories(out);
   std::ofstream(out + "/table.md") << "Ensemble of 9 seed(s) per case\n";
   std::ofstream(out + "/fig10_corner_radius.png") << "old";
 
-  const pid_t pid = start_study(out, err);
-  ASSERT_GT(pid, 0);
   const std::string first = out + "/runs/r0-s1/summary.json";
-  wait_for(first);
+  EXPECT_EQ(stopped_after(kQuickStudy, out, first), 128 + SIGTERM) << read(err);
   ASSERT_TRUE(fs::exists(first)) << read(err);
-  kill(pid, SIGTERM);
-  EXPECT_EQ(wait_exit(pid), 128 + SIGTERM) << read(err);
   for (const char* f : {"table.md", "table.json", "table.csv", "fig10_corner_radius.png"})
     EXPECT_FALSE(fs::exists(out + "/" + f)) << f;
   const std::string said = read(err);
@@ -89,57 +98,48 @@ TEST(StudyStop, WritesNoPartialTableAndTheSameCommandFinishesIt) {
 
   // The same command skips the finished run and writes the whole table.
   const auto before = fs::last_write_time(first);
-  const pid_t again = start_study(out, err);
+  const pid_t again = run(kQuickStudy, out, err);
   ASSERT_GT(again, 0);
   EXPECT_EQ(wait_exit(again), 0) << read(err);
   EXPECT_EQ(fs::last_write_time(first), before);
   const std::string table = read(out + "/table.md");
   EXPECT_EQ(table.rfind("Ensemble of 1 seed(s) per case", 0), 0u) << table;
   EXPECT_EQ(table.find("left out"), std::string::npos) << table;
-  fs::remove_all(dir);
+  fs::remove_all(fs::path(out).parent_path());
 }
 
 // The long-cut study likewise: no long_cut.md of the seeds that finished, and an earlier one
 // removed.
 TEST(StudyStop, LongCutWritesNoPartialTable) {
-  const fs::path dir = fs::temp_directory_path() / ("rockcut_lc_stop_" + std::to_string(getpid()));
-  fs::remove_all(dir);
-  const std::string out = (dir / "lc").string(), err = (dir / "stderr.txt").string();
-  fs::create_directories(out);
+  const std::string out = fresh_out("lc_stop"), err = out + ".stderr";
   std::ofstream(out + "/long_cut.md") << "# Long cut over seeds\n\n9 of 9 seeds finished.\n";
   // Short cuts of a small block (~1.5 s each), three seeds.
-  const pid_t pid = run({"study", "long-cut", "--seeds", "3", "--set", "block.width_mm=30", "--set",
-                         "block.height_mm=14", "--set", "pick.cut_depth_mm=6", "--set",
-                         "cut.stop_travel_mm=3", "--set", "output.maps_at_mm=[]"},
-                        out, err);
-  ASSERT_GT(pid, 0);
-  wait_for(out + "/runs/s1/summary.json");
-  kill(pid, SIGTERM);
-  EXPECT_EQ(wait_exit(pid), 128 + SIGTERM) << read(err);
+  const std::vector<std::string> args = {"study",   "long-cut",
+                                         "--seeds", "3",
+                                         "--set",   "block.width_mm=30",
+                                         "--set",   "block.height_mm=14",
+                                         "--set",   "pick.cut_depth_mm=6",
+                                         "--set",   "cut.stop_travel_mm=3",
+                                         "--set",   "output.maps_at_mm=[]"};
+  EXPECT_EQ(stopped_after(args, out, out + "/runs/s1/summary.json"), 128 + SIGTERM) << read(err);
   EXPECT_FALSE(fs::exists(out + "/long_cut.md"));
   EXPECT_FALSE(fs::exists(out + "/long_cut.json"));
   EXPECT_NE(read(err).find("No table was written"), std::string::npos) << read(err);
-  fs::remove_all(dir);
+  fs::remove_all(fs::path(out).parent_path());
 }
 
-// `rockcut accuracy` likewise: no accuracy.md of the runs that finished, an earlier one
-// removed, and the same command reuses the finished runs.
+// `rockcut accuracy` likewise: no accuracy.md of the runs that finished, and an earlier
+// one removed.
 TEST(StudyStop, AccuracyWritesNoPartialTable) {
-  const fs::path dir = fs::temp_directory_path() / ("rockcut_acc_stop_" + std::to_string(getpid()));
-  fs::remove_all(dir);
-  const std::string out = (dir / "acc").string(), err = (dir / "stderr.txt").string();
-  fs::create_directories(out);
+  const std::string out = fresh_out("acc_stop"), err = out + ".stderr";
   std::ofstream(out + "/accuracy.md") << "an earlier table\n";
   const std::string root = ROCKCUT_SOURCE_DIR;
-  const pid_t pid = run({"accuracy", "--quick", "--seeds", "2", "--group", "cut dt", "--scenes",
-                         root + "/scenes", "--material", root + "/materials/rock5.toml"},
-                        out, err);
-  ASSERT_GT(pid, 0);
-  wait_for(out + "/case0/accuracy_run.json");
-  kill(pid, SIGTERM);
-  EXPECT_EQ(wait_exit(pid), 128 + SIGTERM) << read(err);
+  const std::vector<std::string> args = {
+      "accuracy", "--quick",  "--seeds",        "2",          "--group",
+      "cut dt",   "--scenes", root + "/scenes", "--material", root + "/materials/rock5.toml"};
+  EXPECT_EQ(stopped_after(args, out, out + "/case0/accuracy_run.json"), 128 + SIGTERM) << read(err);
   for (const char* f : {"accuracy.md", "accuracy.csv", "accuracy_seeds.csv", "accuracy.png"})
     EXPECT_FALSE(fs::exists(out + "/" + f)) << f;
   EXPECT_NE(read(err).find("No table was written"), std::string::npos) << read(err);
-  fs::remove_all(dir);
+  fs::remove_all(fs::path(out).parent_path());
 }
