@@ -16,11 +16,6 @@ std::string default_cut_scene() {
   return std::string(ROCKCUT_SOURCE_DIR) + "/scenes/cut.toml";
 }
 
-void remove_study_tables(const std::string& out_dir) {
-  remove_outputs(out_dir, {"table.csv", "table.json", "table.md", "fig10_corner_radius.png",
-                           "fig11_rock_strength.png", "specific_energy_bars.png"});
-}
-
 StudyRun run_named_study(const std::string& kind, const std::string& out_dir,
                          const std::string& scene, int seeds, bool quick,
                          const std::vector<std::string>& sets, SweepOptions o,
@@ -46,7 +41,9 @@ StudyRun run_named_study(const std::string& kind, const std::string& out_dir,
   if (run.sweep.stopped) {
     // Outputs are complete or absent: a stopped study leaves its finished runs (the same
     // command resumes them) and the rows' status, but no table of a part of the seeds.
-    remove_study_tables(out_dir);
+    // The figures' names are those tools/cmd_study.cpp's study_figures draws.
+    remove_outputs(out_dir, {"table.csv", "table.json", "table.md", "fig10_corner_radius.png",
+                             "fig11_rock_strength.png", "specific_energy_bars.png"});
     write_sweep_csv(t, o);
     run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return run;

@@ -26,9 +26,6 @@ StudyRun run_named_study(const std::string& kind, const std::string& out_dir,
                          const std::vector<std::string>& sets, SweepOptions o,
                          const std::string& material_suffix = "");
 
-// Removes out_dir's table.csv, table.json, table.md and the study's figures.
-void remove_study_tables(const std::string& out_dir);
-
 // scenes/cut.toml of the working folder, else of the source tree.
 std::string default_cut_scene();
 

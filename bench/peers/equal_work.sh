@@ -8,7 +8,7 @@
 # interleaved, and the medians of the rounds are compared. Times are the stepping loops
 # only: rockcut's summary `wall_time_s`, LAMMPS' "Loop time".
 # Env: PEERS_OUT (default /tmp/rockcut-equal), PEERS_ROUNDS (3), PEERS_SIZES
-# ("141:1000 282:250": hexagonal lattice rows x columns : steps), PEERS_LMP_SKIN_R
+# ("141:1000 282:250": side N of the N x N hexagonal lattice : steps), PEERS_LMP_SKIN_R
 # (LAMMPS' neighbour skin in disc radii; default: the export's, rockcut's 0.2 r), PEERS_DT
 # (the timestep, default 4e-7 s: about 0.4 of the critical step, as docs/user/lammps.md).
 set -euo pipefail
