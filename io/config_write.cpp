@@ -1,5 +1,6 @@
 // rockcut: a resolved scene written out: as JSON (summaries), as TOML (re-loadable, in
 // checkpoints and results files) and the key documentation (`rockcut scene-help`).
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -33,6 +34,15 @@ std::string toml_string(const std::string& s) {
   return o + "\"";
 }
 
+// A float that re-reads as the same float: -0.0 printed as "-0" would load back as the
+// integer 0, so a scene with a negative zero would not write the same TOML twice.
+void write_toml_float(std::ostream& o, double x) {
+  if (x == 0.0 && std::signbit(x))
+    o << "-0.0";
+  else
+    o << x;
+}
+
 nlohmann::json value_json(const Value& v) {
   switch (v.type) {
     case KeyType::kFloat:
@@ -54,7 +64,7 @@ nlohmann::json value_json(const Value& v) {
 void write_toml_value(std::ostream& o, const Value& v) {
   switch (v.type) {
     case KeyType::kFloat:
-      o << v.num;
+      write_toml_float(o, v.num);
       break;
     case KeyType::kInt:
       o << static_cast<long long>(v.num);
@@ -67,7 +77,10 @@ void write_toml_value(std::ostream& o, const Value& v) {
       break;
     case KeyType::kFloatList: {
       o << "[";
-      for (size_t q = 0; q < v.list.size(); ++q) o << (q ? ", " : "") << v.list[q];
+      for (size_t q = 0; q < v.list.size(); ++q) {
+        o << (q ? ", " : "");
+        write_toml_float(o, v.list[q]);
+      }
       o << "]";
       break;
     }

@@ -64,6 +64,16 @@ TEST(Config, GoodSceneAndOverrides) {
   EXPECT_EQ(again.to_toml(), c.to_toml());
 }
 
+TEST(Config, NegativeZeroWritesAFloatThatReadsBackTheSame) {
+  // CI's fuzzer: "movie_every_mm =-0.0" wrote "-0", which re-read as the integer 0.
+  const Config c = load_config_text(
+      "scene = \"cut\"\n[output]\nmovie_every_mm = -0.0\nmaps_at_mm = [-0.0, 1.0]\n", "z.toml", {});
+  const std::string once = c.to_toml();
+  EXPECT_NE(once.find("output.movie_every_mm = -0.0\n"), std::string::npos) << once;
+  EXPECT_NE(once.find("output.maps_at_mm = [-0.0, 1]\n"), std::string::npos) << once;
+  EXPECT_EQ(load_config_text(once, "again.toml", {}).to_toml(), once);
+}
+
 TEST(Config, UnknownKeyNamesFileKeyAndValue) {
   expect_names(error_of("scene = \"cut\"\n[pick]\ncorner_radios_mm = 2.0\n"),
                {"bad.toml", "pick.corner_radios_mm", "2", "unknown key"});
