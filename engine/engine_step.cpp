@@ -201,18 +201,18 @@ int64_t Engine::batch(int64_t steps) {
       stop = true;
     }
   };
+  const auto begin = [&] {
+    begin_step();
+    t_pairs = omp_get_wtime();
+  };
   const TeamBinding binding(nt);
 #pragma omp parallel num_threads(nt)
   {
     const int t = omp_get_thread_num();
     binding.enter(t);
-    while (true) {
 #pragma omp single
-      serial([&] {
-        begin_step();
-        t_pairs = omp_get_wtime();
-      });
-      if (stop) break;
+    serial(begin);
+    while (!stop) {
       broken_of[t] = pair_share(t, nt);
 #pragma omp barrier
 #pragma omp single
@@ -226,6 +226,8 @@ int64_t Engine::batch(int64_t steps) {
       if (stop) break;
       maxd2_of[t] = disc_share(t, nt);
 #pragma omp barrier
+      // The end of this step and the start of the next in one serial stage: one barrier a
+      // step fewer (four), the same stages in the same order.
 #pragma omp single
       serial([&] {
         double maxd2 = 0.0;
@@ -234,8 +236,8 @@ int64_t Engine::batch(int64_t steps) {
         end_step(maxd2);
         ++done;
         stop = done >= steps || m_.need_rebuild;
+        if (!stop) begin();
       });
-      if (stop) break;
     }
   }
   if (error) std::rethrow_exception(error);
