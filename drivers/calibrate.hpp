@@ -29,7 +29,9 @@ struct CalibrationOptions {
   std::string name = "rock";
   SpecimenSpec ucs_spec;        // rectangle; see calibration_defaults()
   SpecimenSpec brazilian_spec;  // circle
-  std::vector<uint64_t> seeds = {1, 2, 3};
+  // Eight: a fit to three seeds fitted those seeds (on new ones sigma_t came out up to 17 %
+  // higher; docs/findings/calibration.md, "Held-out seeds").
+  std::vector<uint64_t> seeds = {1, 2, 3, 4, 5, 6, 7, 8};
   LabOptions lab;
   double density = 2700.0;               // [kg/m^3]
   double friction = 0.5;                 // Table 1

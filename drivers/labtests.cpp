@@ -162,6 +162,51 @@ std::pair<double, double> settle_free(Model& m, const LabOptions& o, LabRun& run
   return {lo, hi};
 }
 
+// The discs that no intact bond holds and that reach past the bonded body's extent
+// [lo, hi] in y, by specimen index (= disc id). A platen placed touching the body starts
+// inside such a disc: one overlap of a tenth of a millimetre read as a 405 MPa "UCS" (rock 3,
+// seed 5, against 46 MPa at the true peak), and the test then ran to its strain limit.
+std::vector<uint32_t> loose_beyond(const Model& m, double lo, double hi) {
+  const std::vector<uint32_t> bonded = bonds_per_disc(m.bonds, m.p.size(), true);
+  std::vector<uint32_t> ids;
+  for (size_t k = 0; k < m.p.size(); ++k)
+    if (bonded[k] == 0 && (m.p.y[k] + m.p.r[k] > hi || m.p.y[k] - m.p.r[k] < lo))
+      ids.push_back(m.p.id[k]);
+  return ids;
+}
+
+// The model of the test, settled, and the extent of its bonded body. Loose discs past that
+// extent are surface grains the packing left unbonded, not the specimen: the specimen is
+// built again without them and settled from the start (their count is in run).
+std::pair<double, double> settled_model(Model& m, const Specimen& s, const Material& mat,
+                                        const LabOptions& o, uint64_t bond_seed, LabRun& run) {
+  Specimen kept = s;
+  run.loose_removed = 0;
+  for (;;) {
+    m = Model{};
+    setup_model(m, kept, mat, o, bond_seed);
+    run.discs = m.p.size();
+    run.bonds = m.bonds.size();
+    const std::pair<double, double> extent = settle_free(m, o, run);
+    if (m.bonds.size() == 0) return extent;  // no body: every disc counts (settle_free)
+    std::vector<uint32_t> drop = loose_beyond(m, extent.first, extent.second);
+    if (drop.empty()) return extent;
+    std::sort(drop.begin(), drop.end());
+    Specimen next = kept;
+    next.x.clear(), next.y.clear(), next.r.clear();
+    for (uint32_t k = 0, d = 0; k < kept.size(); ++k) {
+      if (d < drop.size() && drop[d] == k) {
+        ++d;
+        continue;
+      }
+      next.x.push_back(kept.x[k]), next.y.push_back(kept.y[k]), next.r.push_back(kept.r[k]);
+    }
+    next.report.discs = next.size();
+    run.loose_removed += int(drop.size());
+    kept = std::move(next);
+  }
+}
+
 void finish_run(LabRun& run, const Model& m, int64_t step0, double t0) {
   run.steps = m.step - step0;
   run.time = m.time;
@@ -191,12 +236,9 @@ UcsResult run_ucs(const Specimen& s, const Material& mat, const LabOptions& o, u
   const double t0 = omp_get_wtime();
   UcsResult r;
   Model m;
-  setup_model(m, s, mat, o, bond_seed);
-  r.run.discs = m.p.size();
-  r.run.bonds = m.bonds.size();
+  const auto [ybot, ytop] = settled_model(m, s, mat, o, bond_seed, r.run);
   const SpecimenSpec& sp = s.spec;
   const double W = sp.width, thick = m.params.sim.thickness;
-  const auto [ybot, ytop] = settle_free(m, o, r.run);
   const double H = ytop - ybot;
   r.run.start_gap = H;
   const int top = add_platen(m, "top", sp.x0 - W, sp.x0 + 2 * W, ytop, -o.platen_speed, mat, o);
@@ -254,12 +296,9 @@ BrazilianResult run_brazilian(const Specimen& s, const Material& mat, const LabO
   const double t0 = omp_get_wtime();
   BrazilianResult r;
   Model m;
-  setup_model(m, s, mat, o, bond_seed);
-  r.run.discs = m.p.size();
-  r.run.bonds = m.bonds.size();
+  const auto [ybot, ytop] = settled_model(m, s, mat, o, bond_seed, r.run);
   const SpecimenSpec& sp = s.spec;
   const double D = sp.diameter, thick = m.params.sim.thickness;
-  const auto [ybot, ytop] = settle_free(m, o, r.run);
   r.run.start_gap = ytop - ybot;
   const int top = add_platen(m, "top", sp.x0 - D, sp.x0 + D, ytop, -o.platen_speed, mat, o);
   const int bot = add_platen(m, "bottom", sp.x0 - D, sp.x0 + D, ybot, o.platen_speed, mat, o);

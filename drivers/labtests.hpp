@@ -40,6 +40,7 @@ struct LabOptions {
 struct LabRun {
   size_t discs = 0, bonds = 0;
   int settle_cracks = 0;      // bonds broken by the free settling (dropped from the log)
+  int loose_removed = 0;      // unbonded discs past the bonded body, left out (labtests.cpp)
   double settle_kinetic = 0;  // kinetic energy at its end, before velocities were zeroed [J]
   double start_gap = 0;       // platen gap when loading starts [m]
   double initial_load = 0;    // stress (UCS) or force (Brazilian) of the first loading step

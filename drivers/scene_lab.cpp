@@ -121,9 +121,12 @@ nlohmann::json lab_base(const Config& cfg, const LabSetup& ls, const Specimen& s
   j["settle"] = {{"steps", ls.lab.settle_steps},
                  {"cracks", run.settle_cracks},
                  {"kinetic_J_at_end", run.settle_kinetic},
+                 {"loose_discs_removed", run.loose_removed},
                  {"note",
                   "free cycles of the bonded specimen before the platens were placed touching "
-                  "its top and bottom; velocities zeroed, its cracks dropped from the counts"}};
+                  "its top and bottom; velocities zeroed, its cracks dropped from the counts; "
+                  "unbonded discs reaching past the bonded body (a platen would start inside "
+                  "them) are left out and the rest settled again"}};
   j["platen_gap_at_start_mm"] = run.start_gap * 1e3;
   if (!run.energy.is_null()) j["energy"] = run.energy;
   return j;

@@ -1,9 +1,9 @@
 // rockcut calibrate (--rock rockN | --ucs-MPa U --tensile-MPa T --E-GPa E --poisson NU)
-//                   [--name NAME] [--out-dir DIR] [--seeds 1,2,3] [--friction MU]
+//                   [--name NAME] [--out-dir DIR] [--seeds 1,...,8] [--friction MU]
 //                   [--ts-tn-max B] [--bond contact|parallel] [--pb-lambda L]
 //                   [--rmin-mm R --rmax-mm R] [--threads N] [--max-discs N]
 //                   [--held-out-seeds 11,12,...]
-// rockcut calibrate --check MATERIAL --held-out-seeds 11,12,... [--seeds 1,2,3] [--out-dir DIR]
+// rockcut calibrate --check MATERIAL --held-out-seeds 11,12,... [--seeds 1,...,N] [--out-dir DIR]
 // Finds the micro parameters that reproduce a target with a bounded number of lab
 // runs; writes DIR/NAME.toml (loadable by scenes as material = "NAME") and
 // DIR/NAME-calibration.md; with --held-out-seeds also DIR/NAME-heldout.md, the fitted
@@ -35,8 +35,9 @@ namespace {
 struct CalArgs {
   std::string rock, name, out_dir = "materials";
   double ucs = 0, tensile = 0, E = 0, nu = -1;
-  std::vector<uint64_t> seeds = {1, 2, 3}, held_out;
-  std::string check;  // a material to check on held_out seeds, without fitting
+  std::vector<uint64_t> seeds = CalibrationOptions{}.seeds, held_out;
+  bool seeds_given = false;  // --check without --seeds: 1 ... N, N the file's calibration.seeds
+  std::string check;         // a material to check on held_out seeds, without fitting
   bool quiet = false;
   double friction = 0.5, ratio_max = 4.0, pb_lambda = 1.0, rmin_mm = 0, rmax_mm = 0;
   std::string bond = "contact";
@@ -117,7 +118,13 @@ int check_cmd(const CalArgs& a) {
   if (a.threads > 0) o.threads = a.threads;
   check_out_dir(a.out_dir);
   std::string name = std::filesystem::path(path).stem().string();
-  held_out_report(m, t, o, a, name);
+  // A fit records how many seeds it used, and a fit without --seeds takes 1 ... N.
+  CalArgs b = a;
+  if (!a.seeds_given && rec.seeds > 0) {
+    b.seeds.clear();
+    for (int s = 1; s <= rec.seeds; ++s) b.seeds.push_back(uint64_t(s));
+  }
+  held_out_report(m, t, o, b, name);
   return 0;
 }
 
@@ -184,7 +191,10 @@ const RegisterCommand reg("calibrate", [](CLI::App& app) -> std::function<int()>
   app.add_option("--poisson", a->nu, "target Poisson's ratio");
   app.add_option("--name", a->name, "material name (default: the rock's)");
   app.add_option("--out-dir", a->out_dir, "where to write NAME.toml and NAME-calibration.md");
-  app.add_option("--seeds", a->seeds, "verification seeds")->delimiter(',');
+  CLI::Option* seeds = app.add_option(
+      "--seeds", a->seeds,
+      "the seeds fitted (default 1,...,8; --check: 1,...,N, N the file's calibration.seeds)");
+  seeds->delimiter(',');
   app.add_option("--friction", a->friction, "particle friction coefficient (default 0.5, Table 1)")
       ->check(CLI::Range(0.0, 10.0));
   app.add_option("--ts-tn-max", a->ratio_max,
@@ -211,7 +221,10 @@ const RegisterCommand reg("calibrate", [](CLI::App& app) -> std::function<int()>
                  "no fit: test this material (a name or a .toml) on --held-out-seeds; "
                  "--seeds names the seeds it was fitted on");
   app.add_flag("--quiet", a->quiet, "no progress lines");
-  return [a] { return calibrate_cmd(*a); };
+  return [a, seeds] {
+    a->seeds_given = seeds->count() > 0;
+    return calibrate_cmd(*a);
+  };
 });
 
 }  // namespace

@@ -193,3 +193,62 @@ TEST(LabTests, SimKeysAct) {
   EXPECT_NE(a.E, b.E);
   EXPECT_GT(b.run.steps, a.run.steps);
 }
+
+namespace {
+
+// s with a disc of radius R at (x, y) that touches nothing (every gap above R / 10), so
+// no bond holds it.
+Specimen with_loose_disc(Specimen s, double x, double y, double R) {
+  for (size_t k = 0; k < s.size(); ++k)
+    EXPECT_GT(std::hypot(s.x[k] - x, s.y[k] - y) - s.r[k] - R, 0.1 * R) << "disc " << k;
+  s.x.push_back(x);
+  s.y.push_back(y);
+  s.r.push_back(R);
+  s.report.discs = s.size();
+  return s;
+}
+
+double top_of(const Specimen& s) {
+  double hi = -1e300;
+  for (size_t k = 0; k < s.size(); ++k) hi = std::max(hi, s.y[k] + s.r[k]);
+  return hi;
+}
+
+}  // namespace
+
+// A loose grain beside the top of the specimen, reaching half its radius above it: the
+// top platen, placed touching the bonded body, would start inside it (one such disc made a
+// 405 MPa "UCS" of a 58 MPa rock). The test leaves it out, so both results are those of the
+// specimen without it, bit for bit, and say that one disc was left out.
+TEST(LabTests, LooseDiscPastTheBodyIsLeftOut) {
+  SpecimenSpec sp;
+  sp.width = 0.012;
+  sp.height = 0.024;
+  const Specimen s = make_specimen(sp, 5);
+  const Material mat = bonded_rock();
+  LabOptions o;
+  o.platen_speed = 0.2;
+  const double R = 0.5e-3;
+  double xmax = -1e300;
+  for (size_t k = 0; k < s.size(); ++k) xmax = std::max(xmax, s.x[k] + s.r[k]);
+  const Specimen s2 = with_loose_disc(s, xmax + 1.2 * R, top_of(s) - 0.5 * R, R);
+  const UcsResult a = run_ucs(s, mat, o, 1), b = run_ucs(s2, mat, o, 1);
+  EXPECT_EQ(a.run.loose_removed, 0);
+  EXPECT_EQ(b.run.loose_removed, 1);
+  EXPECT_EQ(b.run.discs, s.size());
+  EXPECT_EQ(b.ucs, a.ucs);
+  EXPECT_EQ(b.E, a.E);
+  EXPECT_EQ(b.run.start_gap, a.run.start_gap);
+
+  SpecimenSpec bp = sp;
+  bp.shape = SpecimenShape::kCircle;
+  bp.diameter = 0.016;
+  const Specimen c = make_specimen(bp, 5);
+  double xc = 0.0;
+  for (size_t k = 0; k < c.size(); ++k) xc += c.x[k] / double(c.size());
+  const Specimen c2 = with_loose_disc(c, xc + 0.25 * bp.diameter, top_of(c) - 0.5 * R, R);
+  const BrazilianResult d = run_brazilian(c, mat, o, 1), e = run_brazilian(c2, mat, o, 1);
+  EXPECT_EQ(e.run.loose_removed, 1);
+  EXPECT_EQ(e.f_max, d.f_max);
+  EXPECT_EQ(e.sigma_t, d.sigma_t);
+}
