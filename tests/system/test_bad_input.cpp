@@ -289,9 +289,9 @@ TEST(BadInput, CalibrateArgumentsAreCheckedBeforeWork) {
               "cal-check-seed");
   expect_refused(r, {"seed 2", "fitted"});
   // Without --seeds, the fitted seeds are 1 ... N, N the file's calibration.seeds (3 here).
-  r = run_bin({"calibrate", "--check", "rock5-fine", "--held-out-seeds", "3", "--out-dir",
-               dir + "/m"},
-              "cal-check-default-seeds");
+  r = run_bin(
+      {"calibrate", "--check", "rock5-fine", "--held-out-seeds", "3", "--out-dir", dir + "/m"},
+      "cal-check-default-seeds");
   expect_refused(r, {"seed 3", "fitted"});
   r = run_bin({"calibrate", "--check", "rock5", "--rock", "rock5", "--held-out-seeds", "4",
                "--out-dir", dir + "/m"},
