@@ -293,6 +293,10 @@ TEST(BadInput, CalibrateArgumentsAreCheckedBeforeWork) {
       {"calibrate", "--check", "rock5-fine", "--held-out-seeds", "3", "--out-dir", dir + "/m"},
       "cal-check-default-seeds");
   expect_refused(r, {"seed 3", "fitted"});
+  // rock5 is fitted on 1 ... 8.
+  r = run_bin({"calibrate", "--check", "rock5", "--held-out-seeds", "8", "--out-dir", dir + "/m"},
+              "cal-check-default-seeds-8");
+  expect_refused(r, {"seed 8", "fitted"});
   r = run_bin({"calibrate", "--check", "rock5", "--rock", "rock5", "--held-out-seeds", "4",
                "--out-dir", dir + "/m"},
               "cal-check-rock");
