@@ -164,8 +164,8 @@ std::pair<double, double> settle_free(Model& m, const LabOptions& o, LabRun& run
 
 // The discs that no intact bond holds and that reach past the bonded body's extent
 // [lo, hi] in y, by specimen index (= disc id). A platen placed touching the body starts
-// inside such a disc: one overlap of a tenth of a millimetre read as a 405 MPa "UCS" (rock 3,
-// seed 5; 58 MPa with the disc left out), and the test then ran to its strain limit.
+// inside such a disc: one made a 405 MPa "UCS" at the first steps (rock 3, seed 5; 58 MPa
+// with the disc left out), and the test then ran to its strain limit.
 std::vector<uint32_t> loose_beyond(const Model& m, double lo, double hi) {
   const std::vector<uint32_t> bonded = bonds_per_disc(m.bonds, m.p.size(), true);
   std::vector<uint32_t> ids;
