@@ -176,12 +176,16 @@ TEST(SettledBlock, SupportsHoldNoLockedInStress) {
 // seed 3 before the kick was averaged over a changed step: ~0.6 J, ~1.7 mm off the back
 // face); the far support, placed at the extents, stood off the rock by that much and the
 // pick pushed the whole block for 1.6 mm with no crack. Thrown discs are
-// removed, so every support touches the bonded rock.
+// removed, so every support touches the bonded rock. The rock is the three-seed fit of
+// rock 5, pinned in tests/data: the re-fitted one throws no disc at this seed.
 TEST(SettledBlock, DiscsThrownOffTheBlockAreRemoved) {
   register_builtin_scenes();
-  const std::string scene = std::string(ROCKCUT_TEST_DATA) + "/../../scenes/cut.toml";
+  const std::string data = ROCKCUT_TEST_DATA;
+  const std::string scene = data + "/../../scenes/cut.toml";
   CutSetup s;
-  Model m = build(load_config(scene, {"seed=7", "block.width_mm=60", "block.height_mm=35"}), s);
+  Model m = build(load_config(scene, {"seed=7", "block.width_mm=60", "block.height_mm=35",
+                                      "material=" + data + "/rock5-fit3.toml"}),
+                  s);
   EXPECT_GE(s.settle_thrown, 1);
   EXPECT_GE(s.settle_loose, s.settle_thrown);
   // Extents of the discs that kept a bond, against every disc's and the supports'.
