@@ -131,11 +131,11 @@ double median(std::vector<double> v) {
 
 void write_row(std::FILE* f, const Row& r, long steps) {
   const StageTimes& s = r.st;
-  std::fprintf(f,
-               "%s,%zu,%zu,%zu,%d,%d,%ld,%.6f,%.6g,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.1f,%zu,%lld\n",
-               r.scene.c_str(), r.discs, r.contacts, r.bonds, r.threads, r.repeat, steps, r.seconds,
-               r.psps, s.neighbour, s.contacts, s.breaks, s.walls, s.integrate, s.guard,
-               double(r.bytes) / double(r.discs), r.cracks, (long long)s.rebuilds);
+  std::fprintf(
+      f, "%s,%zu,%zu,%zu,%d,%d,%ld,%.6f,%.6g,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.1f,%zu,%lld,%.6f\n",
+      r.scene.c_str(), r.discs, r.contacts, r.bonds, r.threads, r.repeat, steps, r.seconds, r.psps,
+      s.neighbour, s.contacts, s.breaks, s.walls, s.integrate, s.guard,
+      double(r.bytes) / double(r.discs), r.cracks, (long long)s.rebuilds, s.waits);
 }
 
 }  // namespace
@@ -147,7 +147,7 @@ int main(int argc, char** argv) try {
   std::fprintf(csv,
                "scene,discs,contacts,bonds,threads,repeat,steps,seconds,particle_steps_per_s,"
                "neighbour_s,contacts_bonds_s,bond_breaks_s,walls_s,integrate_s,guard_s,"
-               "bytes_per_disc,cracks,rebuilds\n");
+               "bytes_per_disc,cracks,rebuilds,thread_waits_s\n");
   std::vector<std::string> summary;
   for (const std::string& scene : o.scenes) {
     if (scene != "bonded" && scene != "unbonded" && scene != "parallel")

@@ -341,7 +341,7 @@ struct CutRunner {
     progress.finish(m.step, penetration() * 1e3, m.cracks.size());
     const double wall = elapsed();
     checkpoint(wall);
-    return finish(wall, stop_requested());
+    return finish(wall, stop_requested(), e.times());
   }
 
   // Every picture asked for so far is on disk before the checkpoint that counts it done
@@ -375,7 +375,8 @@ struct CutRunner {
     return opt.sink->finish();
   }
 
-  int finish(double wall, bool interrupted) {
+  // times: this process's engine (a resumed run's earlier stages are not in them).
+  int finish(double wall, bool interrupted, const StageTimes& times) {
     const double total = st.wall_s + wall;
     // A last history row at the final step, so that its work is the summary's.
     if (!interrupted && st.acc_n > 0) history_row(penetration());
@@ -388,6 +389,7 @@ struct CutRunner {
     nlohmann::json j = cut_summary(cfg, s, m, st.to_json(), total);
     j["steps"] = st.steps;
     j["particle_steps_per_s"] = total > 0 ? double(m.p.size()) * double(st.steps) / total : 0.0;
+    j["stage_seconds"] = stage_seconds(times);
     j["status"] = interrupted ? "interrupted" : "complete";
     j["interrupted"] = interrupted;
     write_outputs(j);

@@ -196,6 +196,13 @@ nlohmann::json base_summary(const Config& cfg, const Model& m, double wall_s, in
   return j;
 }
 
+nlohmann::json stage_seconds(const StageTimes& st) {
+  return {{"neighbour", st.neighbour}, {"contacts_and_bonds", st.contacts},
+          {"bond_breaks", st.breaks},  {"walls", st.walls},
+          {"integrate", st.integrate}, {"guard", st.guard},
+          {"thread_waits", st.waits}};
+}
+
 void write_json(const std::string& dir, const std::string& name, const nlohmann::json& j) {
   std::filesystem::create_directories(dir);
   write_file_atomic(dir + "/" + name, j.dump(2) + "\n");

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "engine/engine.hpp"
 #include "engine/model.hpp"
 #include "io/config.hpp"
 #include "io/frame_sink.hpp"
@@ -91,6 +92,9 @@ void apply_sim_keys(const Config& cfg, SimParams& sim);
 
 // The summary every run writes: resolved scene, seed, provenance, sizes, timing.
 nlohmann::json base_summary(const Config& cfg, const Model& m, double wall_s, int64_t steps);
+// The engine's seconds in each stage, and the thread-seconds its threads waited for the
+// slowest one at the parallel stages (0 on one thread): summary.json's "stage_seconds".
+nlohmann::json stage_seconds(const StageTimes& st);
 // Writes json to dir/name atomically (creating dir).
 void write_json(const std::string& dir, const std::string& name, const nlohmann::json& j);
 // Writes a CSV of named columns atomically.

@@ -204,10 +204,7 @@ int run_box(const Config& cfg, const RunOptions& opt) {
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   nlohmann::json j = base_summary(cfg, m, wall_s, steps);
-  const StageTimes& st = e.times();
-  j["stage_seconds"] = {{"neighbour", st.neighbour}, {"contacts_and_bonds", st.contacts},
-                        {"bond_breaks", st.breaks},  {"walls", st.walls},
-                        {"integrate", st.integrate}, {"guard", st.guard}};
+  j["stage_seconds"] = stage_seconds(e.times());
   j["kinetic_energy_J"] = kinetic_energy(m.p);
   j["strain_energy_J"] = strain_energy(m);
   j["state_hash"] = state_hash(m);

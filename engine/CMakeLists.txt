@@ -1,7 +1,7 @@
 # The engine: state, neighbour search, forces, the step and its diagnostics.
 # OpenMP and the standard library only: no file format reaches it.
 add_library(rockcut_engine STATIC
-  affinity.cpp contacts.cpp diagnostics.cpp energy.cpp engine.cpp engine_step.cpp forces.cpp isa.cpp
+  affinity.cpp balance.cpp contacts.cpp diagnostics.cpp energy.cpp engine.cpp engine_step.cpp forces.cpp isa.cpp
   neighbor.cpp order.cpp
   plan.cpp
   state.cpp validate.cpp walls.cpp)

@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "engine/balance.hpp"
 #include "engine/diagnostics.hpp"
 #include "engine/forces.hpp"
 #include "engine/model.hpp"
@@ -25,6 +26,8 @@ namespace rockcut {
 // Wall-clock seconds spent in each stage since the engine was made.
 struct StageTimes {
   double neighbour = 0, contacts = 0, breaks = 0, walls = 0, integrate = 0, guard = 0;
+  // Thread-seconds the threads of the two parallel stages waited for the slowest one.
+  double waits = 0;
   int64_t rebuilds = 0, dt_estimates = 0;
 };
 
@@ -52,6 +55,14 @@ class Engine {
   // of the engine's scratch (capacities, not sizes).
   size_t memory_bytes() const;
   Model& model() { return m_; }
+  // Fixes the threads' shares of the pairs and of the discs in these proportions, with no
+  // balancing after: any split gives the same bits, and tests check it
+  // (EngineSystem.BitIdenticalWhateverTheThreadsShares).
+  void fix_shares(int nt, const double* weights) {
+    pair_balance_.set(nt, weights);
+    disc_balance_.set(nt, weights);
+    balance_ = false;
+  }
   // Forces a neighbour rebuild at the next step (after moving discs by hand).
   void invalidate() { m_.need_rebuild = true; }
   // Set once a warning about a user timestep above the estimate has been printed.
@@ -66,9 +77,10 @@ class Engine {
   int64_t batch(int64_t steps);
   void begin_step();
   void views();
-  size_t pair_share(int t, int nt);
+  // Each also stores the number of items thread t took.
+  size_t pair_share(int t, int nt, size_t& items);
   void serial_forces(size_t broken);
-  double disc_share(int t, int nt);
+  double disc_share(int t, int nt, size_t& items);
   void end_step(double maxd2);
   int threads() const;
   // The step before's dt. Velocities live at half steps, so the kick between two of
@@ -92,6 +104,9 @@ class Engine {
   int64_t packed_at_ = -1;  // the step whose disc state the packed records hold
   bool rebuilt_ = false;    // this step's rebuild estimated dt already
   View view_{};
+  // The threads' shares of the pairs and of the discs, following their measured speeds.
+  ShareBalance pair_balance_, disc_balance_;
+  bool balance_ = share_balance_wanted();
   Scratch s_;
   StepPlan plan_;
   MaterialTable mt_;

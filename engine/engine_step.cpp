@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "engine/affinity.hpp"
+#include "engine/balance.hpp"
 #include "engine/engine.hpp"
 #include "engine/neighbor.hpp"
 #include "engine/parallel.hpp"
@@ -20,14 +21,15 @@
 namespace rockcut {
 namespace {
 
-// Thread t's share [begin, end) of n items, in blocks of four (the kernels' lanes).
-void share(size_t n, int t, int nt, size_t& begin, size_t& end) {
-  const size_t blocks = (n + 3) / 4;
-  begin = std::min(n, 4 * (blocks * size_t(t) / size_t(nt)));
-  end = std::min(n, 4 * (blocks * size_t(t + 1) / size_t(nt)));
-}
+constexpr int kMaxThreads = ShareBalance::kMaxThreads;
 
-constexpr int kMaxThreads = 64;
+// Thread-seconds the threads of a stage waited for its slowest one.
+double waits(int nt, const double* seconds) {
+  const double slowest = *std::max_element(seconds, seconds + nt);
+  double w = 0.0;
+  for (int t = 0; t < nt; ++t) w += slowest - seconds[t];
+  return w;
+}
 
 // The sum of v over four running sums (lane l takes every fourth entry from l), added as
 // (s0 + s1) + (s2 + s3), then the tail: four chains instead of one, so the serial energy
@@ -112,12 +114,13 @@ void Engine::views() {
                           p.w.data(), p.fx.data(), p.fy.data(),    p.t.data()};
 }
 
-size_t Engine::pair_share(int t, int nt) {
+size_t Engine::pair_share(int t, int nt, size_t& items) {
   const View& v = view_;
   const size_t nb = m_.contacts.bonded, np = m_.contacts.size();
   size_t b0, b1, c0, c1, broken = 0;
-  share(nb, t, nt, b0, b1);
-  share(np - nb, t, nt, c0, c1);
+  pair_balance_.share(nb, t, nt, b0, b1);
+  pair_balance_.share(np - nb, t, nt, c0, c1);
+  items = (b1 - b0) + (c1 - c0);
   if (plan_.bonds == BondModel::kContact)
     broken = kernels_.contact_bonds(v.discs, v.pairs, v.law, v.energy, b0, b1, v.pair_variant);
   if (plan_.bonds == BondModel::kParallel)
@@ -139,9 +142,10 @@ void Engine::serial_forces(size_t broken) {
   times_.walls += omp_get_wtime() - t1;
 }
 
-double Engine::disc_share(int t, int nt) {
+double Engine::disc_share(int t, int nt, size_t& items) {
   size_t q0, q1;
-  share(m_.p.size(), t, nt, q0, q1);
+  disc_balance_.share(m_.p.size(), t, nt, q0, q1);
+  items = q1 - q0;
   const double maxd2 = kernels_.discs(view_.update, q0, q1, view_.disc_variant);
   return maxd2;
 }
@@ -190,6 +194,10 @@ int64_t Engine::batch(int64_t steps) {
   std::exception_ptr error;
   size_t broken_of[kMaxThreads] = {};
   double maxd2_of[kMaxThreads] = {};
+  // Each thread's items and seconds in the two parallel stages of this step, for the
+  // shares of the next (balance.hpp).
+  size_t pair_n[kMaxThreads] = {}, disc_n[kMaxThreads] = {};
+  double pair_s[kMaxThreads] = {}, disc_s[kMaxThreads] = {};
   double t_pairs = 0, t_discs = 0;
   // A serial stage: an exception is kept for the caller and ends the batch (no exception
   // may leave an OpenMP region).
@@ -213,18 +221,26 @@ int64_t Engine::batch(int64_t steps) {
 #pragma omp single
     serial(begin);
     while (!stop) {
-      broken_of[t] = pair_share(t, nt);
+      const double a = omp_get_wtime();
+      broken_of[t] = pair_share(t, nt, pair_n[t]);
+      pair_s[t] = omp_get_wtime() - a;
 #pragma omp barrier
 #pragma omp single
       serial([&] {
         size_t broken = 0;
         for (int u = 0; u < nt; ++u) broken += broken_of[u];
         times_.contacts += omp_get_wtime() - t_pairs;
+        if (nt > 1) {
+          if (balance_) pair_balance_.update(nt, pair_n, pair_s);
+          times_.waits += waits(nt, pair_s);
+        }
         serial_forces(broken);
         t_discs = omp_get_wtime();
       });
       if (stop) break;
-      maxd2_of[t] = disc_share(t, nt);
+      const double b = omp_get_wtime();
+      maxd2_of[t] = disc_share(t, nt, disc_n[t]);
+      disc_s[t] = omp_get_wtime() - b;
 #pragma omp barrier
       // The end of this step and the start of the next in one serial stage: one barrier a
       // step fewer (four), the same stages in the same order.
@@ -233,6 +249,10 @@ int64_t Engine::batch(int64_t steps) {
         double maxd2 = 0.0;
         for (int u = 0; u < nt; ++u) maxd2 = std::max(maxd2, maxd2_of[u]);
         times_.integrate += omp_get_wtime() - t_discs;
+        if (nt > 1) {
+          if (balance_) disc_balance_.update(nt, disc_n, disc_s);
+          times_.waits += waits(nt, disc_s);
+        }
         end_step(maxd2);
         ++done;
         stop = done >= steps || m_.need_rebuild;

@@ -23,6 +23,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "drivers/cut_scene.hpp"
@@ -30,6 +31,7 @@
 #include "drivers/scene_box.hpp"
 #include "engine/engine.hpp"
 #include "engine/order.hpp"
+#include "engine/parallel.hpp"
 
 using namespace rockcut;
 
@@ -259,6 +261,39 @@ TEST(EngineOrder, AnyStorageOrderGivesTheSameBits) {
     }
     EXPECT_EQ(hash[0], hash[1]) << v.name;
   }
+}
+
+// Any split of the pairs and the discs between the threads gives the same bits (so the
+// shares may follow the threads' measured speeds, engine/balance.hpp): boxes of ~3,600
+// discs, above the size where the stages go parallel, stepped on one thread, on two with
+// the shares fixed 1:5 and 5:1, and on two with the balance following the times.
+TEST(EngineShares, AnySplitBetweenTheThreadsGivesTheSameBits) {
+  for (const std::string bond : {"contact", "parallel", "none"}) {
+    const bool pb = bond == "parallel";
+    const Variant v{bond,
+                    {"box.width_mm=30", "box.height_mm=30", "box.relax_steps=50",
+                     "box.top_speed_m_s=2", pb ? "box.tn_N=2e6" : "box.tn_N=800",
+                     pb ? "box.ts_N=4e6" : "box.ts_N=1600", "box.bond=" + bond},
+                    150};
+    auto hash = [&](int threads, const double* weights) {
+      omp_set_num_threads(threads);
+      Model m = build(v);
+      EXPECT_GT(m.p.size(), size_t(kParallelMinDiscs)) << bond;
+      Engine e(m);
+      if (weights) e.fix_shares(2, weights);
+      e.run(v.steps);
+      return std::make_pair(state_hash(m), m.cracks.size());
+    };
+    const double low[2] = {1.0, 5.0}, high[2] = {5.0, 1.0};
+    const auto one = hash(1, nullptr);
+    EXPECT_EQ(hash(2, low), one) << bond;
+    EXPECT_EQ(hash(2, high), one) << bond;
+    EXPECT_EQ(hash(2, nullptr), one) << bond;
+    if (bond != "none") {
+      EXPECT_GT(one.second, 0u) << bond << ": no bond broke";
+    }
+  }
+  omp_set_num_threads(2);
 }
 
 TEST(EngineGoldenWrite, WritesTheFileWhenAsked) {
