@@ -3,7 +3,7 @@
 // Any split of the pairs or of the discs gives the same bits: each item's outputs are its
 // own, and the only reductions over a stage are a count of breaks and a largest
 // displacement. So the split may follow measured times. On the shared 2-core VM the two
-// threads' speeds differ by 5-25 % for seconds at a time, either one the slower
+// threads ran a stage 7-36 % apart over a run, either one the slower
 // (docs/findings/speed.md, 2026-12-22): an even split leaves the faster one waiting at
 // every barrier. The split moves in whole blocks of four (the kernels' lanes), from the
 // range's start, so every block is the one a single thread would evaluate.
