@@ -57,7 +57,7 @@ class Engine {
   Model& model() { return m_; }
   // Fixes the threads' shares of the pairs and of the discs in these proportions, with no
   // balancing after: any split gives the same bits, and tests check it
-  // (EngineSystem.BitIdenticalWhateverTheThreadsShares).
+  // (EngineShares.AnySplitBetweenTheThreadsGivesTheSameBits).
   void fix_shares(int nt, const double* weights) {
     pair_balance_.set(nt, weights);
     disc_balance_.set(nt, weights);
