@@ -49,8 +49,12 @@ function(rockcut_test src label)
   if(label STREQUAL "fuzz")
     set(cost 1000)
   endif()
+  # One thread a test unless it asks for more (omp_set_num_threads, --threads): `ctest -j`
+  # runs as many tests as there are cores, and two tests of two threads each on two cores
+  # spin at their barriers while the other holds the core (a settled-block test took 37 s
+  # so, against 2.4 s on one thread). The tests of the thread count set it themselves.
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-    PROPERTIES TIMEOUT ${timeout} LABELS "${label}" COST ${cost})
+    PROPERTIES TIMEOUT ${timeout} LABELS "${label}" COST ${cost} ENVIRONMENT OMP_NUM_THREADS=1)
   if(label STREQUAL "unit")
     add_dependencies(unit_tests ${name})
   endif()
@@ -91,4 +95,5 @@ add_test(NAME Verification.Suite
   COMMAND rockcut verify ${PROJECT_SOURCE_DIR}/verification
           --out ${CMAKE_CURRENT_BINARY_DIR}/verification
           --check-readme ${PROJECT_SOURCE_DIR}/verification/README.md)
-set_tests_properties(Verification.Suite PROPERTIES LABELS verification TIMEOUT 300)
+set_tests_properties(Verification.Suite PROPERTIES LABELS verification TIMEOUT 300
+  ENVIRONMENT OMP_NUM_THREADS=1)
