@@ -50,9 +50,9 @@ function(rockcut_test src label)
     set(cost 1000)
   endif()
   # One thread a test unless it asks for more (omp_set_num_threads, --threads): `ctest -j`
-  # runs as many tests as there are cores, and two tests of two threads each on two cores
-  # spin at their barriers while the other holds the core (a settled-block test took 37 s
-  # so, against 2.4 s on one thread). The tests of the thread count set it themselves.
+  # runs as many tests as there are cores, and a test of two threads whose other core is
+  # busy spins at its barriers (a settled-block test on a busy 2-core VM: 37 s on two
+  # threads, 2.4 s on one). The tests of the thread count set it themselves.
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
     PROPERTIES TIMEOUT ${timeout} LABELS "${label}" COST ${cost} ENVIRONMENT OMP_NUM_THREADS=1)
   if(label STREQUAL "unit")
